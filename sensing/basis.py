@@ -1,0 +1,151 @@
+"""Modal bases for the curvature distribution u(s) = Phi(s) c (eq. 4, 6-9).
+
+``orders = (n_x, n_y, n_z)`` is the number of terms per curvature axis; an axis with 0 terms
+is absent from c.  c is stacked ``[c_x; c_y; c_z]`` (eq. 4), so m = n_x + n_y + n_z.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.polynomial import chebyshev, legendre
+
+
+def _check_orders(orders: tuple[int, ...]) -> tuple[int, int, int]:
+    if len(orders) != 3:
+        raise ValueError(f"orders: expected 3 terms counts (x, y, z), got {orders!r}")
+    out = tuple(int(n) for n in orders)
+    if any(n < 0 or n != o for n, o in zip(out, orders, strict=True)):
+        raise ValueError(f"orders: each count must be an integer >= 0, got {orders!r}")
+    if sum(out) == 0:
+        raise ValueError("orders: at least one axis needs a term (sum(orders) >= 1)")
+    return out  # type: ignore[return-value]
+
+
+@dataclass(frozen=True)
+class ModalBasis:
+    """Base class: a block-diagonal Phi(s) of 1-D polynomial families, one block per axis.
+
+    Subclasses give ``_family(x, n) -> (..., n)`` on the normalised coordinate x(s) and say
+    whether they map s to [-1, 1] (eq. 7) or to [0, 1].
+    """
+
+    length: float
+    orders: tuple[int, int, int]
+
+    kind = "abstract"
+    _symmetric = True  # x(s) = (2 s - L) / L when True, s / L when False
+
+    def __post_init__(self) -> None:
+        if not (np.isfinite(self.length) and self.length > 0):
+            raise ValueError(f"length: must be a finite arc length > 0 m, got {self.length!r}")
+        object.__setattr__(self, "orders", _check_orders(tuple(self.orders)))
+
+    @property
+    def m(self) -> int:
+        """Number of modal coefficients (columns of Phi)."""
+        return int(sum(self.orders))
+
+    @property
+    def slices(self) -> tuple[slice, slice, slice]:
+        """Where c_x, c_y, c_z sit in c."""
+        nx, ny, nz = self.orders
+        return slice(0, nx), slice(nx, nx + ny), slice(nx + ny, nx + ny + nz)
+
+    def x(self, s: np.ndarray) -> np.ndarray:
+        s = np.asarray(s, dtype=float)
+        return (2.0 * s - self.length) / self.length if self._symmetric else s / self.length
+
+    def _family(self, x: np.ndarray, n: int) -> np.ndarray:  # pragma: no cover - abstract
+        raise NotImplementedError
+
+    def functions(self, s: np.ndarray, n: int) -> np.ndarray:
+        """The first n 1-D modal functions at s: ``(...,) -> (..., n)``."""
+        return self._family(self.x(s), n)
+
+    def phi(self, s: np.ndarray) -> np.ndarray:
+        """Phi(s) of eq. 4: ``(...,) -> (..., 3, m)``, 1/m-free (c carries 1/m)."""
+        s = np.asarray(s, dtype=float)
+        out = np.zeros((*s.shape, 3, self.m))
+        nmax = max(self.orders)
+        f = self.functions(s, nmax)
+        for axis, (n, sl) in enumerate(zip(self.orders, self.slices, strict=True)):
+            if n:
+                out[..., axis, sl] = f[..., :n]
+        return out
+
+    def curvature(self, c: np.ndarray, s: np.ndarray) -> np.ndarray:
+        """u(s) = Phi(s) c: c ``(..., m)``, s ``(k,)`` -> ``(..., k, 3)`` in 1/m."""
+        return np.einsum("kim,...m->...ki", self.phi(s), np.asarray(c, dtype=float))
+
+    def describe(self) -> str:
+        return f"{self.kind} basis, orders (x, y, z) = {self.orders}, m = {self.m}"
+
+
+@dataclass(frozen=True)
+class ChebyshevBasis(ModalBasis):
+    """Shifted Chebyshev polynomials of the first kind T_n((2 s - L) / L) (eq. 6-9)."""
+
+    kind = "chebyshev"
+
+    def _family(self, x: np.ndarray, n: int) -> np.ndarray:
+        return chebyshev.chebvander(x, n - 1) if n else np.zeros((*x.shape, 0))
+
+
+@dataclass(frozen=True)
+class LegendreBasis(ModalBasis):
+    """Shifted Legendre polynomials P_n((2 s - L) / L)."""
+
+    kind = "legendre"
+
+    def _family(self, x: np.ndarray, n: int) -> np.ndarray:
+        return legendre.legvander(x, n - 1) if n else np.zeros((*x.shape, 0))
+
+
+@dataclass(frozen=True)
+class MonomialBasis(ModalBasis):
+    """Monomials (s / L)^n."""
+
+    kind = "monomial"
+    _symmetric = False
+
+    def _family(self, x: np.ndarray, n: int) -> np.ndarray:
+        return np.polynomial.polynomial.polyvander(x, n - 1) if n else np.zeros((*x.shape, 0))
+
+
+@dataclass(frozen=True)
+class ConstantCurvatureBasis(ModalBasis):
+    """Phi = I: c is the constant curvature per axis (the paper's baseline, Section IV).
+
+    ``orders`` must be 0 or 1 per axis, e.g. (1, 1, 0) for a torsion-free constant-curvature arc.
+    """
+
+    kind = "constant"
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        if any(n > 1 for n in self.orders):
+            raise ValueError(
+                f"orders: a constant-curvature basis has 0 or 1 term per axis, got {self.orders}"
+            )
+
+    def _family(self, x: np.ndarray, n: int) -> np.ndarray:
+        return np.ones((*x.shape, n))
+
+
+BASES: dict[str, type[ModalBasis]] = {
+    "chebyshev": ChebyshevBasis,
+    "legendre": LegendreBasis,
+    "monomial": MonomialBasis,
+    "constant": ConstantCurvatureBasis,
+}
+
+
+def make_basis(kind: str, length: float, orders: tuple[int, int, int]) -> ModalBasis:
+    """Basis by name (one of :data:`BASES`)."""
+    try:
+        cls = BASES[kind]
+    except KeyError:
+        raise ValueError(f"basis kind: {kind!r} is not one of {sorted(BASES)}") from None
+    return cls(length=length, orders=tuple(orders))

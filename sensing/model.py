@@ -1,0 +1,462 @@
+"""String-length kinematics, shape estimation and its uncertainty (eq. 12-13, 16-20).
+
+Quadrature.  Lengths (eq. 12) and J_lc (eq. 18) are integrals of smooth functions of s: the
+curvature is a low-degree polynomial and the path a polynomial or a helix.  Composite
+Gauss-Legendre (``panels`` sub-intervals of ``nodes`` points over each line's interval) is
+exact for polynomial integrands up to degree 2 * nodes - 1 and converges exponentially for the
+helix, so 4 x 8 points reach round-off where the paper's 80-point trapezoid rule is
+second-order (about 1e-6 relative here).  ``quadrature="trapezoid"`` reproduces the paper.
+
+Measurement channels.  What the robot reports need not be single line lengths: a capstan
+measures a combination (the differential loops of eq. 45).  A channel is a row of weights over
+the lines; a ``relative`` channel reports the change from the straight configuration, as a
+motor encoder zeroed at home does.  Without channels each line is its own channel.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .basis import ModalBasis
+from .lie import hat3
+from .magnus import MagnusGrid
+from .paths import String
+
+
+@dataclass(frozen=True)
+class Channel:
+    """One measurement: ``sum_i weights[i] * l_i`` (minus its straight value if relative)."""
+
+    weights: tuple[tuple[int, float], ...]
+    relative: bool = False
+    name: str = ""
+
+
+def line_channel(i: int, name: str = "", relative: bool = False) -> Channel:
+    """The length of line i on its own."""
+    return Channel(((i, 1.0),), relative=relative, name=name)
+
+
+def differential_pair(
+    plus: Sequence[int], minus: Sequence[int], name: str = "", relative: bool = True
+) -> Channel:
+    """Capstan channel of eq. 45: half the difference of the two loop halves.
+
+    A capstan that hauls in loop ``plus`` by d pays out loop ``minus`` by d, so
+    Delta(sum plus) = -Delta(sum minus) = l_theta; both equations are used at once by
+    l_theta = (Delta sum(plus) - Delta sum(minus)) / 2.
+    """
+    w = [(int(i), 0.5) for i in plus] + [(int(i), -0.5) for i in minus]
+    return Channel(tuple(w), relative=relative, name=name)
+
+
+@dataclass
+class SolveResult:
+    """Result of :meth:`SensingModel.solve` (eq. 16)."""
+
+    c: np.ndarray  # (m,) modal coefficients, 1/m
+    converged: bool
+    residual: np.ndarray  # (n,) predicted minus measured, m
+    iterations: int
+    message: str = ""
+    cusp_margin: float = float("nan")  # min over lines and nodes of w'.e3 (eq. 14), must be > 0
+    noise_amplification: float = float("nan")  # aleph(J) at the solution (eq. 23)
+
+    @property
+    def admissible(self) -> bool:
+        return bool(self.cusp_margin > 0)
+
+
+class NotConverged(RuntimeError):
+    """Raised by callers that asked for a converged solution and did not get one."""
+
+
+@dataclass
+class SensingModel:
+    """The estimator's model of a segment: modal basis, routed lines, quadrature, Magnus.
+
+    basis: the modal basis Phi (its length is L unless ``length`` is given);
+    lines: routed strings and tendons; channels: optional measurement channels;
+    quadrature: "gauss" (composite Gauss-Legendre) or "trapezoid"; panels, nodes: its size;
+    magnus_order: 4 or 6; steps: uniform Magnus intervals over [0, L] (query points are added).
+    """
+
+    basis: ModalBasis
+    lines: Sequence[String]
+    length: float | None = None
+    channels: Sequence[Channel] | None = None
+    quadrature: str = "gauss"
+    panels: int = 4
+    nodes: int = 8
+    magnus_order: int = 4
+    steps: int = 32
+    _grids: dict = field(default_factory=dict, init=False, repr=False)
+
+    def __post_init__(self) -> None:
+        L = float(self.basis.length if self.length is None else self.length)
+        if not (np.isfinite(L) and L > 0):
+            raise ValueError(f"length: must be a finite arc length > 0 m, got {self.length!r}")
+        if abs(L - self.basis.length) > 1e-12 * L:
+            raise ValueError(
+                f"length: the basis is defined on L = {self.basis.length} m but length = {L} m"
+            )
+        self.length = L
+        self.lines = tuple(self.lines)
+        if not self.lines:
+            raise ValueError("lines: at least one routed line is needed")
+        if self.magnus_order not in (4, 6):
+            raise ValueError(f"magnus_order: must be 4 or 6, got {self.magnus_order!r}")
+        if int(self.steps) < 1:
+            raise ValueError(f"steps: must be >= 1, got {self.steps!r}")
+        self._build_quadrature()
+        self._build_channels()
+        # Constant J_lc (eq. 35, 38, 43-44, 48): straight paths and no torsion make w' = e3 (1 +
+        # r_y u_x - r_x u_y), linear in c while the path has no cusp.
+        self.constant_jacobian = self.basis.orders[2] == 0 and all(
+            ln.path.constant_pitch for ln in self.lines
+        )
+        self._const = None
+        if self.constant_jacobian:
+            zero = np.zeros(self.m)
+            y0 = self.measure(zero)
+            J = self.measurement_jacobian(zero)
+            self._const = (y0, J, np.linalg.pinv(J))
+
+    # ------------------------------------------------------------------ set-up
+    @property
+    def m(self) -> int:
+        return self.basis.m
+
+    @property
+    def p(self) -> int:
+        return len(self.lines)
+
+    @property
+    def n_channels(self) -> int:
+        return self._C.shape[0]
+
+    def _build_quadrature(self) -> None:
+        L = self.length
+        if self.quadrature == "gauss":
+            if self.panels < 1 or self.nodes < 1:
+                raise ValueError("panels, nodes: must both be >= 1")
+            x, w = np.polynomial.legendre.leggauss(int(self.nodes))
+            t = np.concatenate([(j + (x + 1) / 2) / self.panels for j in range(self.panels)])
+            wt = np.tile(w / 2 / self.panels, self.panels)
+        elif self.quadrature == "trapezoid":
+            n = int(self.nodes) * int(self.panels)
+            if n < 2:
+                raise ValueError("nodes * panels: the trapezoid rule needs >= 2 points")
+            t = np.linspace(0.0, 1.0, n)
+            wt = np.full(n, 1.0 / (n - 1))
+            wt[[0, -1]] *= 0.5
+        else:
+            raise ValueError(f"quadrature: must be 'gauss' or 'trapezoid', got {self.quadrature!r}")
+        s_nodes, weights = [], []
+        for ln in self.lines:
+            s0, s1 = ln.interval(L)
+            s_nodes.append(s0 + (s1 - s0) * t)
+            weights.append((s1 - s0) * wt)
+        s = np.array(s_nodes)  # (p, Q)
+        self._s = s
+        self._w = np.array(weights)  # (p, Q)
+        phi = self.basis.phi(s)  # (p, Q, 3, m)
+        r = np.stack([ln.path.r(si) for ln, si in zip(self.lines, s, strict=True)])
+        dr = np.stack([ln.path.dr(si) for ln, si in zip(self.lines, s, strict=True)])
+        b = dr.copy()
+        b[..., 2] += 1.0
+        M = -hat3(r) @ phi  # w' = b + M c (eq. 13)
+        p, Q = s.shape
+        self._b = b.reshape(p, Q * 3)
+        self._M = M.reshape(p, Q * 3, self.m)
+        self._Mflat = M.reshape(p * Q * 3, self.m)
+
+    def _build_channels(self) -> None:
+        p = self.p
+        chans = self.channels
+        if chans is None:
+            chans = [line_channel(i, self.lines[i].name) for i in range(p)]
+        chans = tuple(chans)
+        C = np.zeros((len(chans), p))
+        for k, ch in enumerate(chans):
+            for i, w in ch.weights:
+                if not 0 <= i < p:
+                    raise ValueError(f"channels[{k}]: line index {i} outside [0, {p - 1}]")
+                C[k, i] += w
+        self.channels = chans
+        self._C = C
+        rel = np.array([ch.relative for ch in chans], dtype=bool)
+        self._offset = np.where(rel, C @ self.lengths(np.zeros(self.m)), 0.0)
+
+    def grid(self, s: np.ndarray) -> MagnusGrid:
+        key = tuple(np.round(np.atleast_1d(np.asarray(s, dtype=float)), 15))
+        g = self._grids.get(key)
+        if g is None:
+            if len(self._grids) > 64:
+                self._grids.clear()
+            g = MagnusGrid(self.basis, np.array(key), int(self.steps), int(self.magnus_order))
+            self._grids[key] = g
+        return g
+
+    # ------------------------------------------------------------------ string kinematics
+    def _wprime(self, c: np.ndarray) -> np.ndarray:
+        """w' of eq. 13 at every node: c (..., m) -> (..., p, Q, 3)."""
+        c = self._check_c(c)
+        p, Q3 = self._b.shape
+        wp = (c @ self._Mflat.T).reshape(*c.shape[:-1], p, Q3) + self._b
+        return wp.reshape(*c.shape[:-1], p, Q3 // 3, 3)
+
+    def _check_c(self, c: np.ndarray) -> np.ndarray:
+        c = np.asarray(c, dtype=float)
+        if c.shape[-1:] != (self.m,):
+            raise ValueError(f"c: expected shape (..., {self.m}), got {c.shape}")
+        return c
+
+    def lengths(self, c: np.ndarray) -> np.ndarray:
+        """Line lengths (eq. 12): c (..., m) -> (..., p), metres."""
+        n = np.linalg.norm(self._wprime(c), axis=-1)
+        return np.einsum("...pq,pq->...p", n, self._w)
+
+    def lengths_and_jacobian(self, c: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Lengths (..., p) and J_lc (..., p, m) of eq. 18 from one pass over the nodes."""
+        wp = self._wprime(c)
+        n = np.linalg.norm(wp, axis=-1)
+        ell = np.einsum("...pq,pq->...p", n, self._w)
+        g = wp * (self._w / n)[..., None]  # weighted unit tangents
+        g = g.reshape(*g.shape[:-3], self.p, 1, -1)  # (..., p, 1, 3Q)
+        J = (g @ self._M)[..., 0, :]
+        return ell, J
+
+    def length_jacobian(self, c: np.ndarray) -> np.ndarray:
+        """J_lc (eq. 18): c (..., m) -> (..., p, m), metres per (1/m)."""
+        return self.lengths_and_jacobian(c)[1]
+
+    def cusp_margin(self, c: np.ndarray) -> np.ndarray:
+        """min over lines and nodes of w'.e3 (eq. 14): (..., m) -> (...); must stay > 0."""
+        return self._wprime(c)[..., 2].min(axis=(-1, -2))
+
+    # ------------------------------------------------------------------ channels
+    def measure(self, c: np.ndarray) -> np.ndarray:
+        """What the sensors report: c (..., m) -> (..., n_channels), metres."""
+        return self.lengths(c) @ self._C.T - self._offset
+
+    def measurement_jacobian(self, c: np.ndarray) -> np.ndarray:
+        """d measure / dc: (..., n_channels, m)."""
+        return self._C @ self.length_jacobian(c)
+
+    def _measure_and_jacobian(self, c):
+        ell, J = self.lengths_and_jacobian(c)
+        return ell @ self._C.T - self._offset, self._C @ J
+
+    # ------------------------------------------------------------------ backbone
+    def frames(self, c: np.ndarray, s: np.ndarray) -> np.ndarray:
+        """T(s) by Magnus expansion (eq. 5): c (..., m), s (k,) -> (..., k, 4, 4); T(0) = I."""
+        s1 = np.atleast_1d(s)
+        return self.grid(s1).frames(self._check_c(c))[0]
+
+    def frames_and_jacobian(self, c: np.ndarray, s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """T(s) (..., k, 4, 4) and J_xi_c(s) (..., k, 6, m) in one pass."""
+        return self.grid(np.atleast_1d(s)).frames(self._check_c(c), jacobian=True)
+
+    def body_jacobian(self, c: np.ndarray, s) -> np.ndarray:
+        """J_xi_c(s) (eq. 20), [omega; v] in T(s).
+
+        Scalar s -> (..., 6, m); an array of k arc lengths -> (..., k, 6, m).
+        """
+        J = self.frames_and_jacobian(c, s)[1]
+        return J[..., 0, :, :] if np.ndim(s) == 0 else J
+
+    # ------------------------------------------------------------------ estimation
+    def _check_measured(self, measured: np.ndarray) -> np.ndarray:
+        y = np.asarray(measured, dtype=float)
+        n = self.n_channels
+        if y.shape[-1:] != (n,):
+            raise ValueError(f"measured: expected {n} channel values, got shape {y.shape}")
+        if n < self.m:
+            raise ValueError(
+                f"measured: {n} measurements cannot determine m = {self.m} modal coefficients "
+                "(need at least as many measurements as modes, eq. 16)"
+            )
+        bad = ~np.isfinite(y)
+        if np.any(bad):
+            idx = np.argwhere(bad)[:5].tolist()
+            raise ValueError(f"measured: non-finite length(s) at {idx}; lengths must be finite m")
+        return y
+
+    def _weight_vector(self, weights) -> np.ndarray | None:
+        if weights is None:
+            return None
+        w = np.broadcast_to(np.asarray(weights, dtype=float), (self.n_channels,))
+        if not np.all(np.isfinite(w)) or np.any(w <= 0):
+            raise ValueError("weights: every channel weight must be finite and > 0")
+        return np.sqrt(w)
+
+    def solve_constant(self, measured: np.ndarray) -> np.ndarray:
+        """Closed-form solve for a constant J_lc (eq. 38, 44, 48), batched: (..., n) -> (..., m).
+
+        One matrix product with the stored pseudo-inverse; least squares when n > m.
+        """
+        if not self.constant_jacobian:
+            raise ValueError("solve_constant: this model's J_lc depends on c; use solve()")
+        y0, J, Jp = self._const
+        y = self._check_measured(measured)
+        rank = np.linalg.matrix_rank(J)
+        if rank < self.m:
+            raise np.linalg.LinAlgError(self._singular_message(J, rank))
+        return (y - y0) @ Jp.T
+
+    def _singular_message(self, J: np.ndarray, rank: int) -> str:
+        anchors = [(ln.name or f"line {i}", ln.anchor, ln.mount) for i, ln in enumerate(self.lines)]
+        return (
+            f"J_lc is rank-deficient (rank {rank} < m = {self.m}): the routing does not observe "
+            f"every mode. Repeated anchors on radially collinear lines cause this (Section V-A); "
+            f"anchors: {anchors}"
+        )
+
+    def solve(
+        self,
+        measured: np.ndarray,
+        c0: np.ndarray | None = None,
+        *,
+        weights=None,
+        xtol: float = 1e-11,
+        max_iter: int = 60,
+    ) -> SolveResult:
+        """Solve l(c) = l* (eq. 16) for c by Gauss-Newton with Levenberg-Marquardt damping.
+
+        measured: (n,) channel values (m); c0: warm start (m,), default straight; weights:
+        per-channel weights (e.g. 1 / sigma^2), least squares when n > m.  Hand-written
+        rather than scipy.optimize.least_squares because the problem is tiny (8 x 8) and its
+        per-call overhead is 20-50x the work; ``bench sensing`` measures both side by side.
+        """
+        y = self._check_measured(measured)
+        sw = self._weight_vector(weights)
+        m = self.m
+        if self.constant_jacobian and sw is None:
+            y0, J, Jp = self._const
+            rank = np.linalg.matrix_rank(J)
+            if rank < m:
+                c = Jp @ (y - y0)
+                return SolveResult(
+                    c,
+                    False,
+                    J @ c + y0 - y,
+                    0,
+                    self._singular_message(J, rank),
+                    float(self.cusp_margin(c)),
+                    0.0,
+                )
+            c = Jp @ (y - y0)
+            return SolveResult(
+                c,
+                True,
+                J @ c + y0 - y,
+                1,
+                "constant J_lc: closed form",
+                float(self.cusp_margin(c)),
+                _aleph(J),
+            )
+        c = np.zeros(m) if c0 is None else np.array(c0, dtype=float).reshape(m)
+        if not np.all(np.isfinite(c)):
+            raise ValueError("c0: the warm start must be finite")
+        f, J = self._measure_and_jacobian(c)
+        r = f - y
+        if sw is not None:
+            r, J = r * sw, J * sw[:, None]
+        cost = r @ r
+        lam = 0.0
+        converged = False
+        message = "maximum iterations reached"
+        it = 0
+        for it in range(1, max_iter + 1):  # noqa: B007 - it is reported
+            H = J.T @ J
+            g = J.T @ r
+            try:
+                A = H + lam * np.diag(np.diag(H) + 1e-12) if lam else H
+                dc = -np.linalg.solve(A, g)
+            except np.linalg.LinAlgError:
+                lam = max(lam * 10.0, 1e-6)
+                continue
+            c_new = c + dc
+            f_new, J_new = self._measure_and_jacobian(c_new)
+            r_new = f_new - y
+            if sw is not None:
+                r_new, J_new = r_new * sw, J_new * sw[:, None]
+            cost_new = r_new @ r_new
+            small = np.max(np.abs(dc)) <= xtol * (1.0 + np.max(np.abs(c)))
+            if cost_new <= cost or small:
+                c, r, J, cost = c_new, r_new, J_new, cost_new
+                lam = lam / 10.0 if lam > 1e-9 else 0.0
+                if small:
+                    converged = True
+                    message = "step below xtol"
+                    break
+            else:
+                lam = max(lam * 10.0, 1e-6)
+                if lam > 1e12:
+                    message = "damping diverged: no descent direction"
+                    break
+        resid = r / sw if sw is not None else r
+        Jm = J / sw[:, None] if sw is not None else J
+        sv = np.linalg.svd(Jm, compute_uv=False)
+        rank = int(np.sum(sv > sv[0] * 1e-10)) if sv[0] > 0 else 0
+        if rank < m:
+            converged = False
+            message = self._singular_message(Jm, rank)
+        aleph = float(sv[-1] ** 2 / sv[0]) if sv[0] > 0 else 0.0
+        margin = float(self.cusp_margin(c))
+        if margin <= 0:
+            message += "; the solution violates the no-cusp constraint (eq. 14)"
+        return SolveResult(c, converged, resid, it, message, margin, aleph)
+
+    # ------------------------------------------------------------------ uncertainty
+    def _noise_cov(self, sigma) -> np.ndarray:
+        n = self.n_channels
+        s = np.asarray(sigma, dtype=float)
+        if s.ndim == 0:
+            S = np.eye(n) * float(s) ** 2
+        elif s.shape == (n,):
+            S = np.diag(s**2)
+        elif s.shape == (n, n):
+            S = s
+        else:
+            raise ValueError(f"sigma: expected a scalar, ({n},) or ({n}, {n}), got {s.shape}")
+        if not np.all(np.isfinite(S)):
+            raise ValueError("sigma: must be finite")
+        return S
+
+    def coefficient_covariance(self, c: np.ndarray, sigma, weights=None) -> np.ndarray:
+        """Covariance of the estimate of c implied by encoder noise: (m, m), 1/m^2.
+
+        J^+ Sigma J^+T with J^+ the (weighted) least-squares inverse of the measurement
+        Jacobian at c; sigma is a scalar std (m), per-channel stds, or a covariance.
+        """
+        J = self.measurement_jacobian(c)
+        S = self._noise_cov(sigma)
+        if weights is None:
+            Jp = np.linalg.pinv(J)
+        else:
+            W = np.diag(np.broadcast_to(np.asarray(weights, dtype=float), (self.n_channels,)))
+            Jp = np.linalg.solve(J.T @ W @ J, J.T @ W)
+        return Jp @ S @ Jp.T
+
+    def pose_covariance(self, c: np.ndarray, s, sigma, weights=None) -> np.ndarray:
+        """Covariance of the body twist error at T(s): (k, 6, 6), [omega; v] in T(s)."""
+        Sc = self.coefficient_covariance(c, sigma, weights)
+        J = self.frames_and_jacobian(c, np.atleast_1d(s))[1]
+        return J @ Sc @ np.swapaxes(J, -1, -2)
+
+    def position_covariance(self, c: np.ndarray, s, sigma, weights=None) -> np.ndarray:
+        """Covariance of the backbone position p(s) in the base frame: (k, 3, 3), m^2."""
+        Sc = self.coefficient_covariance(c, sigma, weights)
+        T, J = self.frames_and_jacobian(c, np.atleast_1d(s))
+        G = T[..., :3, :3] @ J[..., 3:, :]  # dp = R v
+        return G @ Sc @ np.swapaxes(G, -1, -2)
+
+
+def _aleph(A: np.ndarray) -> float:
+    sv = np.linalg.svd(A, compute_uv=False)
+    return float(sv[-1] ** 2 / sv[0]) if sv[0] > 0 else 0.0

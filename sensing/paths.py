@@ -1,0 +1,188 @@
+"""Routing paths r(s) in the local frame T(s) (eq. 10, 41, 51) and routed lines.
+
+A path gives ``r(s)`` and ``dr(s)``, both ``(...,) -> (..., 3)`` in metres (dr in m/m), with a
+zero z-component: the line runs in the cross-section plane's offset from the backbone.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Literal
+
+import numpy as np
+
+
+class Path:
+    """Interface of a routing path."""
+
+    constant_pitch = False  # True when r'(s) == 0 (eq. 41): J_lc is then constant if u_z == 0
+
+    def r(self, s: np.ndarray) -> np.ndarray:  # pragma: no cover - interface
+        raise NotImplementedError
+
+    def dr(self, s: np.ndarray) -> np.ndarray:  # pragma: no cover - interface
+        raise NotImplementedError
+
+    def max_radius(self) -> float:  # pragma: no cover - interface
+        raise NotImplementedError
+
+
+def _finite(name: str, value: float) -> float:
+    value = float(value)
+    if not np.isfinite(value):
+        raise ValueError(f"{name}: must be finite, got {value!r}")
+    return value
+
+
+@dataclass(frozen=True)
+class ConstantPitch(Path):
+    """Straight routing at a constant pitch radius, r = [rx, ry, 0] (eq. 41), metres."""
+
+    rx: float
+    ry: float = 0.0
+    constant_pitch = True
+
+    def __post_init__(self) -> None:
+        _finite("rx", self.rx)
+        _finite("ry", self.ry)
+        if np.hypot(self.rx, self.ry) <= 0.0:
+            raise ValueError(
+                "pitch radius: hypot(rx, ry) must be > 0 m; a line on the backbone axis "
+                "carries no shape information"
+            )
+
+    def r(self, s: np.ndarray) -> np.ndarray:
+        s = np.asarray(s, dtype=float)
+        out = np.zeros((*s.shape, 3))
+        out[..., 0] = self.rx
+        out[..., 1] = self.ry
+        return out
+
+    def dr(self, s: np.ndarray) -> np.ndarray:
+        return np.zeros((*np.shape(s), 3))
+
+    def max_radius(self) -> float:
+        return float(np.hypot(self.rx, self.ry))
+
+    @classmethod
+    def polar(cls, radius: float, angle: float) -> ConstantPitch:
+        """At ``radius`` (m) and polar angle ``angle`` (rad) from the local x axis."""
+        return cls(radius * np.cos(angle), radius * np.sin(angle))
+
+
+@dataclass(frozen=True)
+class Helical(Path):
+    """Helix r = r_s [cos(w s + a), sin(w s + a), 0] (eq. 51).
+
+    radius r_s in m, twist_rate w in rad per metre of arc length, phase a in rad.
+    """
+
+    radius: float
+    twist_rate: float
+    phase: float = 0.0
+
+    def __post_init__(self) -> None:
+        if not (np.isfinite(self.radius) and self.radius > 0):
+            raise ValueError(f"radius: helix radius must be finite and > 0 m, got {self.radius!r}")
+        _finite("twist_rate", self.twist_rate)
+        _finite("phase", self.phase)
+
+    @property
+    def constant_pitch(self) -> bool:  # type: ignore[override]
+        return self.twist_rate == 0.0
+
+    def r(self, s: np.ndarray) -> np.ndarray:
+        a = self.twist_rate * np.asarray(s, dtype=float) + self.phase
+        return self.radius * np.stack([np.cos(a), np.sin(a), np.zeros_like(a)], axis=-1)
+
+    def dr(self, s: np.ndarray) -> np.ndarray:
+        a = self.twist_rate * np.asarray(s, dtype=float) + self.phase
+        k = self.radius * self.twist_rate
+        return k * np.stack([-np.sin(a), np.cos(a), np.zeros_like(a)], axis=-1)
+
+    def max_radius(self) -> float:
+        return float(self.radius)
+
+
+@dataclass(frozen=True)
+class CustomPath(Path):
+    """Any differentiable user path: ``r(s) -> (..., 2 or 3)`` and its derivative ``dr(s)``.
+
+    Both callables take an array of arc lengths (m) and return [r_x, r_y] (or with a zero z).
+    ``max_radius`` bounds |r| (used by admissibility checks); it is sampled when not given.
+    """
+
+    r_fn: Callable[[np.ndarray], np.ndarray]
+    dr_fn: Callable[[np.ndarray], np.ndarray]
+    radius_bound: float | None = None
+    name: str = "custom"
+
+    @staticmethod
+    def _as3(v: np.ndarray, s: np.ndarray, what: str) -> np.ndarray:
+        v = np.asarray(v, dtype=float)
+        if v.shape[-1] == 2:
+            v = np.concatenate([v, np.zeros((*v.shape[:-1], 1))], axis=-1)
+        if v.shape != (*np.shape(s), 3):
+            raise ValueError(
+                f"{what}: expected shape {(*np.shape(s), 2)} or (..., 3), got {v.shape}"
+            )
+        if np.any(v[..., 2] != 0):
+            raise ValueError(f"{what}: a routing path lies in the cross-section, z must be 0")
+        return v
+
+    def r(self, s: np.ndarray) -> np.ndarray:
+        return self._as3(self.r_fn(np.asarray(s, dtype=float)), s, "r_fn")
+
+    def dr(self, s: np.ndarray) -> np.ndarray:
+        return self._as3(self.dr_fn(np.asarray(s, dtype=float)), s, "dr_fn")
+
+    def max_radius(self) -> float:
+        if self.radius_bound is not None:
+            return float(self.radius_bound)
+        return float("nan")
+
+
+Mount = Literal["base", "end"]
+
+
+@dataclass(frozen=True)
+class String:
+    """A routed line: passive string or actuation tendon (the kinematics is the same).
+
+    ``anchor`` is the arc length s_a (m) where the line is tied to a disk.  ``mount="base"``:
+    the encoder/motor sits at the base and the measured length is the path from 0 to s_a
+    (eq. 12); ``mount="end"``: it sits in the end plate and the path runs from s_a to L
+    (Section V-B).  ``name`` and ``role`` are labels for tables and recordings.
+    """
+
+    path: Path
+    anchor: float
+    mount: Mount = "base"
+    name: str = ""
+    role: Literal["string", "tendon"] = "string"
+    meta: dict = field(default_factory=dict, compare=False, hash=False, repr=False)
+
+    def __post_init__(self) -> None:
+        if self.mount not in ("base", "end"):
+            raise ValueError(f"mount: must be 'base' or 'end', got {self.mount!r}")
+        if not np.isfinite(self.anchor):
+            raise ValueError(f"anchor: must be finite, got {self.anchor!r}")
+        if self.role not in ("string", "tendon"):
+            raise ValueError(f"role: must be 'string' or 'tendon', got {self.role!r}")
+
+    def interval(self, length: float) -> tuple[float, float]:
+        """Integration interval (s0, s1) of the measured path, checked against [0, L]."""
+        a = float(self.anchor)
+        label = f"anchor of line {self.name or '?'}"
+        if self.mount == "base":
+            if not (0.0 < a <= length * (1 + 1e-12)):
+                raise ValueError(
+                    f"{label}: a base-mounted line needs 0 < s_a <= L = {length:g} m, got {a:g} m"
+                )
+            return 0.0, min(a, length)
+        if not (0.0 <= a < length * (1 - 1e-12)):
+            raise ValueError(
+                f"{label}: an end-plate line needs 0 <= s_a < L = {length:g} m, got {a:g} m"
+            )
+        return max(a, 0.0), float(length)
