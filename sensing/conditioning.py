@@ -47,17 +47,20 @@ def disk_collision_radius(subsegment: float, disk_height: float, disk_radius: fl
     def f(rho):
         return 2 * (rho - rd) * np.tan(Ls / (2 * rho)) - hd
 
-    lo = max(rd, Ls / np.pi) * (1 + 1e-12)  # tan argument below pi/2 and rho > r_d
-    # f(lo) < h_d when rho -> r_d ... search upward until the sign changes
-    hi = lo * 2
-    while f(hi) < 0:
-        hi *= 2
-        if hi > 1e9:
-            raise ValueError("disk_collision_radius: no collision radius found")
-    flo = f(lo)
-    if flo > 0:  # collision already at the smallest admissible radius: use it
-        return lo
-    return float(brentq(f, lo, hi, xtol=1e-14))
+    # f -> L_s - h_d > 0 as rho -> inf; bending (rho falling) first closes the gap at the
+    # largest root, so walk down a geometric grid to the first sign change, then refine.
+    floor = max(rd, Ls / np.pi) * (1 + 1e-9)  # rho > r_d and tan's argument below pi / 2
+    hi = max(1e3 * Ls, 10 * floor)
+    while True:
+        lo = hi / 1.05
+        if lo <= floor:
+            raise ValueError(
+                f"disk_height: disks of radius {rd:g} m and height {hd:g} m on {Ls:g} m "
+                "subsegments never touch (eq. 32 has no root); omit the collision constraint"
+            )
+        if f(lo) <= 0:
+            return float(brentq(f, lo, hi, xtol=1e-15, rtol=1e-14))
+        hi = lo
 
 
 @dataclass

@@ -4,8 +4,9 @@ Quadrature.  Lengths (eq. 12) and J_lc (eq. 18) are integrals of smooth function
 curvature is a low-degree polynomial and the path a polynomial or a helix.  Composite
 Gauss-Legendre (``panels`` sub-intervals of ``nodes`` points over each line's interval) is
 exact for polynomial integrands up to degree 2 * nodes - 1 and converges exponentially for the
-helix, so 4 x 8 points reach round-off where the paper's 80-point trapezoid rule is
-second-order (about 1e-6 relative here).  ``quadrature="trapezoid"`` reproduces the paper.
+helix: the default 2 x 8 points give lengths within 3e-14 m and J_lc within 1e-11 relative of a
+16 x 12 rule on the Section VI segment, where the paper's 80-point trapezoid rule is
+second-order (about 1e-6 m here).  ``quadrature="trapezoid"`` reproduces the paper.
 
 Measurement channels.  What the robot reports need not be single line lengths: a capstan
 measures a combination (the differential loops of eq. 45).  A channel is a row of weights over
@@ -19,6 +20,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
+from scipy.linalg.lapack import dgesv as _dgesv
 
 from .basis import ModalBasis
 from .lie import hat3
@@ -89,7 +91,7 @@ class SensingModel:
     length: float | None = None
     channels: Sequence[Channel] | None = None
     quadrature: str = "gauss"
-    panels: int = 4
+    panels: int = 2
     nodes: int = 8
     magnus_order: int = 4
     steps: int = 32
@@ -123,7 +125,7 @@ class SensingModel:
             zero = np.zeros(self.m)
             y0 = self.measure(zero)
             J = self.measurement_jacobian(zero)
-            self._const = (y0, J, np.linalg.pinv(J))
+            self._const = (y0, J, np.linalg.pinv(J), int(np.linalg.matrix_rank(J)))
 
     # ------------------------------------------------------------------ set-up
     @property
@@ -173,6 +175,13 @@ class SensingModel:
         self._b = b.reshape(p, Q * 3)
         self._M = M.reshape(p, Q * 3, self.m)
         self._Mflat = M.reshape(p * Q * 3, self.m)
+        self._M3 = M.reshape(p * Q, 3, self.m)
+        self._MflatT = np.ascontiguousarray(self._Mflat.T)
+        self._bflat = b.reshape(-1)
+        agg = np.zeros((p, p * Q))  # quadrature weights laid out per line
+        for i in range(p):
+            agg[i, i * Q : (i + 1) * Q] = self._w[i]
+        self._agg = agg
 
     def _build_channels(self) -> None:
         p = self.p
@@ -188,6 +197,7 @@ class SensingModel:
                 C[k, i] += w
         self.channels = chans
         self._C = C
+        self._aggc = C @ self._agg
         rel = np.array([ch.relative for ch in chans], dtype=bool)
         self._offset = np.where(rel, C @ self.lengths(np.zeros(self.m)), 0.0)
 
@@ -251,6 +261,15 @@ class SensingModel:
         ell, J = self.lengths_and_jacobian(c)
         return ell @ self._C.T - self._offset, self._C @ J
 
+    def _eval1(self, c: np.ndarray) -> tuple[np.ndarray, np.ndarray, float]:
+        """Solver hot path for one c (m,): measurements, their Jacobian and the cusp margin,
+        with the channel weights folded into the quadrature weights (fewest numpy calls)."""
+        wp = (c @ self._MflatT + self._bflat).reshape(-1, 3)
+        sq = wp * wp
+        n = np.sqrt(sq[:, 0] + sq[:, 1] + sq[:, 2])
+        Z = np.einsum("ni,nim->nm", wp / n[:, None], self._M3)
+        return self._aggc @ n - self._offset, self._aggc @ Z, wp[:, 2].min()
+
     # ------------------------------------------------------------------ backbone
     def frames(self, c: np.ndarray, s: np.ndarray) -> np.ndarray:
         """T(s) by Magnus expansion (eq. 5): c (..., m), s (k,) -> (..., k, 4, 4); T(0) = I."""
@@ -301,9 +320,8 @@ class SensingModel:
         """
         if not self.constant_jacobian:
             raise ValueError("solve_constant: this model's J_lc depends on c; use solve()")
-        y0, J, Jp = self._const
+        y0, J, Jp, rank = self._const
         y = self._check_measured(measured)
-        rank = np.linalg.matrix_rank(J)
         if rank < self.m:
             raise np.linalg.LinAlgError(self._singular_message(J, rank))
         return (y - y0) @ Jp.T
@@ -323,12 +341,15 @@ class SensingModel:
         *,
         weights=None,
         xtol: float = 1e-11,
+        ftol: float = 1e-14,
         max_iter: int = 60,
     ) -> SolveResult:
         """Solve l(c) = l* (eq. 16) for c by Gauss-Newton with Levenberg-Marquardt damping.
 
         measured: (n,) channel values (m); c0: warm start (m,), default straight; weights:
-        per-channel weights (e.g. 1 / sigma^2), least squares when n > m.  Hand-written
+        per-channel weights (e.g. 1 / sigma^2), least squares when n > m.  Converged when the
+        weighted residual norm is below ``ftol`` (m) or the step below ``xtol`` relative to
+        c, and J at the solution has full rank (else c is not unique).  Hand-written
         rather than scipy.optimize.least_squares because the problem is tiny (8 x 8) and its
         per-call overhead is 20-50x the work; ``bench sensing`` measures both side by side.
         """
@@ -336,63 +357,61 @@ class SensingModel:
         sw = self._weight_vector(weights)
         m = self.m
         if self.constant_jacobian and sw is None:
-            y0, J, Jp = self._const
-            rank = np.linalg.matrix_rank(J)
-            if rank < m:
-                c = Jp @ (y - y0)
-                return SolveResult(
-                    c,
-                    False,
-                    J @ c + y0 - y,
-                    0,
-                    self._singular_message(J, rank),
-                    float(self.cusp_margin(c)),
-                    0.0,
-                )
+            y0, J, Jp, rank = self._const
             c = Jp @ (y - y0)
-            return SolveResult(
-                c,
-                True,
-                J @ c + y0 - y,
-                1,
-                "constant J_lc: closed form",
-                float(self.cusp_margin(c)),
-                _aleph(J),
-            )
+            margin = float(self.cusp_margin(c))
+            if rank < m:
+                msg = self._singular_message(J, rank)
+                return SolveResult(c, False, J @ c + y0 - y, 0, msg, margin, 0.0)
+            message = "constant J_lc: closed form"
+            if margin <= 0:
+                message += "; the solution violates the no-cusp constraint (eq. 14)"
+            return SolveResult(c, True, J @ c + y0 - y, 1, message, margin, _aleph(J))
         c = np.zeros(m) if c0 is None else np.array(c0, dtype=float).reshape(m)
         if not np.all(np.isfinite(c)):
             raise ValueError("c0: the warm start must be finite")
-        f, J = self._measure_and_jacobian(c)
+        square = self.n_channels == m
+        f, J, margin = self._eval1(c)
         r = f - y
         if sw is not None:
             r, J = r * sw, J * sw[:, None]
         cost = r @ r
+        ftol2 = ftol * ftol
         lam = 0.0
         converged = False
         message = "maximum iterations reached"
         it = 0
+        # scalar tests use dot products: np.max/np.abs wrappers cost more than the solve
         for it in range(1, max_iter + 1):  # noqa: B007 - it is reported
-            H = J.T @ J
-            g = J.T @ r
-            try:
-                A = H + lam * np.diag(np.diag(H) + 1e-12) if lam else H
-                dc = -np.linalg.solve(A, g)
-            except np.linalg.LinAlgError:
+            if cost <= ftol2:
+                converged, message = True, "residual below ftol"
+                break
+            if lam == 0.0 and square:
+                # plain Gauss-Newton on a square system: one LU solve, no normal equations
+                _, _, dc, info = _dgesv(J, -r)
+            else:
+                H = J.T @ J
+                if lam:
+                    H = H + lam * np.diag(np.diag(H) + 1e-12)
+                _, _, dc, info = _dgesv(H, -(J.T @ r))
+            if info != 0 or not np.isfinite(dc @ dc):
                 lam = max(lam * 10.0, 1e-6)
+                if lam > 1e12:
+                    message = "damping diverged: no descent direction"
+                    break
                 continue
             c_new = c + dc
-            f_new, J_new = self._measure_and_jacobian(c_new)
+            f_new, J_new, margin_new = self._eval1(c_new)
             r_new = f_new - y
             if sw is not None:
                 r_new, J_new = r_new * sw, J_new * sw[:, None]
             cost_new = r_new @ r_new
-            small = np.max(np.abs(dc)) <= xtol * (1.0 + np.max(np.abs(c)))
+            small = dc @ dc <= xtol * xtol * (1.0 + c @ c)
             if cost_new <= cost or small:
-                c, r, J, cost = c_new, r_new, J_new, cost_new
+                c, r, J, cost, margin = c_new, r_new, J_new, cost_new, margin_new
                 lam = lam / 10.0 if lam > 1e-9 else 0.0
                 if small:
-                    converged = True
-                    message = "step below xtol"
+                    converged, message = True, "step below xtol"
                     break
             else:
                 lam = max(lam * 10.0, 1e-6)
@@ -407,10 +426,9 @@ class SensingModel:
             converged = False
             message = self._singular_message(Jm, rank)
         aleph = float(sv[-1] ** 2 / sv[0]) if sv[0] > 0 else 0.0
-        margin = float(self.cusp_margin(c))
         if margin <= 0:
             message += "; the solution violates the no-cusp constraint (eq. 14)"
-        return SolveResult(c, converged, resid, it, message, margin, aleph)
+        return SolveResult(c, converged, resid, it, message, float(margin), aleph)
 
     # ------------------------------------------------------------------ uncertainty
     def _noise_cov(self, sigma) -> np.ndarray:

@@ -1,0 +1,1 @@
+"""Gymnasium environments for control experiments (observations are what the sensors report)."""

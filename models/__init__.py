@@ -1,0 +1,1 @@
+"""The virtual robot: RobotSpec, presets, MuJoCo model building, the sim adapter."""

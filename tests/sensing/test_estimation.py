@@ -1,0 +1,169 @@
+"""Estimator (eq. 16), its uncertainty, the closed-form constant-J_lc case, bad input."""
+
+import numpy as np
+import pytest
+from scipy import stats
+
+from sensing import (
+    ChebyshevBasis,
+    ConstantPitch,
+    Helical,
+    SensingModel,
+    String,
+)
+from sensing.paper import bellows_segment, helical_segment, planar_segment
+from tools.bench import sample_helical
+
+
+@pytest.fixture(scope="module")
+def helical():
+    return helical_segment()
+
+
+@pytest.fixture(scope="module")
+def shapes(helical):
+    return sample_helical(helical, 200, seed=11)
+
+
+def test_round_trip_200_admissible_shapes(helical, shapes):
+    """Section VI segment (4 tendons, 4 helical strings, 8 modes): exact lengths in, c out."""
+    Y = helical.measure(shapes)
+    worst = 0.0
+    for c, y in zip(shapes, Y, strict=True):
+        r = helical.solve(y)
+        assert r.converged, r.message
+        assert r.admissible
+        worst = max(worst, np.abs(r.c - c).max())
+    assert worst < 1e-9
+
+
+def test_warm_start_takes_fewer_iterations(helical, shapes):
+    c = shapes[3]
+    y = helical.measure(c)
+    cold = helical.solve(y)
+    warm = helical.solve(y, c0=c + 0.01)
+    assert warm.converged and cold.converged
+    assert warm.iterations < cold.iterations
+    assert np.allclose(warm.c, c, atol=1e-10)
+
+
+def test_noise_scatter_matches_predicted_covariance(helical, shapes):
+    """Estimate scatter vs J^+ Sigma J^+T: the Mahalanobis distances are chi-square(m)."""
+    rng = np.random.default_rng(3)
+    sigma = 2e-6
+    c = shapes[5]
+    y = helical.measure(c)
+    cov = helical.coefficient_covariance(c, sigma)
+    inv = np.linalg.inv(cov)
+    d2 = []
+    for _ in range(400):
+        r = helical.solve(y + rng.normal(scale=sigma, size=y.shape), c0=c)
+        assert r.converged
+        e = r.c - c
+        d2.append(e @ inv @ e)
+    d2 = np.array(d2)
+    ks = stats.kstest(d2, stats.chi2(df=helical.m).cdf)
+    assert ks.pvalue > 1e-3, ks
+    assert abs(d2.mean() / helical.m - 1) < 0.15
+
+
+def test_weighted_least_squares_with_more_channels_than_modes(shapes, rng):
+    """p > m: the Section VI lines with a 6-mode basis, per-channel weights, noise-free."""
+    full = helical_segment()
+    m6 = SensingModel(ChebyshevBasis(length=0.293, orders=(2, 2, 2)), full.lines)
+    c = np.array([1.0, -2.0, 3.0, 0.5, 1.5, -1.0])
+    y = m6.measure(c)
+    w = rng.uniform(0.5, 2.0, size=8)
+    r = m6.solve(y, weights=w)
+    assert r.converged and np.allclose(r.c, c, atol=1e-10)
+    # with noise the weighted covariance formula is the sandwich form; W = Sigma^-1 gives
+    # (J^T W J)^-1
+    sig = 1e-5 / np.sqrt(w)
+    cov_w = m6.coefficient_covariance(c, sig, weights=1 / sig**2)
+    J = m6.measurement_jacobian(c)
+    assert np.allclose(cov_w, np.linalg.inv(J.T @ np.diag(1 / sig**2) @ J), rtol=1e-8)
+
+
+def test_position_covariance_propagates_through_body_jacobian(helical, shapes):
+    rng = np.random.default_rng(9)
+    c = shapes[0]
+    sigma = 5e-6
+    y = helical.measure(c)
+    P = helical.position_covariance(c, [0.293], sigma)[0]
+    tips = []
+    for _ in range(300):
+        r = helical.solve(y + rng.normal(scale=sigma, size=8), c0=c)
+        tips.append(helical.frames(r.c, [0.293])[0, :3, 3])
+    emp = np.cov(np.array(tips).T)
+    # compare the total variance within sampling error (300 samples: ~10 %)
+    assert abs(np.trace(emp) / np.trace(P) - 1) < 0.25
+
+
+def test_constant_jacobian_detected_and_solved_in_one_product(rng):
+    bell = bellows_segment()
+    assert bell.constant_jacobian
+    assert not helical_segment().constant_jacobian
+    C = rng.normal(scale=2.0, size=(1000, 6))
+    Y = bell.measure(C)
+    assert np.allclose(bell.solve_constant(Y), C, atol=1e-10)
+    r = bell.solve(Y[0])
+    assert r.converged and r.iterations == 1 and np.allclose(r.c, C[0], atol=1e-10)
+    # and the closed form agrees with Gauss-Newton on the same equations
+    gn = bell.solve(Y[1], weights=np.ones(6))
+    assert np.allclose(gn.c, C[1], atol=1e-10)
+    with pytest.raises(ValueError, match="depends on c"):
+        helical_segment().solve_constant(np.zeros(8))
+
+
+def test_bad_input_is_named(helical):
+    with pytest.raises(ValueError, match="measured"):
+        helical.solve(np.zeros(7))
+    y = helical.measure(np.zeros(8))
+    y[2] = np.nan
+    with pytest.raises(ValueError, match="non-finite"):
+        helical.solve(y)
+    with pytest.raises(ValueError, match="weights"):
+        helical.solve(helical.measure(np.zeros(8)), weights=-1.0)
+    with pytest.raises(ValueError, match="c0"):
+        helical.solve(helical.measure(np.zeros(8)), c0=np.full(8, np.inf))
+    with pytest.raises(ValueError, match="c:"):
+        helical.lengths(np.zeros(5))
+    # fewer measurements than modes
+    few = SensingModel(ChebyshevBasis(length=0.293, orders=(3, 3, 2)), helical.lines[:6])
+    with pytest.raises(ValueError, match="at least as many measurements as modes"):
+        few.solve(np.zeros(6))
+    with pytest.raises(ValueError, match="s:"):
+        helical.frames(np.zeros(8), [0.5])
+    with pytest.raises(ValueError, match="magnus_order"):
+        SensingModel(helical.basis, helical.lines, magnus_order=5)
+    with pytest.raises(ValueError, match="length"):
+        SensingModel(helical.basis, helical.lines, length=0.3)
+    with pytest.raises(ValueError, match="anchor"):
+        SensingModel(helical.basis, [String(ConstantPitch(0.01), 0.4)] * 8)
+    with pytest.raises(ValueError, match="channels"):
+        from sensing import line_channel
+
+        SensingModel(helical.basis, helical.lines, channels=[line_channel(9)])
+
+
+def test_repeated_anchors_make_jacobian_singular_and_are_flagged():
+    # planar: two strings at the same anchor -> rank deficient (Section IV)
+    m = planar_segment([0.02, 0.03, 0.05], [0.2, 0.2, 0.3])
+    with pytest.raises(np.linalg.LinAlgError, match="rank-deficient"):
+        m.solve_constant(np.zeros(3))
+    r = m.solve(m.measure(np.array([1.0, 0.0, 0.0])))
+    assert not r.converged and "rank-deficient" in r.message
+    # general (helical) model: four identical helical strings
+    b = ChebyshevBasis(length=0.293, orders=(3, 3, 2))
+    lines = [String(Helical(0.03, 13.0, 0.0), 0.2)] * 8
+    g = SensingModel(b, lines)
+    r = g.solve(g.measure(np.ones(8) * 0.1))
+    assert not r.converged and "rank-deficient" in r.message
+
+
+def test_cusp_violating_configuration_is_flagged():
+    m = planar_segment([0.05, -0.05, 0.03], [0.1, 0.2, 0.3])
+    c = np.array([30.0, 0.0, 0.0])  # 1 - r_x u_y < 0 for r_x = 0.05: the path folds back
+    assert m.cusp_margin(c) < 0
+    r = m.solve(m.measure(c))
+    assert not r.admissible and "no-cusp" in r.message

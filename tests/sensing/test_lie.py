@@ -1,0 +1,72 @@
+import numpy as np
+import pytest
+from scipy.linalg import expm
+
+from sensing import lie
+
+SHAPES = [(), (5,), (2, 3)]
+SCALES = [0.0, 1e-9, 1e-5, 3e-3, 0.05, 0.5, 2.0, 3.1]
+
+
+@pytest.mark.parametrize("shape", SHAPES)
+def test_hat_vee_round_trip_and_cross(shape, rng):
+    w = rng.normal(size=(*shape, 3))
+    b = rng.normal(size=(*shape, 3))
+    assert np.allclose(lie.vee3(lie.hat3(w)), w)
+    assert np.allclose(np.einsum("...ij,...j->...i", lie.hat3(w), b), np.cross(w, b))
+    assert np.allclose(lie.cross3(w, b), np.cross(w, b))
+    xi = rng.normal(size=(*shape, 6))
+    assert np.allclose(lie.vee6(lie.hat6(xi)), xi)
+
+
+@pytest.mark.parametrize("scale", SCALES)
+@pytest.mark.parametrize("shape", SHAPES)
+def test_exp_matches_expm(scale, shape, rng):
+    xi = rng.normal(size=(*shape, 6)) * scale
+    T = lie.exp_se3(xi)
+    flat = xi.reshape(-1, 6)
+    R = np.stack([expm(lie.hat6(x)) for x in flat]).reshape(*shape, 4, 4)
+    assert T.shape == (*shape, 4, 4)
+    assert np.allclose(T, R, atol=1e-13 * (1 + scale**2), rtol=0)
+    assert np.allclose(lie.exp_so3(xi[..., :3]), R[..., :3, :3], atol=1e-14)
+
+
+@pytest.mark.parametrize("scale", SCALES)
+def test_group_axioms(scale, rng):
+    xi = rng.normal(size=(7, 6)) * scale
+    T = lie.exp_se3(xi)
+    eye = np.broadcast_to(np.eye(4), T.shape)
+    assert np.allclose(T @ lie.exp_se3(-xi), eye, atol=1e-13)
+    assert np.allclose(T @ lie.inv_se3(T), eye, atol=1e-13)
+    R = T[..., :3, :3]
+    assert np.allclose(R @ np.swapaxes(R, -1, -2), np.eye(3), atol=1e-13)
+    assert np.allclose(np.linalg.det(R), 1.0)
+    # adjoint: T hat(x) T^-1 = hat(Ad(T) x)
+    x = rng.normal(size=(7, 6))
+    lhs = T @ lie.hat6(x) @ lie.inv_se3(T)
+    rhs = lie.hat6(np.einsum("...ij,...j->...i", lie.Ad(T), x))
+    assert np.allclose(lhs, rhs, atol=1e-12)
+    # bracket: [a^, b^] = (ad(a) b)^
+    a, b = rng.normal(size=(2, 7, 6))
+    assert np.allclose(
+        lie.hat6(a) @ lie.hat6(b) - lie.hat6(b) @ lie.hat6(a), lie.hat6(lie.bracket6(a, b))
+    )
+    assert np.allclose(lie.bracket6(a, b), np.einsum("...ij,...j->...i", lie.ad6(a), b))
+
+
+@pytest.mark.parametrize("scale", SCALES)
+def test_dexp_closed_form_matches_series(scale, rng):
+    xi = rng.normal(size=(6, 6)) * scale
+    assert np.allclose(lie.dexp_se3(xi), lie.dexp_series(xi, 40), atol=1e-14, rtol=0)
+    assert np.allclose(lie.left_jacobian_se3(xi), lie.dexp_series(-xi, 40), atol=1e-14, rtol=0)
+
+
+@pytest.mark.parametrize("scale", [1e-4, 0.03, 0.7, 2.5])
+def test_dexp_is_the_derivative_of_exp(scale, rng):
+    """eq. 21: d/de exp(xi + e d) = exp(xi) hat(dexp(xi) d), checked by central differences."""
+    xi = rng.normal(size=6) * scale
+    d = rng.normal(size=6)
+    h = 1e-6
+    fd = (lie.exp_se3(xi + h * d) - lie.exp_se3(xi - h * d)) / (2 * h)
+    an = lie.exp_se3(xi) @ lie.hat6(lie.dexp_se3(xi) @ d)
+    assert np.allclose(fd, an, atol=1e-8)

@@ -1,0 +1,61 @@
+import importlib
+import json
+import os
+import subprocess
+import sys
+
+import pytest
+
+from tools.cli import COMMANDS, build_parser, main
+
+
+def test_every_package_imports():
+    for pkg in ("models", "envs", "sensing", "tools"):
+        assert importlib.import_module(pkg).__doc__
+
+
+def _run(*args):
+    exe = os.path.join(os.path.dirname(sys.executable), "stringsense")
+    return subprocess.run([exe, *args], capture_output=True, text=True, timeout=300)
+
+
+def test_help_as_subprocess():
+    r = _run("--help")
+    assert r.returncode == 0
+    for name in COMMANDS:
+        assert name in r.stdout
+    v = _run("--version")
+    assert v.returncode == 0 and v.stdout.startswith("stringsense ")
+
+
+@pytest.mark.parametrize("name", sorted(COMMANDS))
+def test_every_subcommand_help_shows_defaults(name, capsys):
+    with pytest.raises(SystemExit) as e:
+        build_parser().parse_args([name, "--help"])
+    assert e.value.code == 0
+    out = capsys.readouterr().out
+    assert "--json" in out
+    assert "default" in out
+
+
+def test_demo_json_is_one_document(capsys):
+    assert main(["demo", "--shapes", "20", "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    full = doc["errors"]["strings + tendons"]
+    base = doc["errors"]["tendons only"]
+    # the strings make the estimate far better than the tendons alone (paper Table VI)
+    assert full["p_e(L) mm"]["max"] * 4 < base["p_e(L) mm"]["max"]
+    assert doc["not_converged"] == 0
+
+
+def test_bench_sensing_quick_json(capsys):
+    assert main(["bench", "sensing", "--quick", "--repeats", "1", "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert set(doc["rates_per_s"]) >= {"solve_warm", "solve_cold", "fk_100_frames"}
+    assert all(v > 0 for v in doc["rates_per_s"].values())
+    assert doc["constant_roundtrip_max_abs_error"] < 1e-9
+
+
+def test_bad_argument_is_reported(capsys):
+    assert main(["demo", "--shapes", "0"]) == 2
+    assert "--shapes" in capsys.readouterr().err

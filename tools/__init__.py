@@ -1,0 +1,1 @@
+"""Command line, scenarios, recordings, figures and benchmarks."""

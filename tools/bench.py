@@ -1,0 +1,168 @@
+"""``stringsense bench SUITE``: throughputs as medians, each next to a baseline run in the
+same process (these machines are shared and noisy, so no absolute timing is asserted)."""
+
+from __future__ import annotations
+
+import argparse
+import time
+from collections.abc import Callable
+
+import numpy as np
+from scipy.optimize import least_squares
+
+from sensing import AdmissibleWorkspace
+from sensing.paper import HELICAL_DISKS, HELICAL_LENGTH, bellows_segment, helical_segment
+
+from .output import emit, format_table
+
+
+def median_rate(fn: Callable[[], int], repeats: int, min_time: float = 0.05) -> float:
+    """Median over ``repeats`` runs of items per second; ``fn`` returns the items it did."""
+    rates = []
+    fn()  # warm caches
+    for _ in range(repeats):
+        n, t0 = 0, time.perf_counter()
+        while True:
+            n += fn()
+            dt = time.perf_counter() - t0
+            if dt >= min_time:
+                break
+        rates.append(n / dt)
+    return float(np.median(rates))
+
+
+def helical_workspace(model) -> AdmissibleWorkspace:
+    """Section VI admissible set: <= 10 deg bend and <= 7.5 deg twist per subsegment."""
+    ds = HELICAL_LENGTH / HELICAL_DISKS
+    return AdmissibleWorkspace(
+        model,
+        disks=ds * np.arange(1, HELICAL_DISKS + 1),
+        subsegment_bend=np.deg2rad(10.0),
+        subsegment_twist=np.deg2rad(7.5),
+    )
+
+
+def sample_helical(model, n: int, seed: int = 0) -> np.ndarray:
+    """n admissible c for the Section VI segment (box: a 10 deg subsegment is u ~ 6 1/m)."""
+    ws = helical_workspace(model)
+    return ws.sample(n, np.random.default_rng(seed), box=np.array([6, 6, 6, 6, 6, 6, 4.5, 4.5]))
+
+
+def bench_sensing(repeats: int = 7, quick: bool = False) -> dict:
+    """The sensing library's throughputs (issue acceptance figures)."""
+    rng = np.random.default_rng(1)
+    model = helical_segment()
+    n_cfg = 20 if quick else 60
+    C = sample_helical(model, n_cfg)
+    Y = model.measure(C)
+    warm0 = C + rng.normal(scale=0.1, size=C.shape)  # a streaming step away, 1/m
+    idx = {"i": 0}
+
+    def nxt():
+        i = idx["i"] = (idx["i"] + 1) % n_cfg
+        return i
+
+    def warm():
+        i = nxt()
+        r = model.solve(Y[i], c0=warm0[i])
+        assert r.converged
+        return 1
+
+    def cold():
+        i = nxt()
+        r = model.solve(Y[i])
+        assert r.converged
+        return 1
+
+    def scipy_fd(c0):
+        def run():
+            i = nxt()
+            x0 = np.zeros(model.m) if c0 is None else c0[i]
+            least_squares(lambda c, y=Y[i]: model.measure(c) - y, x0, jac="2-point",
+                          xtol=1e-12, ftol=1e-12, gtol=1e-12)  # fmt: skip
+            return 1
+
+        return run
+
+    rows = {}
+    rows["solve_warm"] = median_rate(warm, repeats)
+    rows["solve_cold"] = median_rate(cold, repeats)
+    rows["scipy_fd_warm"] = median_rate(scipy_fd(warm0), max(3, repeats // 2))
+    rows["scipy_fd_cold"] = median_rate(scipy_fd(None), max(3, repeats // 2))
+    s100 = np.linspace(0.0, HELICAL_LENGTH, 100)
+
+    def fk():
+        model.frames(C[nxt()], s100)
+        return 1
+
+    rows["fk_100_frames"] = median_rate(fk, repeats)
+
+    bellows = bellows_segment()
+    nb = 100_000 if quick else 1_000_000
+    Cb = rng.normal(scale=2.0, size=(nb, bellows.m))
+    Yb = bellows.measure(Cb)
+
+    def const_batched():
+        bellows.solve_constant(Yb)
+        return nb
+
+    def const_loop():
+        for i in range(200):
+            bellows.solve(Yb[i])
+        return 200
+
+    rows["constant_batched"] = median_rate(const_batched, max(3, repeats // 2), min_time=0.0)
+    rows["constant_per_call"] = median_rate(const_loop, max(3, repeats // 2))
+    check = bellows.solve_constant(Yb[:1000])
+    const_err = float(np.abs(check - Cb[:1000]).max())
+    return {
+        "suite": "sensing",
+        "repeats": repeats,
+        "rates_per_s": rows,
+        "ratios": {
+            "warm_vs_scipy_fd_warm": rows["solve_warm"] / rows["scipy_fd_warm"],
+            "cold_vs_scipy_fd_cold": rows["solve_cold"] / rows["scipy_fd_cold"],
+            "fk_vs_paper_45Hz": rows["fk_100_frames"] / 45.0,
+            "warm_vs_paper_4Hz": rows["solve_warm"] / 4.0,
+            "constant_batched_vs_per_call": rows["constant_batched"] / rows["constant_per_call"],
+        },
+        "constant_roundtrip_max_abs_error": const_err,
+    }
+
+
+def _sensing_text(doc: dict) -> str:
+    r, q = doc["rates_per_s"], doc["ratios"]
+    rows = [
+        ("8-mode helical solve, warm start", r["solve_warm"], ">= 2000", "scipy FD warm",
+         r["scipy_fd_warm"], q["warm_vs_scipy_fd_warm"]),
+        ("8-mode helical solve, cold start", r["solve_cold"], ">= 500", "scipy FD cold",
+         r["scipy_fd_cold"], q["cold_vs_scipy_fd_cold"]),
+        ("forward kinematics, 100 frames", r["fk_100_frames"], ">= 5000", "paper MATLAB",
+         45.0, q["fk_vs_paper_45Hz"]),
+        ("constant-J_lc solve, batched (shapes)", r["constant_batched"], ">= 1e7",
+         "one solve() per shape", r["constant_per_call"], q["constant_batched_vs_per_call"]),
+    ]  # fmt: skip
+    return format_table(
+        ["benchmark", "median /s", "goal", "baseline", "baseline /s", "ratio"],
+        rows,
+        title=f"bench sensing (median of {doc['repeats']} runs)",
+    )
+
+
+SUITES: dict[str, tuple[Callable[..., dict], Callable[[dict], str]]] = {
+    "sensing": (bench_sensing, _sensing_text),
+}
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("suite", choices=sorted(SUITES), help="which benchmark suite to run")
+    p.add_argument("--repeats", type=int, default=7, help="timed repeats; the median is reported")
+    p.add_argument("--quick", action="store_true", help="smaller problem sizes (for tests)")
+    p.add_argument("--json", action="store_true", help="print one JSON document instead")
+
+
+def run(args: argparse.Namespace) -> int:
+    fn, text = SUITES[args.suite]
+    doc = fn(repeats=args.repeats, quick=args.quick)
+    emit(doc, text(doc), args.json)
+    return 0
