@@ -3,14 +3,16 @@
 from __future__ import annotations
 
 import json
-import os
 import sys
-import tempfile
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
 import numpy as np
+
+from models.fileio import atomic_write
+
+__all__ = ["atomic_write", "emit", "format_table", "to_json"]
 
 
 def _default(o: Any):
@@ -69,24 +71,3 @@ def emit(doc: dict, text: str, as_json: bool) -> None:
     else:
         sys.stdout.write(text + "\n")
     sys.stdout.flush()
-
-
-def atomic_write(path: str | os.PathLike, data: bytes | str) -> Path:
-    """Write to a temporary file beside ``path`` and rename it over: whole or not at all."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    mode = "wb" if isinstance(data, bytes) else "w"
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, mode) as f:
-            f.write(data)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except FileNotFoundError:
-            pass
-        raise
-    return path

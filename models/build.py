@@ -1,0 +1,223 @@
+"""RobotSpec -> MuJoCo model through ``mujoco.MjSpec``.
+
+Backbone: ``elements`` rigid elements per subsegment.  Joints sit at the element mid-points
+(a ball joint, or for a torsionally stiff segment a universal joint of 2 hinges about the local
+x and y axes), each with the stiffness of the element it stands for: EI / h and GJ / h
+(N m/rad) for an element of length h, the bellows' or silicone's rigidity added.  The
+rigid bodies between joints therefore span [m_e, m_e+1] and contain the element boundaries,
+where the disks sit; this mid-point lumping is second-order accurate in h and puts every disk
+frame exactly at T(s_disk).
+
+Lines: one site per line per disk at r(s_disk) in the disk frame (x, y in the cross-section, z
+along the backbone), one spatial tendon through them.  Loops over idler pulleys are one tendon
+up one column and down another.  Actuators: pull-only motors (gear -1, ctrl >= 0 is tension)
+for tendons in tension mode and for every string's constant preload; position servos with a
+pull-only force range on each loop in capstan mode; a stiff position servo on the base joint.
+Sensors: ``tendonpos`` for every line and loop, ``framepos``/``framequat`` on every disk's
+body frame (objtype xbody).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import mujoco
+import numpy as np
+
+from .spec import RobotSpec
+
+GEOM_CYL = mujoco.mjtGeom.mjGEOM_CYLINDER
+HINGE = mujoco.mjtJoint.mjJNT_HINGE
+BALL = mujoco.mjtJoint.mjJNT_BALL
+AXES = {"x": [1, 0, 0], "y": [0, 1, 0], "z": [0, 0, 1]}
+TENDON = mujoco.mjtTrn.mjTRN_TENDON
+JOINT = mujoco.mjtTrn.mjTRN_JOINT
+OBSTACLE_BIT = 2  # disks: contype 2; obstacles: conaffinity 2 (robot parts never collide)
+
+ROD_RGBA = [0.75, 0.75, 0.78, 1.0]
+DISK_RGBA = [0.30, 0.45, 0.70, 0.9]
+STRING_RGBA = [0.95, 0.55, 0.10, 1.0]
+TENDON_RGBA = [0.15, 0.15, 0.15, 1.0]
+
+
+@dataclass
+class BuildInfo:
+    """Where things are in the compiled model (arc lengths in metres)."""
+
+    boundaries: np.ndarray  # (N + 1,) element ends
+    joints_s: np.ndarray  # (N,) joint arc lengths (element mid-points)
+    body_names: list[str]  # moving backbone bodies, body e starts at joints_s[e]
+    disk_names: list[str]
+    disk_s: np.ndarray
+    line_tendons: dict[str, str] = field(default_factory=dict)  # line -> tendon name
+    loop_tendons: dict[str, str] = field(default_factory=dict)
+    tendon_actuators: dict[str, str] = field(default_factory=dict)  # tendon line -> actuator
+    spring_actuators: dict[str, str] = field(default_factory=dict)  # string -> preload motor
+    loop_actuators: dict[str, str] = field(default_factory=dict)  # loop -> position servo
+    base_joint: str | None = None
+    base_actuator: str | None = None
+    joint_axes: str = "ball"  # "ball" or "xy" (universal joint)
+    torsion_delta: np.ndarray | None = None  # (N,) (GJ - EI) / h per ball joint, N m/rad
+
+
+def _element_joints(spec: RobotSpec, b: np.ndarray):
+    h = np.diff(b)
+    mids = 0.5 * (b[:-1] + b[1:])
+    kb = spec.bending_rigidity / h
+    kt = spec.torsional_rigidity / h
+    return h, mids, kb, kt
+
+
+def build_mjspec(spec: RobotSpec, timestep: float = 1e-3) -> tuple[mujoco.MjSpec, BuildInfo]:
+    """Assemble the robot as an MjSpec (not compiled)."""
+    s = mujoco.MjSpec()
+    s.modelname = spec.name
+    s.option.timestep = timestep
+    s.option.integrator = mujoco.mjtIntegrator.mjINT_DISCRETE
+    s.option.gravity = [0.0, 0.0, -9.81] if spec.gravity else [0.0, 0.0, 0.0]
+    s.compiler.autolimits = True
+    rod = spec.rod
+    rr = rod.diameter / 2
+    b = spec.element_boundaries()
+    h, mids, kb, kt = _element_joints(spec, b)
+    # torsionally stiff: a universal joint (hinges about x then y) per element, no twist;
+    # compliant: a ball joint, whose rotation-vector strain is exact for constant curvature
+    # and twist (three hinges in sequence are not, and cost first-order accuracy in h)
+    axes = "xy" if spec.torsion == "stiff" else "ball"
+    info = BuildInfo(b, mids, [], [], spec.disk_positions.copy(), joint_axes=axes)
+    if axes == "ball":
+        info.torsion_delta = kt - kb
+
+    mount = s.worldbody.add_body(name="mount", pos=[0, 0, 0])
+    if spec.actuation.base_joint:
+        mount.add_joint(name="base_tilt", type=HINGE, axis=[1, 0, 0], damping=1.0, armature=0.01)
+        info.base_joint = "base_tilt"
+    plate_r = spec.disk.radius if spec.disk else 4 * rr
+    plate_t = spec.disk.thickness if spec.disk else rr
+    mount.add_geom(name="base_plate", type=GEOM_CYL, size=[plate_r, plate_t / 2, 0],
+                   pos=[0, 0, -plate_t / 2], density=0, rgba=DISK_RGBA,
+                   contype=0, conaffinity=0)  # fmt: skip
+    mount.add_geom(name="rod_base", type=GEOM_CYL, size=[rr, 0, 0],
+                   fromto=[0, 0, 0, 0, 0, mids[0]], density=rod.density, rgba=ROD_RGBA,
+                   contype=0, conaffinity=0)  # fmt: skip
+    mount.add_site(name="s@0", pos=[0, 0, 0], size=[0.001, 0, 0])
+
+    parent, parent_s = mount, 0.0
+    bodies = [mount]
+    starts = [0.0]
+    for e, m_e in enumerate(mids):
+        end = mids[e + 1] if e + 1 < len(mids) else spec.length
+        body = parent.add_body(name=f"link{e}", pos=[0, 0, m_e - parent_s])
+        if axes == "ball":
+            # MuJoCo's ball spring is isotropic (EI / h on the rotation vector); the torsion
+            # difference (GJ - EI) / h is added by VirtualRobot.torsion_correction
+            body.add_joint(name=f"j{e}", type=BALL, stiffness=kb[e],
+                           damping=kb[e] * spec.damping_time)  # fmt: skip
+        else:
+            for ax in axes:
+                body.add_joint(name=f"j{e}{ax}", type=HINGE, axis=AXES[ax], stiffness=kb[e],
+                               damping=kb[e] * spec.damping_time)  # fmt: skip
+        body.add_geom(name=f"rod{e}", type=GEOM_CYL, size=[rr, 0, 0],
+                      fromto=[0, 0, 0, 0, 0, end - m_e], density=rod.density, rgba=ROD_RGBA,
+                      contype=0, conaffinity=0)  # fmt: skip
+        info.body_names.append(f"link{e}")
+        bodies.append(body)
+        starts.append(m_e)
+        parent, parent_s = body, m_e
+
+    # disks welded to the body that contains their arc position
+    starts_a = np.array(starts)
+    disk_bodies = {}
+    for k, sk in enumerate(spec.disk_positions, start=1):
+        i = int(np.searchsorted(starts_a, sk, side="right") - 1)
+        db = bodies[i].add_body(name=f"disk{k}", pos=[0, 0, sk - starts_a[i]])
+        d = spec.disk
+        db.add_geom(name=f"disk{k}_geom", type=GEOM_CYL, size=[d.radius, d.thickness / 2, 0],
+                    density=d.density, rgba=DISK_RGBA, contype=OBSTACLE_BIT, conaffinity=0)  # fmt: skip
+        db.add_site(name=f"s@{k}", pos=[0, 0, 0], size=[0.001, 0, 0])
+        disk_bodies[k] = db
+        info.disk_names.append(f"disk{k}")
+
+    # routed lines
+    n = len(spec.disks)
+    for ln in spec.lines:
+        path = ln.path.to_path()
+        if ln.mount == "base":
+            ks = list(range(0, ln.anchor_disk + 1))
+        else:
+            ks = list(range(ln.anchor_disk, n + 1))
+        for k in ks:
+            sk = 0.0 if k == 0 else spec.disks[k - 1]
+            r = path.r(np.array(sk))
+            body = mount if k == 0 else disk_bodies[k]
+            body.add_site(name=f"{ln.name}@{k}", pos=[float(r[0]), float(r[1]), 0.0],
+                          size=[0.0015, 0, 0])  # fmt: skip
+        t = s.add_tendon(name=f"{ln.name}", width=0.0008 if ln.role == "string" else 0.0012,
+                         rgba=STRING_RGBA if ln.role == "string" else TENDON_RGBA)  # fmt: skip
+        for k in ks:
+            t.wrap_site(f"{ln.name}@{k}")
+        info.line_tendons[ln.name] = ln.name
+        s.add_sensor(name=f"len:{ln.name}", type=mujoco.mjtSensor.mjSENS_TENDONPOS,
+                     objtype=mujoco.mjtObj.mjOBJ_TENDON, objname=ln.name)  # fmt: skip
+        if ln.role == "string" and ln.preload > 0:
+            a = s.add_actuator(name=f"spring:{ln.name}", trntype=TENDON, target=ln.name)
+            a.set_to_motor()
+            a.gear[0] = -1.0
+            a.ctrlrange = [0.0, ln.preload]
+            a.ctrllimited = True
+            info.spring_actuators[ln.name] = a.name
+        if ln.role == "tendon" and spec.actuation.mode == "tension":
+            a = s.add_actuator(name=f"motor:{ln.name}", trntype=TENDON, target=ln.name)
+            a.set_to_motor()
+            a.gear[0] = -1.0
+            a.ctrlrange = [0.0, spec.actuation.max_tension]
+            a.ctrllimited = True
+            info.tendon_actuators[ln.name] = a.name
+
+    act = spec.actuation
+    caps = {lp: cap for cap in act.capstans for lp in (*cap.haul, *cap.payout)}
+    for lp in act.loops:
+        t = s.add_tendon(name=f"loop:{lp.name}", width=0.0012, rgba=TENDON_RGBA)
+        for k in range(0, n + 1):
+            t.wrap_site(f"{lp.up}@{k}")
+        for k in range(n, -1, -1):
+            t.wrap_site(f"{lp.down}@{k}")
+        info.loop_tendons[lp.name] = t.name
+        s.add_sensor(name=f"len:loop:{lp.name}", type=mujoco.mjtSensor.mjSENS_TENDONPOS,
+                     objtype=mujoco.mjtObj.mjOBJ_TENDON, objname=t.name)  # fmt: skip
+        if act.mode == "capstan" and lp.name in caps:
+            cap = caps[lp.name]
+            a = s.add_actuator(name=f"servo:{lp.name}", trntype=TENDON, target=t.name)
+            a.set_to_position(kp=cap.stiffness)
+            a.ctrlrange = [0.0, 100.0]
+            a.ctrllimited = True
+            a.forcerange = [-cap.max_tension, 0.0]  # pull only
+            a.forcelimited = True
+            info.loop_actuators[lp.name] = a.name
+
+    if info.base_joint:
+        a = s.add_actuator(name="servo:base_tilt", trntype=JOINT, target="base_tilt")
+        a.set_to_position(kp=1e4, kv=50.0)
+        a.ctrlrange = [-np.pi, np.pi]
+        a.ctrllimited = True
+        info.base_actuator = a.name
+
+    for k in range(1, n + 1):
+        for typ, tag in ((mujoco.mjtSensor.mjSENS_FRAMEPOS, "pos"),
+                         (mujoco.mjtSensor.mjSENS_FRAMEQUAT, "quat")):  # fmt: skip
+            s.add_sensor(name=f"{tag}:disk{k}", type=typ, objtype=mujoco.mjtObj.mjOBJ_XBODY,
+                         objname=f"disk{k}")  # fmt: skip
+    return s, info
+
+
+def build_model(spec: RobotSpec, timestep: float = 1e-3) -> tuple[mujoco.MjModel, BuildInfo]:
+    """Compile the robot: ``(mjModel, BuildInfo)``."""
+    s, info = build_mjspec(spec, timestep)
+    return s.compile(), info
+
+
+def robot_xml(spec: RobotSpec) -> str:
+    """The compiled robot as MJCF text (for ``python -m mujoco.viewer --mjcf=...``)."""
+    s, _ = build_mjspec(spec)
+    s.compile()
+    return s.to_xml()

@@ -1,0 +1,68 @@
+"""Quantities in TOML robot files: a bare number is SI; a string carries its unit.
+
+``"293 mm"``, ``"63 N*m/deg"``, ``"200 GPa"``.  A unit of the wrong kind for the field (a force
+where a length belongs) or an unknown unit is an error naming the field.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+
+# unit -> (dimension, factor to SI)
+UNITS: dict[str, tuple[str, float]] = {
+    "m": ("length", 1.0),
+    "cm": ("length", 1e-2),
+    "mm": ("length", 1e-3),
+    "um": ("length", 1e-6),
+    "rad": ("angle", 1.0),
+    "deg": ("angle", math.pi / 180),
+    "N": ("force", 1.0),
+    "Pa": ("pressure", 1.0),
+    "kPa": ("pressure", 1e3),
+    "MPa": ("pressure", 1e6),
+    "GPa": ("pressure", 1e9),
+    "kg": ("mass", 1.0),
+    "g": ("mass", 1e-3),
+    "kg/m^3": ("density", 1.0),
+    "g/cm^3": ("density", 1e3),
+    "N*m": ("moment", 1.0),
+    "N*m/rad": ("rot_stiffness", 1.0),
+    "N*m/deg": ("rot_stiffness", 180 / math.pi),
+    "N*m^2": ("rigidity", 1.0),
+    "N/m": ("lin_stiffness", 1.0),
+    "N*s/m": ("lin_damping", 1.0),
+    "s": ("time", 1.0),
+    "ms": ("time", 1e-3),
+    "rad/m": ("twist_rate", 1.0),
+    "deg/m": ("twist_rate", math.pi / 180),
+    "1/m": ("curvature", 1.0),
+    "m/s^2": ("acceleration", 1.0),
+    "1": ("dimensionless", 1.0),
+    "%": ("dimensionless", 1e-2),
+}
+
+_QTY = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(\S*)\s*$")
+
+
+def parse_quantity(field: str, value, dimension: str) -> float:
+    """SI value of ``value`` for a field of the given dimension; errors name the field."""
+    if isinstance(value, bool):
+        raise ValueError(f"{field}: expected a {dimension} (number or '<number> <unit>'), got bool")
+    if isinstance(value, int | float):
+        return float(value)
+    if not isinstance(value, str):
+        raise ValueError(f"{field}: expected a {dimension}, got {type(value).__name__}")
+    m = _QTY.match(value)
+    if not m:
+        raise ValueError(f"{field}: cannot read {value!r} as '<number> <unit>'")
+    number, unit = float(m.group(1)), m.group(2) or "1"
+    if unit not in UNITS:
+        raise ValueError(f"{field}: unknown unit {unit!r} in {value!r}")
+    dim, factor = UNITS[unit]
+    if dim != dimension:
+        allowed = sorted(u for u, (d, _) in UNITS.items() if d == dimension)
+        raise ValueError(
+            f"{field}: {value!r} is a {dim}, but this field is a {dimension} (units: {allowed})"
+        )
+    return number * factor
