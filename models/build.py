@@ -79,7 +79,7 @@ def build_mjspec(spec: RobotSpec, timestep: float = 1e-3) -> tuple[mujoco.MjSpec
     rod = spec.rod
     rr = rod.diameter / 2
     b = spec.element_boundaries()
-    h, mids, kb, kt = _element_joints(spec, b)
+    _h, mids, kb, kt = _element_joints(spec, b)
     # torsionally stiff: a universal joint (hinges about x then y) per element, no twist;
     # compliant: a ball joint, whose rotation-vector strain is exact for constant curvature
     # and twist (three hinges in sequence are not, and cost first-order accuracy in h)
@@ -94,12 +94,26 @@ def build_mjspec(spec: RobotSpec, timestep: float = 1e-3) -> tuple[mujoco.MjSpec
         info.base_joint = "base_tilt"
     plate_r = spec.disk.radius if spec.disk else 4 * rr
     plate_t = spec.disk.thickness if spec.disk else rr
-    mount.add_geom(name="base_plate", type=GEOM_CYL, size=[plate_r, plate_t / 2, 0],
-                   pos=[0, 0, -plate_t / 2], density=0, rgba=DISK_RGBA,
-                   contype=0, conaffinity=0)  # fmt: skip
-    mount.add_geom(name="rod_base", type=GEOM_CYL, size=[rr, 0, 0],
-                   fromto=[0, 0, 0, 0, 0, mids[0]], density=rod.density, rgba=ROD_RGBA,
-                   contype=0, conaffinity=0)  # fmt: skip
+    mount.add_geom(
+        name="base_plate",
+        type=GEOM_CYL,
+        size=[plate_r, plate_t / 2, 0],
+        pos=[0, 0, -plate_t / 2],
+        density=0,
+        rgba=DISK_RGBA,
+        contype=0,
+        conaffinity=0,
+    )
+    mount.add_geom(
+        name="rod_base",
+        type=GEOM_CYL,
+        size=[rr, 0, 0],
+        fromto=[0, 0, 0, 0, 0, mids[0]],
+        density=rod.density,
+        rgba=ROD_RGBA,
+        contype=0,
+        conaffinity=0,
+    )
     mount.add_site(name="s@0", pos=[0, 0, 0], size=[0.001, 0, 0])
 
     parent, parent_s = mount, 0.0
@@ -111,15 +125,28 @@ def build_mjspec(spec: RobotSpec, timestep: float = 1e-3) -> tuple[mujoco.MjSpec
         if axes == "ball":
             # MuJoCo's ball spring is isotropic (EI / h on the rotation vector); the torsion
             # difference (GJ - EI) / h is added by VirtualRobot.torsion_correction
-            body.add_joint(name=f"j{e}", type=BALL, stiffness=kb[e],
-                           damping=kb[e] * spec.damping_time)  # fmt: skip
+            body.add_joint(
+                name=f"j{e}", type=BALL, stiffness=kb[e], damping=kb[e] * spec.damping_time
+            )
         else:
             for ax in axes:
-                body.add_joint(name=f"j{e}{ax}", type=HINGE, axis=AXES[ax], stiffness=kb[e],
-                               damping=kb[e] * spec.damping_time)  # fmt: skip
-        body.add_geom(name=f"rod{e}", type=GEOM_CYL, size=[rr, 0, 0],
-                      fromto=[0, 0, 0, 0, 0, end - m_e], density=rod.density, rgba=ROD_RGBA,
-                      contype=0, conaffinity=0)  # fmt: skip
+                body.add_joint(
+                    name=f"j{e}{ax}",
+                    type=HINGE,
+                    axis=AXES[ax],
+                    stiffness=kb[e],
+                    damping=kb[e] * spec.damping_time,
+                )
+        body.add_geom(
+            name=f"rod{e}",
+            type=GEOM_CYL,
+            size=[rr, 0, 0],
+            fromto=[0, 0, 0, 0, 0, end - m_e],
+            density=rod.density,
+            rgba=ROD_RGBA,
+            contype=0,
+            conaffinity=0,
+        )
         info.body_names.append(f"link{e}")
         bodies.append(body)
         starts.append(m_e)
@@ -132,8 +159,15 @@ def build_mjspec(spec: RobotSpec, timestep: float = 1e-3) -> tuple[mujoco.MjSpec
         i = int(np.searchsorted(starts_a, sk, side="right") - 1)
         db = bodies[i].add_body(name=f"disk{k}", pos=[0, 0, sk - starts_a[i]])
         d = spec.disk
-        db.add_geom(name=f"disk{k}_geom", type=GEOM_CYL, size=[d.radius, d.thickness / 2, 0],
-                    density=d.density, rgba=DISK_RGBA, contype=OBSTACLE_BIT, conaffinity=0)  # fmt: skip
+        db.add_geom(
+            name=f"disk{k}_geom",
+            type=GEOM_CYL,
+            size=[d.radius, d.thickness / 2, 0],
+            density=d.density,
+            rgba=DISK_RGBA,
+            contype=OBSTACLE_BIT,
+            conaffinity=0,
+        )
         db.add_site(name=f"s@{k}", pos=[0, 0, 0], size=[0.001, 0, 0])
         disk_bodies[k] = db
         info.disk_names.append(f"disk{k}")
@@ -150,15 +184,23 @@ def build_mjspec(spec: RobotSpec, timestep: float = 1e-3) -> tuple[mujoco.MjSpec
             sk = 0.0 if k == 0 else spec.disks[k - 1]
             r = path.r(np.array(sk))
             body = mount if k == 0 else disk_bodies[k]
-            body.add_site(name=f"{ln.name}@{k}", pos=[float(r[0]), float(r[1]), 0.0],
-                          size=[0.0015, 0, 0])  # fmt: skip
-        t = s.add_tendon(name=f"{ln.name}", width=0.0008 if ln.role == "string" else 0.0012,
-                         rgba=STRING_RGBA if ln.role == "string" else TENDON_RGBA)  # fmt: skip
+            body.add_site(
+                name=f"{ln.name}@{k}", pos=[float(r[0]), float(r[1]), 0.0], size=[0.0015, 0, 0]
+            )
+        t = s.add_tendon(
+            name=f"{ln.name}",
+            width=0.0008 if ln.role == "string" else 0.0012,
+            rgba=STRING_RGBA if ln.role == "string" else TENDON_RGBA,
+        )
         for k in ks:
             t.wrap_site(f"{ln.name}@{k}")
         info.line_tendons[ln.name] = ln.name
-        s.add_sensor(name=f"len:{ln.name}", type=mujoco.mjtSensor.mjSENS_TENDONPOS,
-                     objtype=mujoco.mjtObj.mjOBJ_TENDON, objname=ln.name)  # fmt: skip
+        s.add_sensor(
+            name=f"len:{ln.name}",
+            type=mujoco.mjtSensor.mjSENS_TENDONPOS,
+            objtype=mujoco.mjtObj.mjOBJ_TENDON,
+            objname=ln.name,
+        )
         if ln.role == "string" and ln.preload > 0:
             a = s.add_actuator(name=f"spring:{ln.name}", trntype=TENDON, target=ln.name)
             a.set_to_motor()
@@ -183,8 +225,12 @@ def build_mjspec(spec: RobotSpec, timestep: float = 1e-3) -> tuple[mujoco.MjSpec
         for k in range(n, -1, -1):
             t.wrap_site(f"{lp.down}@{k}")
         info.loop_tendons[lp.name] = t.name
-        s.add_sensor(name=f"len:loop:{lp.name}", type=mujoco.mjtSensor.mjSENS_TENDONPOS,
-                     objtype=mujoco.mjtObj.mjOBJ_TENDON, objname=t.name)  # fmt: skip
+        s.add_sensor(
+            name=f"len:loop:{lp.name}",
+            type=mujoco.mjtSensor.mjSENS_TENDONPOS,
+            objtype=mujoco.mjtObj.mjOBJ_TENDON,
+            objname=t.name,
+        )
         if act.mode == "capstan" and lp.name in caps:
             cap = caps[lp.name]
             a = s.add_actuator(name=f"servo:{lp.name}", trntype=TENDON, target=t.name)
@@ -203,10 +249,16 @@ def build_mjspec(spec: RobotSpec, timestep: float = 1e-3) -> tuple[mujoco.MjSpec
         info.base_actuator = a.name
 
     for k in range(1, n + 1):
-        for typ, tag in ((mujoco.mjtSensor.mjSENS_FRAMEPOS, "pos"),
-                         (mujoco.mjtSensor.mjSENS_FRAMEQUAT, "quat")):  # fmt: skip
-            s.add_sensor(name=f"{tag}:disk{k}", type=typ, objtype=mujoco.mjtObj.mjOBJ_XBODY,
-                         objname=f"disk{k}")  # fmt: skip
+        for typ, tag in (
+            (mujoco.mjtSensor.mjSENS_FRAMEPOS, "pos"),
+            (mujoco.mjtSensor.mjSENS_FRAMEQUAT, "quat"),
+        ):
+            s.add_sensor(
+                name=f"{tag}:disk{k}",
+                type=typ,
+                objtype=mujoco.mjtObj.mjOBJ_XBODY,
+                objname=f"disk{k}",
+            )
     return s, info
 
 

@@ -20,19 +20,36 @@ from .spec import RobotSpec, RodSpec
 FILE_TO_MODEL = np.array([[0.0, 0.0, 1.0], [0.0, -1.0, 0.0], [1.0, 0.0, 0.0]])
 
 RODS = {
-    "steel": dict(file="SpringSteelRodMuJoCo_dataStatics.csv", length=0.60, radius=0.8e-3,
-                  E=200e9, nu=0.33, rho=7870.0),
-    "tpu": dict(file="TPURodMuJoCo_dataStatics.csv", length=0.40, radius=5e-3,
-                E=70e6, nu=0.40, rho=1200.0),
-}  # fmt: skip
+    "steel": dict(
+        file="SpringSteelRodMuJoCo_dataStatics.csv",
+        length=0.60,
+        radius=0.8e-3,
+        E=200e9,
+        nu=0.33,
+        rho=7870.0,
+    ),
+    "tpu": dict(
+        file="TPURodMuJoCo_dataStatics.csv", length=0.40, radius=5e-3, E=70e6, nu=0.40, rho=1200.0
+    ),
+}
 
 # opencr-mujoco's published tip errors (% of L), from the reference README
 PUBLISHED = {
-    "steel": {25: (0.67, 2.3), 35: (0.48, 1.6), 50: (0.19, 1.05), 70: (0.14, 0.78),
-              100: (0.097, 0.55)},
-    "tpu": {25: (0.68, None), 35: (0.44, None), 50: (0.20, None), 70: (0.15, None),
-            100: (0.105, None)},
-}  # fmt: skip
+    "steel": {
+        25: (0.67, 2.3),
+        35: (0.48, 1.6),
+        50: (0.19, 1.05),
+        70: (0.14, 0.78),
+        100: (0.097, 0.55),
+    },
+    "tpu": {
+        25: (0.68, None),
+        35: (0.44, None),
+        50: (0.20, None),
+        70: (0.15, None),
+        100: (0.105, None),
+    },
+}
 
 
 def reference_dir() -> Path:
@@ -76,10 +93,17 @@ def load_cases(rod: str, path: Path | None = None) -> list[Case]:
     cases = []
     for v in vals:
         P = v[3:, [i - 1 for i in st]].T @ R.T
-        cases.append(Case(
-            gravity=R @ v[3:, 0], mid_force=R @ v[3:, 1], mid_moment=R @ v[:3, 1],
-            tip_force=R @ v[3:, 2], tip_moment=R @ v[:3, 2], s=s[keep], positions=P[keep],
-        ))  # fmt: skip
+        cases.append(
+            Case(
+                gravity=R @ v[3:, 0],
+                mid_force=R @ v[3:, 1],
+                mid_moment=R @ v[:3, 1],
+                tip_force=R @ v[3:, 2],
+                tip_moment=R @ v[:3, 2],
+                s=s[keep],
+                positions=P[keep],
+            )
+        )
     return cases
 
 
@@ -89,12 +113,13 @@ def rod_spec(rod: str, elements: int) -> RobotSpec:
     return RobotSpec(
         name=f"sorosim_{rod}",
         length=i["length"],
-        rod=RodSpec(diameter=2 * i["radius"], youngs_modulus=i["E"], poisson=i["nu"],
-                    density=i["rho"]),
+        rod=RodSpec(
+            diameter=2 * i["radius"], youngs_modulus=i["E"], poisson=i["nu"], density=i["rho"]
+        ),
         elements=elements,
         gravity=True,
         description=f"SoRoSim reference {rod} rod",
-    )  # fmt: skip
+    )
 
 
 def run_case(robot: VirtualRobot, case: Case) -> np.ndarray:
@@ -128,8 +153,11 @@ def compare(rod: str, elements: int, cases: list[Case] | None = None, indices=No
         allst.append(e.max())
     tip = np.array(tip)
     return {
-        "rod": rod, "elements": elements, "cases": len(tip), "failed": failed,
+        "rod": rod,
+        "elements": elements,
+        "cases": len(tip),
+        "failed": failed,
         "tip_mean_pct": float(tip.mean()) if tip.size else float("nan"),
         "tip_max_pct": float(tip.max()) if tip.size else float("nan"),
         "station_max_pct": float(np.max(allst)) if allst else float("nan"),
-    }  # fmt: skip
+    }

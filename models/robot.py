@@ -89,15 +89,19 @@ class VirtualRobot:
         delta = self.info.torsion_delta
         self._tdelta = np.zeros(len(ball)) if delta is None else np.asarray(delta, dtype=float)
         self._id = lambda kind, name: mujoco.mj_name2id(m, kind, name)
-        self.disk_body = np.array([self._id(mujoco.mjtObj.mjOBJ_BODY, n) for n in
-                                   self.info.disk_names], dtype=int)  # fmt: skip
-        self.link_body = np.array([self._id(mujoco.mjtObj.mjOBJ_BODY, n) for n in
-                                   self.info.body_names], dtype=int)  # fmt: skip
+        self.disk_body = np.array(
+            [self._id(mujoco.mjtObj.mjOBJ_BODY, n) for n in self.info.disk_names], dtype=int
+        )
+        self.link_body = np.array(
+            [self._id(mujoco.mjtObj.mjOBJ_BODY, n) for n in self.info.body_names], dtype=int
+        )
         self.mount_body = self._id(mujoco.mjtObj.mjOBJ_BODY, "mount")
-        self._tendon = {ln: self._id(mujoco.mjtObj.mjOBJ_TENDON, t)
-                        for ln, t in self.info.line_tendons.items()}  # fmt: skip
-        self._loop = {lp: self._id(mujoco.mjtObj.mjOBJ_TENDON, t)
-                      for lp, t in self.info.loop_tendons.items()}  # fmt: skip
+        self._tendon = {
+            ln: self._id(mujoco.mjtObj.mjOBJ_TENDON, t) for ln, t in self.info.line_tendons.items()
+        }
+        self._loop = {
+            lp: self._id(mujoco.mjtObj.mjOBJ_TENDON, t) for lp, t in self.info.loop_tendons.items()
+        }
         act = lambda name: self._id(mujoco.mjtObj.mjOBJ_ACTUATOR, name)  # noqa: E731
         self._motor = {ln: act(a) for ln, a in self.info.tendon_actuators.items()}
         self._spring = {ln: act(a) for ln, a in self.info.spring_actuators.items()}
@@ -109,10 +113,12 @@ class VirtualRobot:
         mujoco.mj_forward(m, self.data)
         self._loop0 = {lp: float(self.data.ten_length[i]) for lp, i in self._loop.items()}
         self._line0 = {ln: float(self.data.ten_length[i]) for ln, i in self._tendon.items()}
-        for ln, a in self._spring.items():
+        for _ln, a in self._spring.items():
             self.data.ctrl[a] = self.model.actuator_ctrlrange[a, 1]
-        self.actuate(capstan_angles=self.capstan_angles,
-                     base_angle=0.0 if self._base_act is not None else None)  # fmt: skip
+        self.actuate(
+            capstan_angles=self.capstan_angles,
+            base_angle=0.0 if self._base_act is not None else None,
+        )
         self.bias = self._encoder_bias()
 
     # ------------------------------------------------------------------ commands
@@ -183,9 +189,17 @@ class VirtualRobot:
             return self.mount_body, float(s)
         return int(self.link_body[i]), float(s - js[i])
 
-    def apply_load(self, force=(0, 0, 0), moment=(0, 0, 0), *, disk: int | None = None,
-                   s: float | None = None, point=(0, 0, 0), frame: str = "world",
-                   name: str = "") -> Load:  # fmt: skip
+    def apply_load(
+        self,
+        force=(0, 0, 0),
+        moment=(0, 0, 0),
+        *,
+        disk: int | None = None,
+        s: float | None = None,
+        point=(0, 0, 0),
+        frame: str = "world",
+        name: str = "",
+    ) -> Load:
         """Add a wrench at a disk (1..n) or at arc length s, at ``point`` (m) in that frame.
 
         frame "world": fixed world directions; "body": follows the body (follower load)."""
@@ -211,8 +225,10 @@ class VirtualRobot:
                 # keeps the element's curvature second-order accurate
                 parent = self.mount_body if j == 0 else int(self.link_body[j - 1])
                 off = js[j] - (0.0 if j == 0 else js[j - 1])
-                halves = [Load(parent, f / 2, mo / 2, pt + [0, 0, off], frame, name),
-                          Load(int(self.link_body[j]), f / 2, mo / 2, pt.copy(), frame, name)]  # fmt: skip
+                halves = [
+                    Load(parent, f / 2, mo / 2, [*pt, 0, 0, off], frame, name),
+                    Load(int(self.link_body[j]), f / 2, mo / 2, pt.copy(), frame, name),
+                ]
                 self.loads.extend(halves)
                 return halves[1]
             body, off = self.body_at(float(s))
@@ -341,15 +357,21 @@ class VirtualRobot:
         t2 = theta * theta
         small = theta < 1e-3
         ts = np.where(small, 1.0, theta)
-        cc = np.where(small, 1 / 12 + t2 / 720,
-                      1 / ts**2 - (1 + np.cos(ts)) / (2 * ts * np.sin(ts)))  # fmt: skip
+        cc = np.where(
+            small, 1 / 12 + t2 / 720, 1 / ts**2 - (1 + np.cos(ts)) / (2 * ts * np.sin(ts))
+        )
         pg = np.cross(phi, g)
         tau = g - 0.5 * pg + cc[:, None] * np.cross(phi, pg)
         out[self._ball_d] = -tau
         return out
 
-    def settle(self, tol: float | None = None, max_iter: int = 40, max_load_steps: int = 64,
-               strict: bool = True) -> SettleResult:  # fmt: skip
+    def settle(
+        self,
+        tol: float | None = None,
+        max_iter: int = 40,
+        max_load_steps: int = 64,
+        strict: bool = True,
+    ) -> SettleResult:
         """Drive the robot to static equilibrium under the current commands and loads.
 
         tol: max |residual generalised force| (N m), default 1e-9 of the largest joint spring
@@ -433,8 +455,11 @@ class VirtualRobot:
             mujoco.mj_step(m, d)
             now = [int(w.number) for w in d.warning]
             if now != before:
-                bad = [mujoco.mjtWarning(i).name for i, (a, b) in enumerate(zip(now, before,
-                       strict=True)) if a != b]  # fmt: skip
+                bad = [
+                    mujoco.mjtWarning(i).name
+                    for i, (a, b) in enumerate(zip(now, before, strict=True))
+                    if a != b
+                ]
                 raise SimulationDiverged(f"step: MuJoCo warning {bad} at t = {d.time:.4g} s")
 
     # ------------------------------------------------------------------ read-outs
@@ -456,14 +481,18 @@ class VirtualRobot:
         else:
             loops = {lp.name: lp for lp in spec.actuation.loops}
             for cap in spec.actuation.capstans:
-                dl = lambda lp: (
-                    L[loops[lp].up]
-                    + L[loops[lp].down]
-                    - self._line0[loops[lp].up]
-                    - self._line0[loops[lp].down]
+
+                def dl(lp):
+                    return (
+                        L[loops[lp].up]
+                        + L[loops[lp].down]
+                        - self._line0[loops[lp].up]
+                        - self._line0[loops[lp].down]
+                    )
+
+                out.append(
+                    0.5 * (sum(dl(lp) for lp in cap.haul) - sum(dl(lp) for lp in cap.payout))
                 )
-                out.append(0.5 * (sum(dl(lp) for lp in cap.haul)
-                                  - sum(dl(lp) for lp in cap.payout)))  # fmt: skip
         return np.array(out)
 
     def read(self, noise: bool = True) -> Reading:

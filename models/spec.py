@@ -6,6 +6,7 @@ strict TOML round trip (unknown keys and wrong units are errors that name the fi
 from __future__ import annotations
 
 import dataclasses
+import itertools
 import math
 import tomllib
 import typing
@@ -170,8 +171,9 @@ class DiskSpec(_Spec):
 
     radius: float = field(metadata=q("length", 0, 1, unit="m"))
     thickness: float = field(metadata=q("length", 0, 0.2, unit="m"))
-    density: float = field(default=2700.0, metadata=q("density", 0, 3e4, lo_open=False,
-                                                       unit="kg/m^3"))  # fmt: skip
+    density: float = field(
+        default=2700.0, metadata=q("density", 0, 3e4, lo_open=False, unit="kg/m^3")
+    )
 
     @property
     def mass(self) -> float:
@@ -185,10 +187,8 @@ class StiffnessSpec(_Spec):
     A subsegment of length L_s with rotational stiffness k (N m/rad) has rigidity k L_s.
     """
 
-    bending: float = field(default=0.0, metadata=q("rigidity", 0, 1e6, lo_open=False,
-                                                    unit="N*m^2"))  # fmt: skip
-    torsion: float = field(default=0.0, metadata=q("rigidity", 0, 1e9, lo_open=False,
-                                                    unit="N*m^2"))  # fmt: skip
+    bending: float = field(default=0.0, metadata=q("rigidity", 0, 1e6, lo_open=False, unit="N*m^2"))
+    torsion: float = field(default=0.0, metadata=q("rigidity", 0, 1e9, lo_open=False, unit="N*m^2"))
 
 
 @dataclass(frozen=True)
@@ -448,10 +448,7 @@ class RobotSpec(_Spec):
             if self.disks
             else np.array([0, self.length])
         )
-        pieces = [
-            np.linspace(a, b, self.elements + 1)[:-1]
-            for a, b in zip(knots[:-1], knots[1:], strict=True)
-        ]
+        pieces = [np.linspace(a, b, self.elements + 1)[:-1] for a, b in itertools.pairwise(knots)]
         return np.concatenate([*pieces, [self.length]])
 
     @property
@@ -465,10 +462,11 @@ class RobotSpec(_Spec):
     # ------------------------------------------------------------------ estimator side
     def sensing_lines(self) -> list[String]:
         return [
-            String(ln.path.to_path(), self.anchor_arc(ln), mount=ln.mount, name=ln.name,
-                   role=ln.role)
+            String(
+                ln.path.to_path(), self.anchor_arc(ln), mount=ln.mount, name=ln.name, role=ln.role
+            )
             for ln in self.lines
-        ]  # fmt: skip
+        ]
 
     def channels(self, use_strings: bool = True):
         """Measurement channels: every string, then each tendon (tension mode) or each capstan
@@ -496,8 +494,9 @@ class RobotSpec(_Spec):
         """The estimator's model of this robot (continuous routing, the spec's modal basis)."""
         if basis is None:
             basis = make_basis(self.basis.kind, self.length, tuple(self.basis.orders))
-        return SensingModel(basis, self.sensing_lines(), channels=self.channels(use_strings),
-                            **kwargs)  # fmt: skip
+        return SensingModel(
+            basis, self.sensing_lines(), channels=self.channels(use_strings), **kwargs
+        )
 
     # ------------------------------------------------------------------ files
     def to_toml(self) -> str:

@@ -115,8 +115,16 @@ def bellows_segment(
             )
     Rk = BELLOWS_KINEMATIC_RADIUS
     half = 10.0  # deg, half the spacing of the two bushings of one loop near each axis
-    tendon_angles = {5: -half, 6: half, 7: 90 - half, 8: 90 + half,
-                     9: 180 - half, 10: 180 + half, 11: 270 - half, 12: 270 + half}  # fmt: skip
+    tendon_angles = {
+        5: -half,
+        6: half,
+        7: 90 - half,
+        8: 90 + half,
+        9: 180 - half,
+        10: 180 + half,
+        11: 270 - half,
+        12: 270 + half,
+    }
     first = len(lines)
     for k, a in tendon_angles.items():
         lines.append(

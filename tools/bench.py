@@ -78,8 +78,14 @@ def bench_sensing(repeats: int = 7, quick: bool = False) -> dict:
         def run():
             i = nxt()
             x0 = np.zeros(model.m) if c0 is None else c0[i]
-            least_squares(lambda c, y=Y[i]: model.measure(c) - y, x0, jac="2-point",
-                          xtol=1e-12, ftol=1e-12, gtol=1e-12)  # fmt: skip
+            least_squares(
+                lambda c, y=Y[i]: model.measure(c) - y,
+                x0,
+                jac="2-point",
+                xtol=1e-12,
+                ftol=1e-12,
+                gtol=1e-12,
+            )
             return 1
 
         return run
@@ -133,15 +139,39 @@ def bench_sensing(repeats: int = 7, quick: bool = False) -> dict:
 def _sensing_text(doc: dict) -> str:
     r, q = doc["rates_per_s"], doc["ratios"]
     rows = [
-        ("8-mode helical solve, warm start", r["solve_warm"], ">= 2000", "scipy FD warm",
-         r["scipy_fd_warm"], q["warm_vs_scipy_fd_warm"]),
-        ("8-mode helical solve, cold start", r["solve_cold"], ">= 500", "scipy FD cold",
-         r["scipy_fd_cold"], q["cold_vs_scipy_fd_cold"]),
-        ("forward kinematics, 100 frames", r["fk_100_frames"], ">= 5000", "paper MATLAB",
-         45.0, q["fk_vs_paper_45Hz"]),
-        ("constant-J_lc solve, batched (shapes)", r["constant_batched"], ">= 1e7",
-         "one solve() per shape", r["constant_per_call"], q["constant_batched_vs_per_call"]),
-    ]  # fmt: skip
+        (
+            "8-mode helical solve, warm start",
+            r["solve_warm"],
+            ">= 2000",
+            "scipy FD warm",
+            r["scipy_fd_warm"],
+            q["warm_vs_scipy_fd_warm"],
+        ),
+        (
+            "8-mode helical solve, cold start",
+            r["solve_cold"],
+            ">= 500",
+            "scipy FD cold",
+            r["scipy_fd_cold"],
+            q["cold_vs_scipy_fd_cold"],
+        ),
+        (
+            "forward kinematics, 100 frames",
+            r["fk_100_frames"],
+            ">= 5000",
+            "paper MATLAB",
+            45.0,
+            q["fk_vs_paper_45Hz"],
+        ),
+        (
+            "constant-J_lc solve, batched (shapes)",
+            r["constant_batched"],
+            ">= 1e7",
+            "one solve() per shape",
+            r["constant_per_call"],
+            q["constant_batched_vs_per_call"],
+        ),
+    ]
     return format_table(
         ["benchmark", "median /s", "goal", "baseline", "baseline /s", "ratio"],
         rows,

@@ -27,9 +27,11 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--shapes", type=int, default=200, help="number of sampled shapes")
     p.add_argument("--seed", type=int, default=0, help="random seed")
     p.add_argument(
-        "--noise", type=float, default=ENCODER_RESOLUTION / np.sqrt(12),
+        "--noise",
+        type=float,
+        default=ENCODER_RESOLUTION / np.sqrt(12),
         help="encoder noise std per channel, m (default: 12-bit quantisation)",
-    )  # fmt: skip
+    )
     p.add_argument("--json", action="store_true", help="print one JSON document instead")
 
 
@@ -56,9 +58,14 @@ def run(args: argparse.Namespace) -> int:
     T_full = full.frames(np.array(est), s)
     est_b = [base.solve(y[:4]).c for y in Y]
     T_base = base.frames(np.array(est_b), s)
-    doc = {"preset": "soft_helical (sensing model, Section VI)", "shapes": len(C),
-           "noise_m": args.noise, "solve_ms_mean": 1e3 * dt, "not_converged": failed,
-           "errors": {}}  # fmt: skip
+    doc = {
+        "preset": "soft_helical (sensing model, Section VI)",
+        "shapes": len(C),
+        "noise_m": args.noise,
+        "solve_ms_mean": 1e3 * dt,
+        "not_converged": failed,
+        "errors": {},
+    }
     rows = []
     for name, T in (("strings + tendons", T_full), ("tendons only", T_base)):
         pe = 1e3 * position_error(T_true[..., :3, 3], T[..., :3, 3])
@@ -72,9 +79,12 @@ def run(args: argparse.Namespace) -> int:
         doc["errors"][name] = {k: {"mean": a, "max": b} for k, (a, b) in cell.items()}
         rows.append([name] + [f"{a:.3g} ({b:.3g})" for a, b in cell.values()])
     text = format_table(
-        ["model", "p_e(L) mm", "p_e(s4) mm", "theta_e(L) deg", "theta_e(s4) deg"], rows,
-        title=(f"Section VI segment, {len(C)} admissible shapes, noise {args.noise * 1e6:.1f} um:"
-               f" mean (max); solve {1e3 * dt:.3f} ms each, {failed} not converged"),
-    )  # fmt: skip
+        ["model", "p_e(L) mm", "p_e(s4) mm", "theta_e(L) deg", "theta_e(s4) deg"],
+        rows,
+        title=(
+            f"Section VI segment, {len(C)} admissible shapes, noise {args.noise * 1e6:.1f} um:"
+            f" mean (max); solve {1e3 * dt:.3f} ms each, {failed} not converged"
+        ),
+    )
     emit(doc, text, args.json)
     return 0 if failed == 0 else 1

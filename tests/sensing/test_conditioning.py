@@ -79,8 +79,14 @@ def test_task_jacobian_scaling_and_global_index(rng):
     assert np.allclose(Jl, np.linalg.pinv(S @ Jxi @ np.linalg.pinv(Jlc)))
     C = rng.normal(size=(5, 8))
     g = global_noise_amplification(m, C, 0.293, 0.0375)
-    manual = np.mean([noise_amplification(task_jacobian(m.body_jacobian(ci, 0.293),
-                      m.measurement_jacobian(ci), 0.0375)) for ci in C])  # fmt: skip
+    manual = np.mean(
+        [
+            noise_amplification(
+                task_jacobian(m.body_jacobian(ci, 0.293), m.measurement_jacobian(ci), 0.0375)
+            )
+            for ci in C
+        ]
+    )
     assert np.isclose(g["J_lxi"], manual)
     with pytest.raises(ValueError, match="char_length"):
         task_jacobian(Jxi, Jlc, 0.0)

@@ -33,12 +33,19 @@ def _curved_path():
 
 def _models():
     b = ChebyshevBasis(length=L, orders=(3, 3, 2))
-    straight = [String(ConstantPitch.polar(0.03, a), s, mount=mt)
-                for a, s, mt in [(0, L, "base"), (1.6, 0.2, "base"), (3.1, 0.1, "end"),
-                                 (4.7, 0.05, "end")]]  # fmt: skip
-    helical = [String(Helical(0.03, 13.4, a), s, mount=mt)
-               for a, s, mt in [(0.3, L, "base"), (1.9, 0.15, "base"), (3.3, 0.12, "end"),
-                                (5.0, 0.0, "end")]]  # fmt: skip
+    straight = [
+        String(ConstantPitch.polar(0.03, a), s, mount=mt)
+        for a, s, mt in [(0, L, "base"), (1.6, 0.2, "base"), (3.1, 0.1, "end"), (4.7, 0.05, "end")]
+    ]
+    helical = [
+        String(Helical(0.03, 13.4, a), s, mount=mt)
+        for a, s, mt in [
+            (0.3, L, "base"),
+            (1.9, 0.15, "base"),
+            (3.3, 0.12, "end"),
+            (5.0, 0.0, "end"),
+        ]
+    ]
     curved = [String(_curved_path(), 0.25), String(_curved_path(), 0.1, mount="end")]
     return {
         "straight": SensingModel(b, straight),
@@ -104,9 +111,11 @@ def test_planar_arc_length_closed_form():
     lines = [String(ConstantPitch(0.02), 0.3), String(ConstantPitch(-0.015), 0.12)]
     m = SensingModel(b, lines)
     for kappa in (-4.0, 0.5, 7.0):
-        assert np.allclose(m.lengths(np.array([kappa])), [0.3 * (1 - 0.02 * kappa),
-                                                          0.12 * (1 + 0.015 * kappa)],
-                           atol=1e-14)  # fmt: skip
+        assert np.allclose(
+            m.lengths(np.array([kappa])),
+            [0.3 * (1 - 0.02 * kappa), 0.12 * (1 + 0.015 * kappa)],
+            atol=1e-14,
+        )
     assert m.constant_jacobian
 
 
@@ -132,8 +141,17 @@ def test_body_jacobian_sixth_order_too(order, configs):
     m = SensingModel(b, [String(ConstantPitch(0.02), L)], magnus_order=order, steps=8)
     c, h = configs[1], 1e-6
     T, J = m.frames_and_jacobian(c, [L])
-    fd = np.stack([vee6(inv_se3(T[0]) @ (m.frames(c + h * e, [L])[0] - m.frames(c - h * e, [L])[0])
-                        / (2 * h)) for e in np.eye(8)], -1)  # fmt: skip
+    fd = np.stack(
+        [
+            vee6(
+                inv_se3(T[0])
+                @ (m.frames(c + h * e, [L])[0] - m.frames(c - h * e, [L])[0])
+                / (2 * h)
+            )
+            for e in np.eye(8)
+        ],
+        -1,
+    )
     assert np.max(np.abs(J[0] - fd)) <= 1e-6 * np.max(np.abs(J))
 
 
@@ -219,6 +237,13 @@ def test_differential_pair_channel():
     assert np.isclose(y[1], ell[0])
     # both loop halves change by the same amount in opposite directions
     assert np.isclose(ell[0] + ell[1] - d[0] - d[1], -(ell[2] + ell[3] - d[2] - d[3]))
-    assert np.allclose(m.measurement_jacobian(c)[0], 0.5 * (
-        m.length_jacobian(c)[0] + m.length_jacobian(c)[1] - m.length_jacobian(c)[2]
-        - m.length_jacobian(c)[3]))  # fmt: skip
+    assert np.allclose(
+        m.measurement_jacobian(c)[0],
+        0.5
+        * (
+            m.length_jacobian(c)[0]
+            + m.length_jacobian(c)[1]
+            - m.length_jacobian(c)[2]
+            - m.length_jacobian(c)[3]
+        ),
+    )
