@@ -83,7 +83,7 @@ def build_mjspec(spec: RobotSpec, timestep: float = 1e-3) -> tuple[mujoco.MjSpec
     # torsionally stiff: a universal joint (hinges about x then y) per element, no twist;
     # compliant: a ball joint, whose rotation-vector strain is exact for constant curvature
     # and twist (three hinges in sequence are not, and cost first-order accuracy in h)
-    axes = "xy" if spec.torsion == "stiff" else "ball"
+    axes = {"stiff": "xy", "planar": "y", "compliant": "ball"}[spec.torsion]
     info = BuildInfo(b, mids, [], [], spec.disk_positions.copy(), joint_axes=axes)
     if axes == "ball":
         info.torsion_delta = kt - kb

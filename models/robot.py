@@ -82,6 +82,8 @@ class VirtualRobot:
         self._g0 = m.opt.gravity.copy()
         self._rng = np.random.default_rng(spec.encoder.seed if seed is None else seed)
         self.loads: list[Load] = []
+        self.max_joint_step = 0.1  # rad per Newton iteration (trust region)
+        self._smooth_eps = 0.0
         self._bias = np.zeros(m.nv)
         ball = np.flatnonzero(m.jnt_type == mujoco.mjtJoint.mjJNT_BALL)
         self._ball_q = (m.jnt_qposadr[ball][:, None] + np.arange(4)).astype(int)
@@ -107,6 +109,9 @@ class VirtualRobot:
         self._spring = {ln: act(a) for ln, a in self.info.spring_actuators.items()}
         self._servo = {lp: act(a) for lp, a in self.info.loop_actuators.items()}
         self._base_act = act(self.info.base_actuator) if self.info.base_actuator else None
+        self._servo_ids = np.array(list(self._servo.values()), dtype=int)
+        self._servo_ten = np.array([self._loop[lp] for lp in self._servo], dtype=int)
+        self._servo_kp = m.actuator_gainprm[self._servo_ids, 0].copy()
         self._channel_names = [ch.name for ch in spec.channels()]
         self.capstan_angles = np.zeros(len(spec.actuation.capstans))
         self.base_angle = 0.0
@@ -291,7 +296,22 @@ class VirtualRobot:
         r = d.qfrc_passive + d.qfrc_actuator + d.qfrc_applied - self._bias
         if self._ball_q.size:
             r += self.torsion_correction(q)
+        if self._smooth_eps > 0 and self._servo_ids.size:
+            r += self._smoothed_servo_change()
         return r
+
+    def _smoothed_servo_change(self) -> np.ndarray:
+        """Replace each pull-only servo's clamp max(0, x) (x = kp (length - target)) by the
+        softplus eps log(1 + exp(x / eps)) while settle() homes in on the slack/taut switch;
+        the final Newton pass runs with eps = 0, MuJoCo's own force."""
+        m, d = self.model, self.data
+        a = self._servo_ids
+        eps = self._smooth_eps
+        x = self._servo_kp * (d.ten_length[self._servo_ten] - d.ctrl[a])
+        smooth = eps * np.logaddexp(0.0, x / eps)
+        f_new = -np.minimum(smooth, -m.actuator_forcerange[a, 0])  # keep any tension limit
+        J = d.ten_J.reshape(m.ntendon, m.nv)[self._servo_ten]
+        return (f_new - d.actuator_force[a]) @ J
 
     def _newton(self, q, scale, tol, max_iter):
         """Newton on the joint manifold (ball joints move by mj_integratePos)."""
@@ -308,22 +328,18 @@ class VirtualRobot:
         for it in range(1, max_iter + 1):
             if np.max(np.abs(r)) <= tol:
                 return q, r, it - 1, True
-            K = np.empty((nv, nv))
-            e = np.zeros(nv)
-            for j in range(nv):
-                e[j] = eps
-                K[:, j] = (self._residual(moved(q, e), scale) - r) / eps
-                e[j] = 0.0
+            K = self._jacobian(q, r, scale, moved, eps)
             try:
                 dq = -np.linalg.solve(K, r)
             except np.linalg.LinAlgError:
                 return q, r, it, False
             if not np.all(np.isfinite(dq)):
                 return q, r, it, False
-            # limit the step: no joint turns more than 0.5 rad per iteration
+            # trust region: no joint turns more than 0.1 rad per iteration, so Newton stays on
+            # the branch it started on (a folded segment has spurious equilibria)
             big = np.max(np.abs(dq))
-            if big > 0.5:
-                dq *= 0.5 / big
+            if big > self.max_joint_step:
+                dq *= self.max_joint_step / big
             f0 = r @ r
             alpha = 1.0
             while alpha > 1e-4:
@@ -336,6 +352,17 @@ class VirtualRobot:
                 return q, r, it, False
             q, r = qn, rn
         return q, r, max_iter, bool(np.max(np.abs(r)) <= tol)
+
+    def _jacobian(self, q, r, scale, moved, eps):
+        """Forward-difference d residual / dq (nv, nv)."""
+        nv = self.model.nv
+        K = np.empty((nv, nv))
+        e = np.zeros(nv)
+        for j in range(nv):
+            e[j] = eps
+            K[:, j] = (self._residual(moved(q, e), scale) - r) / eps
+            e[j] = 0.0
+        return K
 
     def torsion_correction(self, qpos: np.ndarray) -> np.ndarray:
         """Generalised force (nv,) of the torsion stiffness beyond MuJoCo's isotropic ball
@@ -396,7 +423,7 @@ class VirtualRobot:
             target = min(1.0, lam + step)
             m.opt.gravity[:] = target * g
             d.ctrl[:] = ctrl0 + target * (ctrl - ctrl0)
-            qn, r, it, conv = self._newton(q, target, tol, max_iter)
+            qn, it, conv = self._solve_at(q, target, tol, max_iter)
             iters += it
             steps += 1
             if conv:
@@ -429,6 +456,32 @@ class VirtualRobot:
         d.qacc[:] = 0.0
         mujoco.mj_forward(m, d)
         return result
+
+    def _solve_at(self, q, scale, tol, max_iter):
+        """Newton at one load fraction.  Pull-only servos: first with their tension limit
+        lifted and their slack switch smoothed (eps in N, then 0), then with MuJoCo's exact
+        clamp.  A displacement command that would overload a tendon on the way clamps at the
+        limit, where the tangent loses kp and Newton stalls; lifting the limit avoids that
+        and the last pass restores it."""
+        if not self._servo_ids.size:
+            q, _, it, conv = self._newton(q, scale, tol, max_iter)
+            return q, it, conv
+        fr = self.model.actuator_forcerange
+        saved = fr[self._servo_ids, 0].copy()
+        total = 0
+        try:
+            fr[self._servo_ids, 0] = -1e12
+            for eps in (1.0, 1e-2, 0.0):
+                self._smooth_eps = eps
+                q, _, it, conv = self._newton(q, scale, tol, max_iter)
+                total += it
+                if not conv:
+                    return q, total, False
+        finally:
+            self._smooth_eps = 0.0
+            fr[self._servo_ids, 0] = saved
+        q, _, it, conv = self._newton(q, scale, tol, max_iter)
+        return q, total + it, conv
 
     def _ctrl_at_rest(self, q: np.ndarray) -> np.ndarray:
         """Controls that the current shape already balances, the start of load continuation:

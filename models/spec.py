@@ -344,7 +344,7 @@ class RobotSpec(_Spec):
     disk: DiskSpec | None = None
     extra: StiffnessSpec = field(default_factory=StiffnessSpec)
     elements: int = 5
-    torsion: Literal["compliant", "stiff"] = "compliant"
+    torsion: Literal["compliant", "stiff", "planar"] = "compliant"
     damping_time: float = field(default=0.02, metadata=q("time", 0, 10, unit="s"))
     lines: tuple[LineSpec, ...] = ()
     actuation: ActuationSpec = field(default_factory=ActuationSpec)
@@ -363,9 +363,10 @@ class RobotSpec(_Spec):
             )
         if not 1 <= self.elements <= 400:
             raise ValueError(f"RobotSpec.elements: must be in [1, 400], got {self.elements}")
-        if self.torsion not in ("compliant", "stiff"):
+        if self.torsion not in ("compliant", "stiff", "planar"):
             raise ValueError(
-                f"RobotSpec.torsion: must be 'compliant' or 'stiff', got {self.torsion}"
+                "RobotSpec.torsion: must be 'compliant', 'stiff' or 'planar' (bending about the "
+                f"local y axis only), got {self.torsion!r}"
             )
         d = np.asarray(self.disks, dtype=float)
         if d.size:
@@ -429,6 +430,11 @@ class RobotSpec(_Spec):
             raise ValueError(
                 "BasisSpec.orders: a torsionally stiff segment has no z curvature terms "
                 f"(orders[2] = 0), got {self.basis.orders}"
+            )
+        if self.torsion == "planar" and (self.basis.orders[0] or self.basis.orders[2]):
+            raise ValueError(
+                "BasisSpec.orders: a planar segment bends about y only (orders (0, n, 0)), "
+                f"got {self.basis.orders}"
             )
         if self.lines:
             make_basis(self.basis.kind, L, tuple(self.basis.orders))

@@ -1,0 +1,227 @@
+"""The paper's three robots as RobotSpecs.  Every number is derived here from the paper's text
+(section given); where the paper gives none, the assumption is stated beside it.  Each
+preset's README (``stringsense export-models``) repeats these derivations with their formulas.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+
+from sensing.paper import (
+    BELLOWS_KINEMATIC_RADIUS,
+    BELLOWS_LENGTH,
+    BELLOWS_STRING_RADIUS,
+    HELICAL_CHAR_LENGTH,
+    HELICAL_LENGTH,
+    HELICAL_ROUTING_RADIUS,
+    HELICAL_ROUTINGS,
+    ROUTINGS,
+    helical_twist_rate,
+)
+
+from .spec import (
+    ActuationSpec,
+    BasisSpec,
+    CapstanSpec,
+    DiskSpec,
+    EncoderSpec,
+    LineSpec,
+    LoopSpec,
+    PathSpec,
+    RobotSpec,
+    RodSpec,
+    StiffnessSpec,
+)
+
+# Nitinol (austenite): E = 75 GPa, nu = 0.33, rho = 6450 kg/m^3 (handbook values; the paper
+# gives the material, not its constants).
+NITINOL = dict(youngs_modulus=75e9, poisson=0.33, density=6450.0)
+DEG = math.pi / 180
+
+
+def planar(anchors=(2, 7, 10), radii=(0.06, -0.06, 0.075)) -> RobotSpec:
+    """Section IV: L = 0.3 m, 4 mm Nitinol rod, bending in the x-z plane only.
+
+    10 disks every 30 mm.  Lines at constant pitch radius r_x: the tendon at 0.25 L = 75 mm
+    anchored at the end disk (eq. 36 fixes r_x1 = 0.25, s_a1 = L); two strings at +-0.2 L =
+    60 mm anchored at disks 2 and 7 (s_a = 0.2 L and 0.7 L, the disks nearest Table I's optimum
+    0.200 L, 0.749 L).  Disks: 80 mm radius PLA, 2 mm thick (assumed; they must carry the
+    75 mm tendon hole).  No gravity: the paper's study applies only tip wrenches.
+    """
+    L = 0.3
+    n = 10
+    lines = []
+    names = ("string1", "string2", "tendon")
+    for name, a, r in zip(names, anchors, radii, strict=True):
+        lines.append(
+            LineSpec(
+                name=name,
+                path=PathSpec("constant", rx=r),
+                anchor_disk=a,
+                role="tendon" if name == "tendon" else "string",
+                preload=3.3 if name != "tendon" else 0.0,
+            )
+        )
+    return RobotSpec(
+        name="planar",
+        description="Section IV planar segment: 4 mm Nitinol rod, constant-pitch strings",
+        length=L,
+        rod=RodSpec(diameter=0.004, **NITINOL),
+        disks=tuple(L * k / n for k in range(1, n + 1)),
+        disk=DiskSpec(radius=0.08, thickness=0.002, density=1240.0),
+        elements=5,
+        torsion="planar",
+        lines=tuple(lines),
+        actuation=ActuationSpec(mode="tension", max_tension=300.0),
+        encoder=EncoderSpec(noise=1e-5),
+        basis=BasisSpec("chebyshev", (0, 3, 0)),
+        char_length=0.075,
+        gravity=False,
+    )
+
+
+def bellows(routing: str = "end disk") -> RobotSpec:
+    """Section V collaborative module: L = 300.65 mm, 5 intermediate disks and the end disk.
+
+    Bellows: 63 N m/deg in torsion, ~1950x stiffer than in bending, so one bellow bends with
+    63 / 1950 N m/deg = 1.851 N m/rad over L_s = L / 6; its rigidity is 1.851 * L_s = 0.0927
+    N m^2, added to the 4 mm Nitinol rod's EI = 0.942 N m^2.  Torsion is neglected (the paper's
+    own assumption), so each element is a universal joint.  Two capstans (assumed radius 20 mm,
+    lead 2.5 mm) drive 4 loops over idler pulleys at the 65.2 mm kinematic radius; 4 string
+    encoders (3.3 N constant-torque springs) in the end plate at 45, 135, 225, 315 deg.
+    Disks: 75 mm radius, 8 mm, an effective 1100 kg/m^3 for hollowed aluminium with
+    electronics, 0.155 kg each (assumed).  A revolute joint at the base tilts the segment.
+    """
+    if routing not in ROUTINGS:
+        raise ValueError(f"routing: must be one of {sorted(ROUTINGS)}, got {routing!r}")
+    L = BELLOWS_LENGTH
+    n = 6
+    Ls = L / n
+    k_bend = 63.0 / 1950.0 / DEG  # N m/rad per bellow
+    lines = [
+        LineSpec(
+            name=f"string{i + 1}",
+            path=PathSpec.polar(BELLOWS_STRING_RADIUS, a * DEG),
+            anchor_disk=d,
+            role="string",
+            mount="end",
+            preload=3.3,
+        )
+        for i, (a, d) in enumerate(zip((45, 135, 225, 315), ROUTINGS[routing], strict=True))
+    ]
+    half = 10.0
+    cols = {5: -half, 6: half, 7: 90 - half, 8: 90 + half,
+            9: 180 - half, 10: 180 + half, 11: 270 - half, 12: 270 + half}
+    lines += [
+        LineSpec(
+            name=f"tendon{k}",
+            path=PathSpec.polar(BELLOWS_KINEMATIC_RADIUS, a * DEG),
+            anchor_disk=n,
+            role="tendon",
+        )
+        for k, a in cols.items()
+    ]
+    loops = (
+        LoopSpec("loop5_6", "tendon5", "tendon6"),
+        LoopSpec("loop9_10", "tendon9", "tendon10"),
+        LoopSpec("loop7_8", "tendon7", "tendon8"),
+        LoopSpec("loop11_12", "tendon11", "tendon12"),
+    )
+    cap = dict(radius=0.02, lead=0.0025, max_angle=900 * DEG, stiffness=5e5, max_tension=3000.0,
+               pretension=20.0)
+    capstans = (
+        CapstanSpec("capstan1", haul=("loop5_6",), payout=("loop9_10",), **cap),
+        CapstanSpec("capstan2", haul=("loop11_12",), payout=("loop7_8",), **cap),
+    )
+    return RobotSpec(
+        name="bellows",
+        description=f"Section V collaborative module, {routing} routing",
+        length=L,
+        rod=RodSpec(diameter=0.004, **NITINOL),
+        disks=tuple(L * k / n for k in range(1, n + 1)),
+        disk=DiskSpec(radius=0.075, thickness=0.008, density=1100.0),
+        extra=StiffnessSpec(bending=k_bend * Ls, torsion=63.0 / DEG * Ls),
+        elements=8,
+        torsion="stiff",
+        lines=tuple(lines),
+        actuation=ActuationSpec(mode="capstan", loops=loops, capstans=capstans, base_joint=True),
+        encoder=EncoderSpec(noise=1e-5),
+        basis=BasisSpec("chebyshev", (3, 3, 0)),
+        char_length=BELLOWS_KINEMATIC_RADIUS,
+        gravity=True,
+    )
+
+
+def soft_helical(routing: str = "end disk", n_skip: float = 1.0) -> RobotSpec:
+    """Section VI soft segment: 293 mm Nitinol rod, 10 disks of 37.5 mm radius, 32 holes.
+
+    Stiffness: the worst combined load, 300 N more on one tendon at 30 mm (9 N m) plus 4 N m
+    plus 20 N at the 0.293 m tip (5.9 N m), must bend a 29.3 mm subsegment at most 10 deg
+    (u <= 5.96 1/m): EI >= 18.9 / 5.96 = 3.2 N m^2.  The 4 mm rod gives 0.94; the silicone
+    cover adds 2.56 (EI = 3.5 N m^2).  Twist: 7.5 deg per subsegment (4.47 1/m) under about
+    7 N m of axial torque needs GJ >= 1.6 N m^2; the rod gives 0.71, the silicone 1.5 more.
+    Tendons (straight, 30 mm, 0/90 deg at disk 10, 180/270 deg at disk 7, Section VI) and 4
+    helical strings (30 mm, n = 1 hole per disk, anchors from this project's eq. 27 search).
+    Disks 5 mm thick, 1500 kg/m^3 effective with their silicone (assumed).
+    """
+    if routing not in HELICAL_ROUTINGS:
+        raise ValueError(f"routing: must be one of {sorted(HELICAL_ROUTINGS)}, got {routing!r}")
+    L = HELICAL_LENGTH
+    n = 10
+    R = HELICAL_ROUTING_RADIUS
+    w = helical_twist_rate(n_skip)
+    lines = [
+        LineSpec(
+            name=f"tendon{i + 1}",
+            path=PathSpec.polar(R, a * DEG),
+            anchor_disk=d,
+            role="tendon",
+            preload=25.0,
+        )
+        for i, (a, d) in enumerate(zip((0, 90, 180, 270), (10, 10, 7, 7), strict=True))
+    ]
+    lines += [
+        LineSpec(
+            name=f"string{i + 1}",
+            path=PathSpec("helical", radius=R, twist_rate=w, phase=a * DEG),
+            anchor_disk=d,
+            role="string",
+            preload=3.3,
+        )
+        for i, (a, d) in enumerate(
+            zip((45, 135, 225, 315), HELICAL_ROUTINGS[routing], strict=True)
+        )
+    ]
+    return RobotSpec(
+        name="soft_helical",
+        description=f"Section VI soft segment with helical strings, {routing} routing",
+        length=L,
+        rod=RodSpec(diameter=0.004, **NITINOL),
+        disks=tuple(L * k / n for k in range(1, n + 1)),
+        disk=DiskSpec(radius=0.0375, thickness=0.005, density=1500.0),
+        extra=StiffnessSpec(bending=2.56, torsion=1.5),
+        elements=5,
+        torsion="compliant",
+        lines=tuple(lines),
+        actuation=ActuationSpec(mode="tension", max_tension=400.0),
+        encoder=EncoderSpec(noise=1e-5),
+        basis=BasisSpec("chebyshev", (3, 3, 2)),
+        char_length=HELICAL_CHAR_LENGTH,
+        gravity=True,
+    )
+
+
+PRESETS: dict[str, Callable[[], RobotSpec]] = {
+    "planar": planar,
+    "bellows": bellows,
+    "soft_helical": soft_helical,
+}
+
+
+def preset(name: str) -> RobotSpec:
+    """A preset by name; an unknown name lists the valid ones."""
+    try:
+        return PRESETS[name]()
+    except KeyError:
+        raise ValueError(f"preset: unknown {name!r}; valid presets: {sorted(PRESETS)}") from None
