@@ -111,8 +111,16 @@ def bellows(routing: str = "end disk") -> RobotSpec:
         for i, (a, d) in enumerate(zip((45, 135, 225, 315), ROUTINGS[routing], strict=True))
     ]
     half = 10.0
-    cols = {5: -half, 6: half, 7: 90 - half, 8: 90 + half,
-            9: 180 - half, 10: 180 + half, 11: 270 - half, 12: 270 + half}
+    cols = {
+        5: -half,
+        6: half,
+        7: 90 - half,
+        8: 90 + half,
+        9: 180 - half,
+        10: 180 + half,
+        11: 270 - half,
+        12: 270 + half,
+    }
     lines += [
         LineSpec(
             name=f"tendon{k}",
@@ -128,8 +136,14 @@ def bellows(routing: str = "end disk") -> RobotSpec:
         LoopSpec("loop7_8", "tendon7", "tendon8"),
         LoopSpec("loop11_12", "tendon11", "tendon12"),
     )
-    cap = dict(radius=0.02, lead=0.0025, max_angle=900 * DEG, stiffness=5e5, max_tension=3000.0,
-               pretension=20.0)
+    cap = dict(
+        radius=0.02,
+        lead=0.0025,
+        max_angle=900 * DEG,
+        stiffness=5e5,
+        max_tension=3000.0,
+        pretension=20.0,
+    )
     capstans = (
         CapstanSpec("capstan1", haul=("loop5_6",), payout=("loop9_10",), **cap),
         CapstanSpec("capstan2", haul=("loop11_12",), payout=("loop7_8",), **cap),
@@ -189,9 +203,7 @@ def soft_helical(routing: str = "end disk", n_skip: float = 1.0) -> RobotSpec:
             role="string",
             preload=3.3,
         )
-        for i, (a, d) in enumerate(
-            zip((45, 135, 225, 315), HELICAL_ROUTINGS[routing], strict=True)
-        )
+        for i, (a, d) in enumerate(zip((45, 135, 225, 315), HELICAL_ROUTINGS[routing], strict=True))
     ]
     return RobotSpec(
         name="soft_helical",

@@ -231,7 +231,7 @@ class VirtualRobot:
                 parent = self.mount_body if j == 0 else int(self.link_body[j - 1])
                 off = js[j] - (0.0 if j == 0 else js[j - 1])
                 halves = [
-                    Load(parent, f / 2, mo / 2, [*pt, 0, 0, off], frame, name),
+                    Load(parent, f / 2, mo / 2, pt + np.array([0.0, 0.0, off]), frame, name),
                     Load(int(self.link_body[j]), f / 2, mo / 2, pt.copy(), frame, name),
                 ]
                 self.loads.extend(halves)
@@ -316,7 +316,6 @@ class VirtualRobot:
     def _newton(self, q, scale, tol, max_iter):
         """Newton on the joint manifold (ball joints move by mj_integratePos)."""
         m = self.model
-        nv = m.nv
         eps = 1e-7
         r = self._residual(q, scale)
 
