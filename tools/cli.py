@@ -11,6 +11,7 @@ from importlib.metadata import PackageNotFoundError, version
 COMMANDS: dict[str, tuple[str, str]] = {
     "demo": ("tools.demo", "run the default job on the default preset and print its table"),
     "bench": ("tools.bench", "run a benchmark suite and print medians beside their baselines"),
+    "export-models": ("tools.export_models", "write the presets' MuJoCo folders (models/<preset>)"),
 }
 
 

@@ -1,0 +1,18 @@
+<mujoco model="planar scene">
+  <include file="robot.xml"/>
+  <statistic center="0 0 0.1500" extent="0.3600"/>
+  <visual>
+    <headlight diffuse="0.6 0.6 0.6" ambient="0.3 0.3 0.3" specular="0 0 0"/>
+    <global azimuth="120" elevation="-20"/>
+  </visual>
+  <asset>
+    <texture type="2d" name="grid" builtin="checker" rgb1="0.2 0.3 0.4" rgb2="0.1 0.2 0.3"
+             width="512" height="512"/>
+    <material name="grid" texture="grid" texrepeat="8 8" reflectance="0.1"/>
+  </asset>
+  <worldbody>
+    <light pos="0 0 0.9000" dir="0 0 -1" directional="true"/>
+    <geom name="floor" type="plane" size="0.600 0.600 0.05" pos="0 0 -0.0030"
+          material="grid" contype="0" conaffinity="0"/>
+  </worldbody>
+</mujoco>
