@@ -276,7 +276,7 @@ class VirtualRobot:
             f, mo = (R @ ld.force, R @ ld.moment) if ld.frame == "body" else (ld.force, ld.moment)
             mujoco.mj_applyFT(self.model, d, scale * f, scale * mo, p, ld.body, d.qfrc_applied)
 
-    def _residual(self, q: np.ndarray, scale: float) -> np.ndarray:
+    def _residual(self, q: np.ndarray, scale: float, correction: bool = True) -> np.ndarray:
         """qfrc_smooth at zero velocity without the mass matrix: passive + actuator + applied
         - bias (gravity), from the position-stage functions only.  mj_forward would also
         factor the dense chain's mass matrix, 10x the cost of the rest, and Newton needs nv
@@ -294,7 +294,7 @@ class VirtualRobot:
         self._apply(scale)
         mujoco.mj_rne(m, d, 0, self._bias)
         r = d.qfrc_passive + d.qfrc_actuator + d.qfrc_applied - self._bias
-        if self._ball_q.size:
+        if correction and self._ball_q.size:
             r += self.torsion_correction(q)
         if self._smooth_eps > 0 and self._servo_ids.size:
             r += self._smoothed_servo_change()
@@ -314,7 +314,14 @@ class VirtualRobot:
         return (f_new - d.actuator_force[a]) @ J
 
     def _newton(self, q, scale, tol, max_iter):
-        """Newton on the joint manifold (ball joints move by mj_integratePos)."""
+        """Newton on the joint manifold (ball joints move by mj_integratePos).
+
+        The finite-difference Jacobian (nv residuals) is computed at the start and whenever
+        a step fails; in between, Broyden's rank-one update keeps it current at the cost of
+        one residual per iteration (superlinear instead of quadratic convergence).  With
+        pull-only servos, whose slack switch a secant cannot follow, it is recomputed at every
+        iteration.
+        """
         m = self.model
         eps = 1e-7
         r = self._residual(q, scale)
@@ -324,16 +331,24 @@ class VirtualRobot:
             mujoco.mj_integratePos(m, q1, dq, 1.0)
             return q1
 
+        K, fresh = None, False
         for it in range(1, max_iter + 1):
             if np.max(np.abs(r)) <= tol:
                 return q, r, it - 1, True
-            K = self._jacobian(q, r, scale, moved, eps)
+            if K is None:
+                K, fresh = self._jacobian(q, r, scale, moved, eps), True
             try:
                 dq = -np.linalg.solve(K, r)
             except np.linalg.LinAlgError:
-                return q, r, it, False
+                if fresh:
+                    return q, r, it, False
+                K = None
+                continue
             if not np.all(np.isfinite(dq)):
-                return q, r, it, False
+                if fresh:
+                    return q, r, it, False
+                K = None
+                continue
             # trust region: no joint turns more than 0.1 rad per iteration, so Newton stays on
             # the branch it started on (a folded segment has spurious equilibria)
             big = np.max(np.abs(dq))
@@ -348,19 +363,40 @@ class VirtualRobot:
                     break
                 alpha *= 0.5
             else:
-                return q, r, it, False
+                if fresh:
+                    return q, r, it, False
+                K = None  # the updated Jacobian misled the step: recompute it
+                continue
+            step = alpha * dq
+            if self._servo_ids.size:
+                K = None  # pull-only servos switch on and off: keep the true tangent
+            else:
+                K = K + np.outer(rn - r - K @ step, step) / (step @ step)
+            fresh = False
             q, r = qn, rn
         return q, r, max_iter, bool(np.max(np.abs(r)) <= tol)
 
     def _jacobian(self, q, r, scale, moved, eps):
-        """Forward-difference d residual / dq (nv, nv)."""
+        """Forward-difference d residual / dq (nv, nv).  The torsion correction acts on each
+        ball joint alone, so its block-diagonal part comes from 3 perturbations of all joints
+        at once instead of nv."""
         nv = self.model.nv
         K = np.empty((nv, nv))
         e = np.zeros(nv)
+        corr0 = self.torsion_correction(q) if self._ball_q.size else None
+        base = r - corr0 if corr0 is not None else r
         for j in range(nv):
             e[j] = eps
-            K[:, j] = (self._residual(moved(q, e), scale) - r) / eps
+            K[:, j] = (self._residual(moved(q, e), scale, correction=False) - base) / eps
             e[j] = 0.0
+        if corr0 is not None:
+            D = self._ball_d
+            for k in range(3):
+                e[:] = 0.0
+                e[D[:, k]] = eps
+                col = (self.torsion_correction(moved(q, e)) - corr0) / eps
+                for i in range(3):
+                    K[D[:, i], D[:, k]] += col[D[:, i]]
         return K
 
     def torsion_correction(self, qpos: np.ndarray) -> np.ndarray:

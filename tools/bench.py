@@ -179,8 +179,126 @@ def _sensing_text(doc: dict) -> str:
     )
 
 
+def bench_models(repeats: int = 7, quick: bool = False) -> dict:
+    """SoRoSim statics (tip error vs the published MuJoCo rod), settle() time against damped
+    dynamics relaxation on the same case, and the mj_step rate of every preset."""
+    import mujoco
+
+    from models.presets import PRESETS
+    from models.reference import PUBLISHED, compare, load_cases, rod_spec, run_case
+    from models.robot import VirtualRobot
+
+    doc: dict = {"suite": "models", "repeats": repeats, "sorosim": [], "settle": {}, "step": {}}
+    stride = 25 if quick else 1
+    for rod in ("steel", "tpu"):
+        cases = load_cases(rod)
+        for n in (25, 50, 100):
+            t0 = time.perf_counter()
+            out = compare(rod, n, cases, indices=range(0, len(cases), stride))
+            out["seconds"] = time.perf_counter() - t0
+            out["published_mean_pct"], out["published_max_pct"] = PUBLISHED[rod][n]
+            doc["sorosim"].append(out)
+    # settle() on one 50-link steel case vs relaxing the same case with damped mj_step
+    cases = load_cases("steel")
+    robot = VirtualRobot(rod_spec("steel", 50))
+    times = []
+    for i in range(repeats):
+        t0 = time.perf_counter()
+        run_case(robot, cases[i])
+        times.append(time.perf_counter() - t0)
+    doc["settle"]["median_ms_50_links"] = 1e3 * float(np.median(times))
+    c = cases[0]
+    tip_static = run_case(robot, c)[-1]
+    relax = VirtualRobot(rod_spec("steel", 50))
+    relax.reset()
+    relax.set_gravity(c.gravity)
+    L = relax.spec.length
+    relax.apply_load(c.mid_force, c.mid_moment, s=L / 2)
+    relax.apply_load(c.tip_force, c.tip_moment, s=L)
+    t0 = time.perf_counter()
+    steps = 0
+    while steps < 20000:
+        relax.step(100)
+        steps += 100
+        if np.max(np.abs(relax.data.qvel)) < 1e-6:
+            break
+    doc["settle"]["relaxation_ms"] = 1e3 * (time.perf_counter() - t0)
+    doc["settle"]["relaxation_steps"] = steps
+    tip_relax = relax.backbone_points([L], frame="world")[0]
+    doc["settle"]["relaxation_tip_difference_m"] = float(np.linalg.norm(tip_relax - tip_static))
+    doc["settle"]["speedup_vs_relaxation"] = (
+        doc["settle"]["relaxation_ms"] / doc["settle"]["median_ms_50_links"]
+    )
+    for name, fn in PRESETS.items():
+        r = VirtualRobot(fn())
+        m, d = r.model, r.data
+
+        def steps100(m=m, d=d):
+            for _ in range(100):
+                mujoco.mj_step(m, d)
+            return 100
+
+        def forwards100(m=m, d=d):
+            for _ in range(100):
+                mujoco.mj_forward(m, d)
+            return 100
+
+        doc["step"][name] = {
+            "nv": int(m.nv),
+            "mj_step_per_s": median_rate(steps100, repeats),
+            "mj_forward_per_s": median_rate(forwards100, repeats),
+        }
+    return doc
+
+
+def _models_text(doc: dict) -> str:
+    rows = [
+        (
+            f"{o['rod']} N={o['elements']}",
+            o["cases"],
+            f"{o['tip_mean_pct']:.3f}",
+            f"{o['tip_max_pct']:.3f}",
+            o["published_mean_pct"],
+            "-" if o["published_max_pct"] is None else o["published_max_pct"],
+            len(o["failed"]),
+        )
+        for o in doc["sorosim"]
+    ]
+    a = format_table(
+        ["rod", "cases", "tip mean %L", "tip max %L", "published mean", "published max", "failed"],
+        rows,
+        title="SoRoSim statics: tip position error, % of rod length",
+    )
+    st = doc["settle"]
+    b = format_table(
+        ["statics", "value"],
+        [
+            ("settle() median, 50-link steel rod (ms)", st["median_ms_50_links"]),
+            ("damped mj_step relaxation, same case (ms)", st["relaxation_ms"]),
+            ("relaxation steps", st["relaxation_steps"]),
+            ("speed-up of settle() over relaxation", st["speedup_vs_relaxation"]),
+            ("tip difference relaxation vs settle (m)", st["relaxation_tip_difference_m"]),
+        ],
+    )
+    c = format_table(
+        ["preset", "nv", "mj_step /s", "mj_forward /s", "step / forward"],
+        [
+            (
+                k,
+                v["nv"],
+                v["mj_step_per_s"],
+                v["mj_forward_per_s"],
+                v["mj_step_per_s"] / v["mj_forward_per_s"],
+            )
+            for k, v in doc["step"].items()
+        ],
+    )
+    return "\n\n".join([a, b, c])
+
+
 SUITES: dict[str, tuple[Callable[..., dict], Callable[[dict], str]]] = {
     "sensing": (bench_sensing, _sensing_text),
+    "models": (bench_models, _models_text),
 }
 
 
