@@ -1,9 +1,11 @@
-"""``stringsense demo``: the smallest real end-to-end job the project can do today.
+"""``stringsense demo``: the virtual robot and the estimator end to end on the default preset.
 
-Samples admissible shapes of the paper's Section VI segment, reads its 8 channels with the
-12-bit encoder noise of Section V, reconstructs each shape with the full model (4 tendons + 4
-helical strings, 8 Chebyshev modes) and with the tendon-only baseline, and prints the
-end-disk and disk-4 errors in the paper's mean (max) form.
+The soft helical segment of Section VI is bent by its tendons in 8 directions at two tension
+levels, with and without a world-frame tip wrench; MuJoCo settles each configuration, the
+encoders report (12-bit quantisation and noise from the preset), and the shape is estimated
+from those readings alone with the full model (4 tendons + 4 helical strings, 8 Chebyshev
+modes, warm-started) and with the tendon-only baseline (4 modes).  The table gives the errors
+at the end disk and disk 4 in the paper's mean (max) form (Table VI).
 """
 
 from __future__ import annotations
@@ -13,78 +15,122 @@ import time
 
 import numpy as np
 
-from sensing import angle_error, position_error
-from sensing.paper import HELICAL_DISKS, HELICAL_LENGTH, helical_segment
+from models.presets import PRESETS, preset
+from models.robot import SettleError, VirtualRobot
+from sensing import ChebyshevBasis, SensingModel, angle_error, position_error
 
-from .bench import sample_helical
 from .output import emit, format_table
 
-# 12-bit magnetic encoder on a 12 mm capstan (Section V): one count is pi * 12 mm / 4096.
-ENCODER_RESOLUTION = np.pi * 0.012 / 4096
+WRENCHES = {
+    "none": ((0, 0, 0), (0, 0, 0)),
+    "+20 N x": ((20.0, 0, 0), (0, 0, 0)),
+    "-20 N y": ((0, -20.0, 0), (0, 0, 0)),
+    "+4 N m z": ((0, 0, 0), (0, 0, 4.0)),
+}
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--shapes", type=int, default=200, help="number of sampled shapes")
-    p.add_argument("--seed", type=int, default=0, help="random seed")
     p.add_argument(
-        "--noise",
-        type=float,
-        default=ENCODER_RESOLUTION / np.sqrt(12),
-        help="encoder noise std per channel, m (default: 12-bit quantisation)",
+        "--preset",
+        default="soft_helical",
+        choices=["soft_helical"],
+        help="robot preset (the demo's load set is Section VI's)",
     )
+    p.add_argument(
+        "--levels",
+        type=float,
+        nargs="+",
+        default=[100.0, 300.0],
+        help="extra tendon tension levels above the 25 N preload, N",
+    )
+    p.add_argument("--seed", type=int, default=0, help="encoder noise seed")
     p.add_argument("--json", action="store_true", help="print one JSON document instead")
 
 
+def configurations(levels):
+    """(tendon tensions (4,), wrench name) for 8 bending directions x levels x wrenches."""
+    out = []
+    for k in range(8):
+        a = k * np.pi / 4
+        w = np.maximum(0.0, np.cos(a - np.radians([0, 90, 180, 270])))
+        for extra in levels:
+            for name in WRENCHES:
+                out.append((25.0 + extra * w, name))
+    return out
+
+
 def run(args: argparse.Namespace) -> int:
-    if args.shapes < 1:
-        raise ValueError(f"--shapes: must be >= 1, got {args.shapes}")
-    if not args.noise >= 0:
-        raise ValueError(f"--noise: must be >= 0 m, got {args.noise}")
-    full = helical_segment()
-    base = helical_segment(strings=False)
-    C = sample_helical(full, args.shapes, seed=args.seed)
-    rng = np.random.default_rng(args.seed + 1)
-    ds = HELICAL_LENGTH / HELICAL_DISKS
-    s = np.array([4 * ds, HELICAL_LENGTH])
-    T_true = full.frames(C, s)
-    Y = full.measure(C) + rng.normal(scale=args.noise, size=(len(C), full.n_channels))
+    if args.preset not in PRESETS:
+        raise ValueError(f"--preset: unknown {args.preset!r}; valid: {sorted(PRESETS)}")
+    if not args.levels or any(not 0 <= t <= 375 for t in args.levels):
+        raise ValueError("--levels: each extra tension must be in [0, 375] N")
+    spec = preset(args.preset)
+    robot = VirtualRobot(spec, seed=args.seed)
+    full = spec.sensing_model()
+    n_str = sum(ln.role == "string" for ln in spec.lines)
+    base = SensingModel(
+        ChebyshevBasis(length=spec.length, orders=(2, 2, 0)),
+        spec.sensing_lines(),
+        channels=spec.channels(use_strings=False),
+    )
+    s = np.array([spec.disks[3], spec.length])
+    rows_full, rows_base, skipped, not_conv = [], [], [], 0
+    c_prev = None
+    t_est = 0.0
     t0 = time.perf_counter()
-    est, failed = [], 0
-    for y in Y:  # independent shapes: each solve starts from the straight configuration
-        r = full.solve(y)
-        failed += not r.converged
-        est.append(r.c)
-    dt = (time.perf_counter() - t0) / len(Y)
-    T_full = full.frames(np.array(est), s)
-    est_b = [base.solve(y[:4]).c for y in Y]
-    T_base = base.frames(np.array(est_b), s)
+    for i, (tensions, wrench) in enumerate(configurations(args.levels)):
+        robot.clear_loads()
+        f, mo = WRENCHES[wrench]
+        robot.apply_load(force=f, moment=mo, disk=len(spec.disks))
+        robot.actuate(tensions=tensions)
+        try:
+            robot.settle()
+        except SettleError as exc:
+            skipped.append((i, str(exc)))
+            continue
+        y = robot.read().channels
+        t1 = time.perf_counter()
+        est = full.solve(y, c0=c_prev)
+        t_est += time.perf_counter() - t1
+        not_conv += not est.converged
+        c_prev = est.c
+        est_b = base.solve(y[n_str:])
+        truth = robot.disk_poses()[[3, len(spec.disks) - 1]]
+        for rows, model, c in ((rows_full, full, est.c), (rows_base, base, est_b.c)):
+            T = model.frames(c, s)
+            rows.append(
+                np.r_[
+                    1e3 * position_error(truth[:, :3, 3], T[:, :3, 3]),
+                    np.degrees(angle_error(truth[:, :3, :3], T[:, :3, :3])),
+                ]
+            )
+    wall = time.perf_counter() - t0
+    n = len(rows_full)
+    if n == 0:
+        raise RuntimeError("demo: no configuration settled")
+    keys = ["p_e(L) mm", "p_e(s4) mm", "theta_e(L) deg", "theta_e(s4) deg"]
+    order = [1, 0, 3, 2]
     doc = {
-        "preset": "soft_helical (sensing model, Section VI)",
-        "shapes": len(C),
-        "noise_m": args.noise,
-        "solve_ms_mean": 1e3 * dt,
-        "not_converged": failed,
+        "preset": spec.name,
+        "configurations": n,
+        "skipped": skipped,
+        "solve_ms_mean": 1e3 * t_est / n,
+        "not_converged": not_conv,
+        "seconds": wall,
         "errors": {},
     }
-    rows = []
-    for name, T in (("strings + tendons", T_full), ("tendons only", T_base)):
-        pe = 1e3 * position_error(T_true[..., :3, 3], T[..., :3, 3])
-        th = np.rad2deg(angle_error(T_true[..., :3, :3], T[..., :3, :3]))
-        cell = {
-            "p_e(L) mm": (pe[:, 1].mean(), pe[:, 1].max()),
-            "p_e(s4) mm": (pe[:, 0].mean(), pe[:, 0].max()),
-            "theta_e(L) deg": (th[:, 1].mean(), th[:, 1].max()),
-            "theta_e(s4) deg": (th[:, 0].mean(), th[:, 0].max()),
+    table = []
+    for label, rows in (("strings + tendons", rows_full), ("tendons only", rows_base)):
+        E = np.array(rows)[:, order]
+        doc["errors"][label] = {
+            k: {"mean": float(E[:, j].mean()), "max": float(E[:, j].max())}
+            for j, k in enumerate(keys)
         }
-        doc["errors"][name] = {k: {"mean": a, "max": b} for k, (a, b) in cell.items()}
-        rows.append([name] + [f"{a:.3g} ({b:.3g})" for a, b in cell.values()])
-    text = format_table(
-        ["model", "p_e(L) mm", "p_e(s4) mm", "theta_e(L) deg", "theta_e(s4) deg"],
-        rows,
-        title=(
-            f"Section VI segment, {len(C)} admissible shapes, noise {args.noise * 1e6:.1f} um:"
-            f" mean (max); solve {1e3 * dt:.3f} ms each, {failed} not converged"
-        ),
+        table.append([label] + [f"{E[:, j].mean():.3g} ({E[:, j].max():.3g})" for j in range(4)])
+    title = (
+        f"{spec.name}: {n} settled configurations ({len(skipped)} skipped), mean (max); "
+        f"estimation {doc['solve_ms_mean']:.3f} ms each, {not_conv} not converged, "
+        f"{wall:.1f} s in all"
     )
-    emit(doc, text, args.json)
-    return 0 if failed == 0 else 1
+    emit(doc, format_table(["model", *keys], table, title=title), args.json)
+    return 0 if not_conv == 0 else 1

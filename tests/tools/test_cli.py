@@ -39,12 +39,14 @@ def test_every_subcommand_help_shows_defaults(name, capsys):
 
 
 def test_demo_json_is_one_document(capsys):
-    assert main(["demo", "--shapes", "20", "--json"]) == 0
+    assert main(["demo", "--levels", "300", "--json"]) == 0
     doc = json.loads(capsys.readouterr().out)
     full = doc["errors"]["strings + tendons"]
     base = doc["errors"]["tendons only"]
+    assert doc["configurations"] == 32 and doc["skipped"] == []
     # the strings make the estimate far better than the tendons alone (paper Table VI)
-    assert full["p_e(L) mm"]["max"] * 4 < base["p_e(L) mm"]["max"]
+    assert full["p_e(L) mm"]["max"] * 3 < base["p_e(L) mm"]["max"]
+    assert full["p_e(L) mm"]["mean"] < 5.0
     assert doc["not_converged"] == 0
 
 
@@ -57,5 +59,18 @@ def test_bench_sensing_quick_json(capsys):
 
 
 def test_bad_argument_is_reported(capsys):
-    assert main(["demo", "--shapes", "0"]) == 2
-    assert "--shapes" in capsys.readouterr().err
+    assert main(["demo", "--levels", "1000"]) == 2
+    assert "--levels" in capsys.readouterr().err
+
+
+def test_readme_sensing_example_runs():
+    """The README's code block is real code."""
+    import pathlib
+    import re
+
+    text = (pathlib.Path(__file__).resolve().parents[2] / "README.md").read_text()
+    code = re.search(r"```python\n(.*?)```", text, re.S).group(1)
+    ns: dict = {}
+    exec(code, ns)
+    assert ns["est"].converged
+    assert abs(ns["est"].c - ns["c"]).max() < 1e-9
