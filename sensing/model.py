@@ -72,6 +72,18 @@ class SolveResult:
         return bool(self.cusp_margin > 0)
 
 
+@dataclass
+class BatchSolveResult:
+    """Result of :meth:`SensingModel.solve_batch`: one row per problem."""
+
+    c: np.ndarray  # (B, m)
+    converged: np.ndarray  # (B,) bool, also False where J has lost rank
+    residual: np.ndarray  # (B, n) m
+    iterations: np.ndarray  # (B,)
+    cusp_margin: np.ndarray  # (B,)
+    noise_amplification: np.ndarray  # (B,)
+
+
 class NotConverged(RuntimeError):
     """Raised by callers that asked for a converged solution and did not get one."""
 
@@ -429,6 +441,79 @@ class SensingModel:
         if margin <= 0:
             message += "; the solution violates the no-cusp constraint (eq. 14)"
         return SolveResult(c, converged, resid, it, message, float(margin), aleph)
+
+    def solve_batch(
+        self,
+        measured: np.ndarray,
+        c0: np.ndarray | None = None,
+        *,
+        xtol: float = 1e-11,
+        ftol: float = 1e-14,
+        max_iter: int = 60,
+    ) -> BatchSolveResult:
+        """Eq. 16 for B measurement vectors at once: measured (B, n) -> c (B, m).
+
+        The same Gauss-Newton / Levenberg-Marquardt iteration as :meth:`solve`, every problem
+        with its own damping and convergence flag, all advanced by batched numpy calls (the
+        per-call overhead that bounds a single solve is paid once per iteration for the batch).
+        """
+        Y = np.atleast_2d(self._check_measured(measured))
+        B, m = Y.shape[0], self.m
+        C = np.zeros((B, m)) if c0 is None else np.array(np.broadcast_to(c0, (B, m)), float)
+        if not np.all(np.isfinite(C)):
+            raise ValueError("c0: the warm start must be finite")
+        F, J = self._measure_and_jacobian(C)
+        R = F - Y
+        cost = np.einsum("bi,bi->b", R, R)
+        lam = np.zeros(B)
+        active = np.ones(B, dtype=bool)
+        conv = np.zeros(B, dtype=bool)
+        iters = np.zeros(B, dtype=int)
+        eye = np.eye(m)
+        for _ in range(max_iter):
+            done = active & (cost <= ftol * ftol)
+            conv |= done
+            active &= ~done
+            idx = np.flatnonzero(active)
+            if idx.size == 0:
+                break
+            Ja, Ra, la = J[idx], R[idx], lam[idx]
+            H = np.swapaxes(Ja, -1, -2) @ Ja
+            H = H + (la[:, None, None] * (H * eye + 1e-12 * eye))
+            g = np.einsum("bij,bi->bj", Ja, Ra)
+            try:
+                dc = -np.linalg.solve(H, g[..., None])[..., 0]
+            except np.linalg.LinAlgError:
+                dc = -np.einsum("bij,bj->bi", np.linalg.pinv(H), g)
+            Cn = C[idx] + dc
+            Fn, Jn = self._measure_and_jacobian(Cn)
+            Rn = Fn - Y[idx]
+            cn = np.einsum("bi,bi->b", Rn, Rn)
+            small = np.einsum("bi,bi->b", dc, dc) <= xtol * xtol * (
+                1.0 + np.einsum("bi,bi->b", C[idx], C[idx])
+            )
+            ok = (cn <= cost[idx]) | small
+            acc = idx[ok]
+            C[acc], J[acc], R[acc], cost[acc] = Cn[ok], Jn[ok], Rn[ok], cn[ok]
+            lam[acc] = np.where(lam[acc] > 1e-9, lam[acc] / 10.0, 0.0)
+            rej = idx[~ok]
+            lam[rej] = np.maximum(lam[rej] * 10.0, 1e-6)
+            iters[idx] += 1
+            fin = idx[ok & small]
+            conv[fin] = True
+            active[fin] = False
+            active[lam > 1e12] = False
+        sv = np.linalg.svd(J, compute_uv=False)
+        full_rank = sv[:, -1] > sv[:, 0] * 1e-10
+        margin = self.cusp_margin(C)
+        return BatchSolveResult(
+            c=C,
+            converged=conv & full_rank,
+            residual=R,
+            iterations=iters,
+            cusp_margin=margin,
+            noise_amplification=np.where(sv[:, 0] > 0, sv[:, -1] ** 2 / sv[:, 0], 0.0),
+        )
 
     # ------------------------------------------------------------------ uncertainty
     def _noise_cov(self, sigma) -> np.ndarray:

@@ -93,6 +93,19 @@ def bench_sensing(repeats: int = 7, quick: bool = False) -> dict:
     rows = {}
     rows["solve_warm"] = median_rate(warm, repeats)
     rows["solve_cold"] = median_rate(cold, repeats)
+
+    def batch_warm():
+        r = model.solve_batch(Y, c0=warm0)
+        assert r.converged.all()
+        return n_cfg
+
+    def batch_cold():
+        r = model.solve_batch(Y)
+        assert r.converged.all()
+        return n_cfg
+
+    rows["batch_warm"] = median_rate(batch_warm, repeats)
+    rows["batch_cold"] = median_rate(batch_cold, repeats)
     rows["scipy_fd_warm"] = median_rate(scipy_fd(warm0), max(3, repeats // 2))
     rows["scipy_fd_cold"] = median_rate(scipy_fd(None), max(3, repeats // 2))
     s100 = np.linspace(0.0, HELICAL_LENGTH, 100)
@@ -124,10 +137,13 @@ def bench_sensing(repeats: int = 7, quick: bool = False) -> dict:
     return {
         "suite": "sensing",
         "repeats": repeats,
+        "batch": n_cfg,
         "rates_per_s": rows,
         "ratios": {
             "warm_vs_scipy_fd_warm": rows["solve_warm"] / rows["scipy_fd_warm"],
             "cold_vs_scipy_fd_cold": rows["solve_cold"] / rows["scipy_fd_cold"],
+            "batch_warm_vs_scipy_fd_warm": rows["batch_warm"] / rows["scipy_fd_warm"],
+            "batch_cold_vs_scipy_fd_cold": rows["batch_cold"] / rows["scipy_fd_cold"],
             "fk_vs_paper_45Hz": rows["fk_100_frames"] / 45.0,
             "warm_vs_paper_4Hz": rows["solve_warm"] / 4.0,
             "constant_batched_vs_per_call": rows["constant_batched"] / rows["constant_per_call"],
@@ -138,23 +154,52 @@ def bench_sensing(repeats: int = 7, quick: bool = False) -> dict:
 
 def _sensing_text(doc: dict) -> str:
     r, q = doc["rates_per_s"], doc["ratios"]
-    rows = [
+    nb = doc["batch"]
+    spec = [
         (
             "8-mode helical solve, warm start",
-            r["solve_warm"],
+            "solve_warm",
             ">= 2000",
             "scipy FD warm",
-            r["scipy_fd_warm"],
-            q["warm_vs_scipy_fd_warm"],
+            "scipy_fd_warm",
+            "warm_vs_scipy_fd_warm",
         ),
         (
             "8-mode helical solve, cold start",
-            r["solve_cold"],
+            "solve_cold",
             ">= 500",
             "scipy FD cold",
-            r["scipy_fd_cold"],
-            q["cold_vs_scipy_fd_cold"],
+            "scipy_fd_cold",
+            "cold_vs_scipy_fd_cold",
         ),
+        (
+            f"same, solve_batch of {nb}, warm",
+            "batch_warm",
+            ">= 2000",
+            "scipy FD warm",
+            "scipy_fd_warm",
+            "batch_warm_vs_scipy_fd_warm",
+        ),
+        (
+            f"same, solve_batch of {nb}, cold",
+            "batch_cold",
+            ">= 500",
+            "scipy FD cold",
+            "scipy_fd_cold",
+            "batch_cold_vs_scipy_fd_cold",
+        ),
+        (
+            "constant-J_lc solve, batched (shapes)",
+            "constant_batched",
+            ">= 1e7",
+            "one solve() per shape",
+            "constant_per_call",
+            "constant_batched_vs_per_call",
+        ),
+    ]
+    rows = [(name, r[k], goal, bname, r[bk], q[rk]) for name, k, goal, bname, bk, rk in spec]
+    rows.insert(
+        4,
         (
             "forward kinematics, 100 frames",
             r["fk_100_frames"],
@@ -163,15 +208,7 @@ def _sensing_text(doc: dict) -> str:
             45.0,
             q["fk_vs_paper_45Hz"],
         ),
-        (
-            "constant-J_lc solve, batched (shapes)",
-            r["constant_batched"],
-            ">= 1e7",
-            "one solve() per shape",
-            r["constant_per_call"],
-            q["constant_batched_vs_per_call"],
-        ),
-    ]
+    )
     return format_table(
         ["benchmark", "median /s", "goal", "baseline", "baseline /s", "ratio"],
         rows,

@@ -167,3 +167,24 @@ def test_cusp_violating_configuration_is_flagged():
     assert m.cusp_margin(c) < 0
     r = m.solve(m.measure(c))
     assert not r.admissible and "no-cusp" in r.message
+
+
+def test_solve_batch_matches_single_solves(helical, shapes):
+    Y = helical.measure(shapes[:50])
+    rng = np.random.default_rng(5)
+    for c0 in (None, shapes[:50] + rng.normal(scale=0.1, size=(50, 8))):
+        r = helical.solve_batch(Y, c0=c0)
+        assert r.c.shape == (50, 8) and r.converged.all()
+        assert np.abs(r.c - shapes[:50]).max() < 1e-9
+        assert np.all(r.cusp_margin > 0)
+    single = helical.solve(Y[7])
+    assert np.allclose(helical.solve_batch(Y[7:8]).c[0], single.c, atol=1e-10)
+
+
+def test_solve_batch_flags_rank_deficiency():
+    b = ChebyshevBasis(length=0.293, orders=(3, 3, 2))
+    g = SensingModel(b, [String(Helical(0.03, 13.0, 0.0), 0.2)] * 8)
+    r = g.solve_batch(g.measure(np.ones((3, 8)) * 0.1))
+    assert not r.converged.any()
+    with pytest.raises(ValueError, match="non-finite"):
+        g.solve_batch(np.full((2, 8), np.nan))
