@@ -63,14 +63,25 @@ def test_bad_argument_is_reported(capsys):
     assert "--levels" in capsys.readouterr().err
 
 
-def test_readme_sensing_example_runs():
-    """The README's code block is real code."""
+def test_readme_examples_run(tmp_path, monkeypatch):
+    """The README's code blocks are real code: the sensing and robot examples run and the
+    TOML robot loads and builds."""
     import pathlib
     import re
 
     text = (pathlib.Path(__file__).resolve().parents[2] / "README.md").read_text()
-    code = re.search(r"```python\n(.*?)```", text, re.S).group(1)
+    blocks = re.findall(r"```python\n(.*?)```", text, re.S)
+    toml = re.findall(r"```toml\n(.*?)```", text, re.S)
+    assert len(blocks) == 3 and len(toml) == 1
     ns: dict = {}
-    exec(code, ns)
-    assert ns["est"].converged
-    assert abs(ns["est"].c - ns["c"]).max() < 1e-9
+    exec(blocks[0], ns)
+    assert ns["est"].converged and abs(ns["est"].c - ns["c"]).max() < 1e-9
+    ns = {}
+    exec(blocks[1], ns)
+    assert ns["estimate"].converged and ns["truth"].shape == (10, 4, 4)
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "my_segment.toml").write_text(toml[0])
+    ns = {}
+    exec(blocks[2], ns)
+    robot = ns["VirtualRobot"](ns["spec"])
+    assert ns["spec"].length == 0.25 and robot.settle().converged
