@@ -18,6 +18,7 @@ from dataclasses import dataclass, field
 
 import mujoco
 import numpy as np
+from scipy.spatial.transform import Rotation
 
 from .build import build_model
 from .spec import RobotSpec
@@ -608,6 +609,40 @@ class VirtualRobot:
             if enc.noise:
                 meas[lin] = meas[lin] + self._rng.normal(scale=enc.noise, size=meas[lin].shape)
         return Reading(meas, list(self._channel_names), self.line_lengths())
+
+    def element_curvature(self) -> np.ndarray:
+        """The simulated backbone's curvature, constant per element: the joint's relative
+        rotation vector over the element length, (N, 3) in 1/m (local frame)."""
+        d = self.data
+        parents = np.concatenate([[self.mount_body], self.link_body[:-1]])
+        Rp = d.xmat[parents].reshape(-1, 3, 3)
+        Rc = d.xmat[self.link_body].reshape(-1, 3, 3)
+        rel = np.swapaxes(Rp, -1, -2) @ Rc
+        phi = Rotation.from_matrix(rel).as_rotvec()
+        return phi / np.diff(self.info.boundaries)[:, None]
+
+    def continuous_lengths(self, nodes: int = 6) -> dict[str, float]:
+        """Lengths the lines would have if they followed their path r(s) continuously on the
+        simulated backbone (the estimator's continuous-routing assumption), m: eq. 12 with the
+        element-wise curvature of :meth:`element_curvature`, Gauss-Legendre per element."""
+        spec = self.spec
+        b = self.info.boundaries
+        u = self.element_curvature()
+        x, w = np.polynomial.legendre.leggauss(nodes)
+        out = {}
+        for ln in spec.lines:
+            s0 = 0.0 if ln.mount == "base" else spec.anchor_arc(ln)
+            s1 = spec.anchor_arc(ln) if ln.mount == "base" else spec.length
+            lo, hi = np.maximum(b[:-1], s0), np.minimum(b[1:], s1)
+            e = np.flatnonzero(hi > lo)
+            sq = lo[e, None] + (hi - lo)[e, None] * (x + 1) / 2  # (E, q)
+            wq = (hi - lo)[e, None] * w / 2
+            path = ln.path.to_path()
+            r, dr = path.r(sq), path.dr(sq)
+            wp = np.cross(np.broadcast_to(u[e, None, :], r.shape), r) + dr
+            wp[..., 2] += 1.0
+            out[ln.name] = float(np.sum(wq * np.linalg.norm(wp, axis=-1)))
+        return out
 
     def base_frame(self) -> np.ndarray:
         """T(0): the segment's base frame in the world (4, 4)."""

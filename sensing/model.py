@@ -16,6 +16,7 @@ motor encoder zeroed at home does.  Without channels each line is its own channe
 
 from __future__ import annotations
 
+import itertools
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
@@ -95,7 +96,10 @@ class SensingModel:
     basis: the modal basis Phi (its length is L unless ``length`` is given);
     lines: routed strings and tendons; channels: optional measurement channels;
     quadrature: "gauss" (composite Gauss-Legendre) or "trapezoid"; panels, nodes: its size;
-    magnus_order: 4 or 6; steps: uniform Magnus intervals over [0, L] (query points are added).
+    magnus_order: 4 or 6; steps: uniform Magnus intervals over [0, L] (query points are added);
+    routing: "continuous" (the paper's path r(s), eq. 12) or "discrete" (straight segments
+    from hole to hole at the arc lengths ``holes`` plus the base plate at s = 0, as a real
+    string runs; lengths from forward kinematics at the disks).
     """
 
     basis: ModalBasis
@@ -107,6 +111,8 @@ class SensingModel:
     nodes: int = 8
     magnus_order: int = 4
     steps: int = 32
+    routing: str = "continuous"
+    holes: Sequence[float] | None = None
     _grids: dict = field(default_factory=dict, init=False, repr=False)
 
     def __post_init__(self) -> None:
@@ -125,12 +131,18 @@ class SensingModel:
             raise ValueError(f"magnus_order: must be 4 or 6, got {self.magnus_order!r}")
         if int(self.steps) < 1:
             raise ValueError(f"steps: must be >= 1, got {self.steps!r}")
+        if self.routing not in ("continuous", "discrete"):
+            raise ValueError(f"routing: must be 'continuous' or 'discrete', got {self.routing!r}")
         self._build_quadrature()
+        if self.routing == "discrete":
+            self._build_discrete()
         self._build_channels()
         # Constant J_lc (eq. 35, 38, 43-44, 48): straight paths and no torsion make w' = e3 (1 +
         # r_y u_x - r_x u_y), linear in c while the path has no cusp.
-        self.constant_jacobian = self.basis.orders[2] == 0 and all(
-            ln.path.constant_pitch for ln in self.lines
+        self.constant_jacobian = (
+            self.routing == "continuous"
+            and self.basis.orders[2] == 0
+            and all(ln.path.constant_pitch for ln in self.lines)
         )
         self._const = None
         if self.constant_jacobian:
@@ -195,6 +207,64 @@ class SensingModel:
             agg[i, i * Q : (i + 1) * Q] = self._w[i]
         self._agg = agg
 
+    def _build_discrete(self) -> None:
+        """Hole-to-hole segments of every line: which knots they join and r at both ends."""
+        L = self.length
+        if self.holes is None or len(self.holes) == 0:
+            raise ValueError("holes: discrete routing needs the disks' arc lengths (m)")
+        h = np.asarray(self.holes, dtype=float)
+        if np.any(~np.isfinite(h)) or np.any(h <= 0) or np.any(h > L * (1 + 1e-12)):
+            raise ValueError(f"holes: arc lengths must lie in (0, L = {L:g}] m, got {list(h)}")
+        knots = np.unique(np.concatenate([[0.0], np.minimum(h, L)]))
+        seg_line, seg_a, seg_b, ra, rb = [], [], [], [], []
+        for i, ln in enumerate(self.lines):
+            s0, s1 = ln.interval(L)
+            on = np.flatnonzero((knots >= s0 - 1e-12 * L) & (knots <= s1 + 1e-12 * L))
+            for end in (s0, s1):
+                if np.min(np.abs(knots - end)) > 1e-9 * L:
+                    raise ValueError(
+                        f"holes: line {ln.name or i} ends at s = {end:g} m, where there is no "
+                        "disk hole; discrete routing needs every anchor on a disk"
+                    )
+            for a, b in itertools.pairwise(on):
+                seg_line.append(i)
+                seg_a.append(a)
+                seg_b.append(b)
+                ra.append(ln.path.r(np.array(knots[a])))
+                rb.append(ln.path.r(np.array(knots[b])))
+        self._knots = knots
+        self._seg_a = np.array(seg_a)
+        self._seg_b = np.array(seg_b)
+        self._seg_ra = np.array(ra)
+        self._seg_rb = np.array(rb)
+        agg = np.zeros((self.p, len(seg_line)))
+        agg[np.array(seg_line), np.arange(len(seg_line))] = 1.0
+        self._seg_agg = agg
+
+    def _discrete_lengths_and_jacobian(self, c: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Sum of straight hole-to-hole segments: lengths (..., p), J (..., p, m).
+
+        A hole at r (in T(s_k)) sits at w = p + R r; a body twist [omega; v] moves it by
+        R (v + omega x r), so dw/dc = R (J_v - r^ J_omega) with J the body Jacobian (eq. 20).
+        """
+        T, J = self.grid(self._knots).frames(self._check_c(c), jacobian=True)
+        R, P = T[..., :3, :3], T[..., :3, 3]
+        Jw, Jv = J[..., :3, :], J[..., 3:, :]
+
+        def hole(idx, r):
+            Ri = R[..., idx, :, :]
+            w = P[..., idx, :] + np.einsum("...sij,sj->...si", Ri, r)
+            dw = Ri @ (Jv[..., idx, :, :] - hat3(r) @ Jw[..., idx, :, :])
+            return w, dw
+
+        wa, dwa = hole(self._seg_a, self._seg_ra)
+        wb, dwb = hole(self._seg_b, self._seg_rb)
+        d = wb - wa
+        n = np.linalg.norm(d, axis=-1)
+        u = d / n[..., None]
+        dn = np.einsum("...si,...sim->...sm", u, dwb - dwa)
+        return n @ self._seg_agg.T, self._seg_agg @ dn
+
     def _build_channels(self) -> None:
         p = self.p
         chans = self.channels
@@ -239,11 +309,15 @@ class SensingModel:
 
     def lengths(self, c: np.ndarray) -> np.ndarray:
         """Line lengths (eq. 12): c (..., m) -> (..., p), metres."""
+        if self.routing == "discrete":
+            return self._discrete_lengths_and_jacobian(c)[0]
         n = np.linalg.norm(self._wprime(c), axis=-1)
         return np.einsum("...pq,pq->...p", n, self._w)
 
     def lengths_and_jacobian(self, c: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Lengths (..., p) and J_lc (..., p, m) of eq. 18 from one pass over the nodes."""
+        if self.routing == "discrete":
+            return self._discrete_lengths_and_jacobian(c)
         wp = self._wprime(c)
         n = np.linalg.norm(wp, axis=-1)
         ell = np.einsum("...pq,pq->...p", n, self._w)
@@ -265,6 +339,10 @@ class SensingModel:
         """What the sensors report: c (..., m) -> (..., n_channels), metres."""
         return self.lengths(c) @ self._C.T - self._offset
 
+    def channels_from_lengths(self, lengths: np.ndarray) -> np.ndarray:
+        """Channel values for given line lengths (..., p) -> (..., n_channels), m."""
+        return np.asarray(lengths, dtype=float) @ self._C.T - self._offset
+
     def measurement_jacobian(self, c: np.ndarray) -> np.ndarray:
         """d measure / dc: (..., n_channels, m)."""
         return self._C @ self.length_jacobian(c)
@@ -272,6 +350,10 @@ class SensingModel:
     def _measure_and_jacobian(self, c):
         ell, J = self.lengths_and_jacobian(c)
         return ell @ self._C.T - self._offset, self._C @ J
+
+    def _eval_generic(self, c: np.ndarray) -> tuple[np.ndarray, np.ndarray, float]:
+        f, J = self._measure_and_jacobian(c)
+        return f, J, float(self.cusp_margin(c))
 
     def _eval1(self, c: np.ndarray) -> tuple[np.ndarray, np.ndarray, float]:
         """Solver hot path for one c (m,): measurements, their Jacobian and the cusp margin,
@@ -383,7 +465,8 @@ class SensingModel:
         if not np.all(np.isfinite(c)):
             raise ValueError("c0: the warm start must be finite")
         square = self.n_channels == m
-        f, J, margin = self._eval1(c)
+        ev = self._eval1 if self.routing == "continuous" else self._eval_generic
+        f, J, margin = ev(c)
         r = f - y
         if sw is not None:
             r, J = r * sw, J * sw[:, None]
@@ -413,7 +496,7 @@ class SensingModel:
                     break
                 continue
             c_new = c + dc
-            f_new, J_new, margin_new = self._eval1(c_new)
+            f_new, J_new, margin_new = ev(c_new)
             r_new = f_new - y
             if sw is not None:
                 r_new, J_new = r_new * sw, J_new * sw[:, None]

@@ -272,3 +272,22 @@ def test_capstan_reading_is_eq46():
     assert read[4] == pytest.approx(expect, rel=1e-3)
     # the loops really moved by about that much (tendon stretch aside)
     assert r.true_channels()[4] == pytest.approx(expect, rel=0.02)
+
+
+def test_continuous_lengths_follow_eq12_on_the_simulated_shape():
+    """On a constant-curvature arc (pure tip moment) the continuous-routing length is the
+    closed form s_a (1 - r_x kappa) of eq. 35, and the hole-to-hole chord is shorter."""
+    spec = preset("planar")
+    spec = spec.replace(lines=tuple(dataclasses.replace(ln, preload=0.0) for ln in spec.lines))
+    r = VirtualRobot(spec)
+    M = 2.0
+    r.apply_load(moment=(0, M, 0), disk=10)
+    r.settle()
+    k = M / spec.bending_rigidity
+    cl = r.continuous_lengths()
+    hh = r.line_lengths()
+    for ln in spec.lines:
+        sa = spec.anchor_arc(ln)
+        assert cl[ln.name] == pytest.approx(sa * (1 - ln.path.rx * k), abs=2e-6)
+        assert hh[ln.name] < cl[ln.name] + 1e-12
+    assert np.allclose(r.element_curvature()[:, 1], k, rtol=1e-3)

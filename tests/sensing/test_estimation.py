@@ -188,3 +188,37 @@ def test_solve_batch_flags_rank_deficiency():
     assert not r.converged.any()
     with pytest.raises(ValueError, match="non-finite"):
         g.solve_batch(np.full((2, 8), np.nan))
+
+
+def test_discrete_routing_lengths_and_jacobian(shapes):
+    from sensing.paper import HELICAL_DISKS, HELICAL_LENGTH
+
+    cont = helical_segment()
+    holes = HELICAL_LENGTH / HELICAL_DISKS * np.arange(1, HELICAL_DISKS + 1)
+    disc = SensingModel(cont.basis, cont.lines, routing="discrete", holes=holes)
+    assert not disc.constant_jacobian
+    # straight: chords between holes; a straight line's chords add up to its interval
+    ell0 = disc.lengths(np.zeros(8))
+    for ln, e in zip(disc.lines, ell0, strict=True):
+        s0, s1 = ln.interval(HELICAL_LENGTH)
+        if ln.path.constant_pitch:
+            assert abs(e - (s1 - s0)) < 1e-14
+        else:  # a helix through holes is shorter than the helix
+            assert e < cont.lengths(np.zeros(8))[disc.lines.index(ln)]
+    c = shapes[3]
+    ell, J = disc.lengths_and_jacobian(c)
+    h = 1e-6
+    fd = np.stack(
+        [(disc.lengths(c + h * e) - disc.lengths(c - h * e)) / (2 * h) for e in np.eye(8)], 1
+    )
+    assert np.max(np.abs(J - fd)) <= 1e-6 * np.max(np.abs(J))
+    # hole-to-hole is shorter than the continuous path, by little
+    assert np.all(ell <= cont.lengths(c) + 1e-12) and np.max(cont.lengths(c) - ell) < 2e-3
+    r = disc.solve(disc.measure(c))
+    assert r.converged and np.abs(r.c - c).max() < 1e-9
+    with pytest.raises(ValueError, match="holes"):
+        SensingModel(cont.basis, cont.lines, routing="discrete")
+    with pytest.raises(ValueError, match="no disk hole"):
+        SensingModel(cont.basis, cont.lines, routing="discrete", holes=holes[::2])
+    with pytest.raises(ValueError, match="routing"):
+        SensingModel(cont.basis, cont.lines, routing="zigzag")
