@@ -10,6 +10,7 @@ from importlib.metadata import PackageNotFoundError, version
 # name -> (module under tools, one-line help).  A module gives add_arguments(p) and run(args).
 COMMANDS: dict[str, tuple[str, str]] = {
     "demo": ("tools.demo", "run the default job on the default preset and print its table"),
+    "scenario": ("tools.scenario_cmd", "run a shape-sensing scenario and print the paper's tables"),
     "bench": ("tools.bench", "run a benchmark suite and print medians beside their baselines"),
     "export-models": ("tools.export_models", "write the presets' MuJoCo folders (models/<preset>)"),
 }

@@ -1,0 +1,74 @@
+"""Figures (matplotlib, Agg): error histograms per routing (paper Fig. 12 and 17) and tip
+error against the number of strings (Fig. 7).  Files are written whole (atomically)."""
+
+from __future__ import annotations
+
+import io
+from pathlib import Path
+
+import numpy as np
+
+from models.fileio import atomic_write
+
+# paper Fig. 7: mean tip error (% of L) for 1..4 strings
+FIG7 = {1: 15.0, 2: 0.47, 3: 0.059, 4: 0.0052}
+
+
+def _save(fig, path: Path) -> Path:
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=120, bbox_inches="tight")
+    return atomic_write(path, buf.getvalue())
+
+
+def normalized_errors(res, name: str, char_length: float) -> np.ndarray:
+    """e_n of eq. 50 at (end disk, disk k): (n, 2) in sqrt(m)."""
+    E = res.errors(name)
+    pe = E[:, [0, 1]] / 1e3
+    th = np.radians(E[:, [2, 3]])
+    return np.sqrt(pe + char_length * th)
+
+
+def histograms(res, out: Path, char_length: float | None = None) -> list[Path]:
+    """Histograms of the normalised error at the end disk and disk k, one series per
+    estimator: ``<out>_hist.png``."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    c_l = char_length if char_length is not None else 0.03
+    fig, axes = plt.subplots(1, 2, figsize=(10, 3.6))
+    for name in res.estimators:
+        en = normalized_errors(res, name, c_l)
+        for j, ax in enumerate(axes):
+            ax.hist(en[:, j], bins=30, alpha=0.55, label=name)
+    axes[0].set_title("end disk")
+    axes[1].set_title(f"disk {res.intermediate_disk}")
+    for ax in axes:
+        ax.set_xlabel(r"normalised error $e_n$ (eq. 50), $\sqrt{m}$")
+        ax.set_ylabel("configurations")
+    axes[0].legend(fontsize=8)
+    fig.suptitle(f"{res.scenario} on {res.spec}")
+    path = _save(fig, Path(str(out) + "_hist.png"))
+    plt.close(fig)
+    return [path]
+
+
+def strings_sweep(means: dict[int, float], out: Path) -> Path:
+    """Mean tip error (% of L) against the number of strings, beside the paper's Fig. 7."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(5, 3.6))
+    p = sorted(means)
+    ax.semilogy(p, [means[k] for k in p], "o-", label="this testbed (MuJoCo)")
+    ax.semilogy(sorted(FIG7), [FIG7[k] for k in sorted(FIG7)], "s--", label="paper Fig. 7")
+    ax.set_xlabel("number of strings p (= modes m)")
+    ax.set_ylabel("mean tip error, % of L")
+    ax.set_xticks(p)
+    ax.legend()
+    path = _save(fig, Path(str(out) + "_strings.png"))
+    plt.close(fig)
+    return path

@@ -1,0 +1,334 @@
+"""Scenarios: a preset (or any RobotSpec) and a sequence of actuation and load steps.
+
+Registered by name in :data:`SCENARIOS`; a user scenario is a TOML file (see
+:func:`load_scenario_file`).  Each step is settled from the previous equilibrium, as the
+paper's simulations apply their loads incrementally.
+"""
+
+from __future__ import annotations
+
+import math
+import tomllib
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+from scipy.optimize import minimize
+
+from models.presets import PRESETS, preset
+from models.spec import LineSpec, PathSpec, RobotSpec
+from sensing import ConstantPitch, String, noise_amplification
+from sensing.basis import ChebyshevBasis
+from sensing.model import SensingModel
+
+DEG = math.pi / 180
+
+
+@dataclass(frozen=True)
+class Step:
+    """One configuration: commands and loads (world frame, at ``load_disk``, default the end)."""
+
+    label: str
+    tensions: tuple[float, ...] | None = None  # N per tendon (tension mode)
+    capstan_deg: tuple[float, ...] | None = None  # deg per capstan (capstan mode)
+    base_deg: float | None = None
+    force: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    moment: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    load_disk: int | None = None
+    weight: float = 0.0  # kg hanging from the end disk
+    group: str = ""
+
+
+@dataclass
+class Scenario:
+    name: str
+    description: str
+    spec: RobotSpec
+    steps: list[Step]
+    intermediate_disk: int  # the paper's s_k (1-based disk number)
+    baseline_orders: tuple[int, int, int] | None  # actuation-only basis; None: no baseline
+    baseline_kind: str = "chebyshev"
+    variants: list[Scenario] = field(default_factory=list)  # e.g. the other routing
+
+    def __post_init__(self) -> None:
+        n = len(self.spec.disks)
+        if not 1 <= self.intermediate_disk <= n:
+            raise ValueError(
+                f"intermediate_disk: must be in [1, {n}], got {self.intermediate_disk}"
+            )
+        if not self.steps:
+            raise ValueError("steps: a scenario needs at least one step")
+
+
+def quintic(t: np.ndarray) -> np.ndarray:
+    """Fifth-order rest-to-rest profile 10 t^3 - 15 t^4 + 6 t^5 on t in [0, 1]."""
+    t = np.asarray(t, dtype=float)
+    return t**3 * (10 - 15 * t + 6 * t * t)
+
+
+# ----------------------------------------------------------------------------- Section VI
+def _direction_tensions(k: int, extra: float, preload: float = 25.0) -> tuple[float, ...]:
+    """Tendon tensions that bend toward direction k * 45 deg: the extra tension is split over
+    the two tendons nearest the direction by cos of the angle to each (0, 90, 180, 270 deg)."""
+    a = k * 45 * DEG
+    w = np.maximum(0.0, np.cos(a - np.array([0, 90, 180, 270]) * DEG))
+    w /= w.max()
+    return tuple(float(x) for x in preload + extra * w)
+
+
+def soft_helical_loads(routing: str = "end disk", increments: int = 5) -> Scenario:
+    """Section VI: 25 N preload on all tendons, 300 N more to bend in 8 directions, then each
+    of 12 tip wrenches (+-20 N, +-4 N m about the world axes) in 5 increments from unloaded:
+    8 x 12 x 5 = 480 configurations; 3.3 N on every string (the preset's preload)."""
+    spec = preset("soft_helical") if routing == "end disk" else PRESETS["soft_helical"](routing)
+    wrenches = []
+    for ax in range(3):
+        for sign in (1, -1):
+            f = [0.0, 0.0, 0.0]
+            f[ax] = 20.0 * sign
+            wrenches.append((f"{'+-'[sign < 0]}20 N {'xyz'[ax]}", tuple(f), (0.0, 0.0, 0.0)))
+    for ax in range(3):
+        for sign in (1, -1):
+            mo = [0.0, 0.0, 0.0]
+            mo[ax] = 4.0 * sign
+            wrenches.append((f"{'+-'[sign < 0]}4 N m {'xyz'[ax]}", (0.0, 0.0, 0.0), tuple(mo)))
+    steps = []
+    for k in range(8):
+        t = _direction_tensions(k, 300.0)
+        for name, f, mo in wrenches:
+            for i in range(1, increments + 1):
+                a = i / increments
+                steps.append(
+                    Step(
+                        label=f"dir {k * 45} deg, {name} x {a:.1f}",
+                        tensions=t,
+                        force=tuple(a * x for x in f),
+                        moment=tuple(a * x for x in mo),
+                        group=f"dir{k}/{name}",
+                    )
+                )
+    return Scenario(
+        name="soft-helical-loads",
+        description=soft_helical_loads.__doc__.split("\n")[0],
+        spec=spec,
+        steps=steps,
+        intermediate_disk=4,
+        baseline_orders=(2, 2, 0),
+    )
+
+
+# ----------------------------------------------------------------------------- Section V
+def bellows_sweep(routing: str = "end disk", samples: int = 10, weight: float = 0.5) -> Scenario:
+    """Section V-B: base at 0, 45, 90 deg; capstans from home to [0, 500], [0, -500],
+    [500, 0], [-500, 0] deg on a quintic profile (``samples`` points per move); with and
+    without a weight on the end disk (0.5 kg, assumed: the paper does not give it)."""
+    spec = PRESETS["bellows"](routing)
+    steps = []
+    targets = [(0.0, 500.0), (0.0, -500.0), (500.0, 0.0), (-500.0, 0.0)]
+    t = quintic(np.linspace(0, 1, samples + 1)[1:])
+    for w in (0.0, weight):
+        for base in (0.0, 45.0, 90.0):
+            for tgt in targets:
+                for x in t:
+                    steps.append(
+                        Step(
+                            label=f"base {base:g} deg, capstans -> {tgt}, {x:.2f}, weight {w:g} kg",
+                            capstan_deg=(x * tgt[0], x * tgt[1]),
+                            base_deg=base,
+                            weight=w,
+                            group=f"w{w:g}/base{base:g}/{tgt}",
+                        )
+                    )
+    return Scenario(
+        name="bellows-sweep",
+        description=bellows_sweep.__doc__.split("\n")[0],
+        spec=spec,
+        steps=steps,
+        intermediate_disk=3,
+        baseline_orders=(1, 1, 0),
+        baseline_kind="constant",
+    )
+
+
+# ----------------------------------------------------------------------------- Section IV
+def planar_design(p: int, length: float = 0.3, disks: int = 30) -> list[tuple[float, float]]:
+    """Eq. 36: maximise aleph(J_lc) over pitch radii and anchors of lines 2..p, line 1 the
+    tendon at r = 0.25 L, s_a = L; anchors rounded to the nearest of ``disks`` disks.
+    Returns [(r_x, s_a)] in metres (scipy's SLSQP from evenly spaced anchors)."""
+    L = 1.0
+    lo, hi = 0.02, 0.25
+
+    def aleph(x):
+        r = np.r_[0.25, x[: p - 1]]
+        s = np.r_[1.0, x[p - 1 :]]
+        lines = [String(ConstantPitch(ri, 0.0), si) for ri, si in zip(r, s, strict=True)]
+        m = SensingModel(ChebyshevBasis(length=L, orders=(0, p, 0)), lines)
+        return noise_amplification(m.length_jacobian(np.zeros(p)))
+
+    if p == 1:
+        return [(0.25 * length, length)]
+    sgn = np.array([(-1) ** (i + 1) for i in range(p - 1)])
+    x0 = np.r_[sgn * 0.2, (np.arange(1, p) / p)]
+    bounds = [(-hi, hi)] * (p - 1) + [(0.02, 0.98)] * (p - 1)
+    best = max(
+        (minimize(lambda x: -aleph(x), x0 * f, bounds=bounds, method="SLSQP") for f in (1.0, 0.8)),
+        key=lambda r: -r.fun,
+    )
+    x = best.x
+    radii = np.r_[0.25, np.sign(x[: p - 1]) * np.clip(np.abs(x[: p - 1]), lo, hi)] * length
+    spacing = length / disks
+    anchors = np.r_[
+        length, np.clip(np.round(x[p - 1 :] * length / spacing), 1, disks - 1) * spacing
+    ]
+    return [(float(r), float(a)) for r, a in zip(radii, anchors, strict=True)]
+
+
+def planar_spec(p: int) -> RobotSpec:
+    """The planar preset re-routed with the eq. 36 design for p lines on 30 disks."""
+    base = preset("planar")
+    n = 30
+    L = base.length
+    lines = []
+    for i, (r, a) in enumerate(planar_design(p, L, n)):
+        lines.append(
+            LineSpec(
+                name="tendon" if i == 0 else f"string{i}",
+                path=PathSpec("constant", rx=r),
+                anchor_disk=round(a / (L / n)),
+                role="tendon" if i == 0 else "string",
+                preload=0.0 if i == 0 else 3.3,
+            )
+        )
+    return base.replace(
+        name=f"planar_p{p}",
+        disks=tuple(L * k / n for k in range(1, n + 1)),
+        disk=base.disk.__class__(radius=0.08, thickness=0.001, density=base.disk.density),
+        elements=2,
+        lines=tuple(lines),
+        basis=base.basis.__class__("chebyshev", (0, p, 0)),
+    )
+
+
+def planar_wrenches(strings: int = 3, grid: int = 10) -> Scenario:
+    """Section IV / Fig. 7: tip forces along world x and moments about world y on the planar
+    rod, ``grid`` values each between -+60 N and -+6 N m (100 wrenches); ``strings`` lines
+    (1..4, the first the tendon) routed by eq. 36."""
+    if not 1 <= strings <= 4:
+        raise ValueError(f"strings: must be in [1, 4], got {strings}")
+    spec = planar_spec(strings)
+    steps = []
+    n = len(spec.disks)
+    for F in np.linspace(-60, 60, grid):
+        for M in np.linspace(-6, 6, grid):
+            steps.append(
+                Step(
+                    label=f"F {F:+.1f} N, M {M:+.2f} N m",
+                    tensions=(0.0,),
+                    force=(float(F), 0.0, 0.0),
+                    moment=(0.0, float(M), 0.0),
+                    load_disk=n,
+                    group=f"F{F:+.1f}",
+                )
+            )
+    return Scenario(
+        name="planar-wrenches",
+        description=planar_wrenches.__doc__.split("\n")[0],
+        spec=spec,
+        steps=steps,
+        intermediate_disk=n // 2,
+        baseline_orders=None,
+    )
+
+
+SCENARIOS: dict[str, Callable[..., Scenario]] = {
+    "soft-helical-loads": soft_helical_loads,
+    "bellows-sweep": bellows_sweep,
+    "planar-wrenches": planar_wrenches,
+}
+
+
+def get_scenario(name: str, **kwargs) -> Scenario:
+    """A registered scenario, or a path to a scenario TOML file."""
+    if name in SCENARIOS:
+        return SCENARIOS[name](**kwargs)
+    p = Path(name)
+    if p.suffix == ".toml":
+        if not p.exists():
+            raise ValueError(f"scenario file {p} does not exist")
+        return load_scenario_file(p)
+    raise ValueError(f"scenario: unknown {name!r}; valid: {sorted(SCENARIOS)} or a .toml file")
+
+
+STEP_KEYS = {
+    "label",
+    "tensions",
+    "capstan_deg",
+    "base_deg",
+    "force",
+    "moment",
+    "load_disk",
+    "weight",
+    "group",
+    "repeat",
+}
+
+
+def load_scenario_file(path: Path) -> Scenario:
+    """A user scenario::
+
+    name = "my-run"
+    preset = "soft_helical"          # or robot = "my_segment.toml"
+    intermediate_disk = 4
+    baseline_orders = [2, 2, 0]      # optional
+    [[steps]]
+    tensions = [125, 25, 25, 25]
+    force = [0, 5, 0]
+    """
+    try:
+        data = tomllib.loads(Path(path).read_text())
+    except tomllib.TOMLDecodeError as exc:
+        raise ValueError(f"{path}: not valid TOML: {exc}") from None
+    allowed = {
+        "name",
+        "description",
+        "preset",
+        "robot",
+        "intermediate_disk",
+        "baseline_orders",
+        "baseline_kind",
+        "steps",
+    }
+    unknown = sorted(set(data) - allowed)
+    if unknown:
+        raise ValueError(f"{path}: unknown key(s) {unknown}; allowed: {sorted(allowed)}")
+    if ("preset" in data) == ("robot" in data):
+        raise ValueError(f"{path}: give exactly one of preset = ... or robot = ...")
+    if "preset" in data:
+        spec = preset(data["preset"])
+    else:
+        spec = RobotSpec.load(Path(path).parent / data["robot"])
+    steps = []
+    for i, st in enumerate(data.get("steps", [])):
+        bad = sorted(set(st) - STEP_KEYS)
+        if bad:
+            raise ValueError(
+                f"{path}: steps[{i}]: unknown key(s) {bad}; allowed: {sorted(STEP_KEYS)}"
+            )
+        st = dict(st)
+        rep = int(st.pop("repeat", 1))
+        st.setdefault("label", f"step {i}")
+        for k in ("tensions", "capstan_deg", "force", "moment"):
+            if k in st:
+                st[k] = tuple(float(x) for x in st[k])
+        steps += [Step(**st)] * rep
+    orders = data.get("baseline_orders")
+    return Scenario(
+        name=data.get("name", Path(path).stem),
+        description=data.get("description", ""),
+        spec=spec,
+        steps=steps,
+        intermediate_disk=int(data.get("intermediate_disk", max(1, len(spec.disks) // 2))),
+        baseline_orders=tuple(orders) if orders else None,
+        baseline_kind=data.get("baseline_kind", "chebyshev"),
+    )
