@@ -38,16 +38,18 @@ def test_every_subcommand_help_shows_defaults(name, capsys):
     assert "default" in out
 
 
-def test_demo_json_is_one_document(capsys):
-    assert main(["demo", "--levels", "300", "--json"]) == 0
+def test_demo_json_is_one_document(capsys, tmp_path):
+    out = tmp_path / "demo"
+    rrd = tmp_path / "demo.rrd"
+    assert main(["demo", "--limit", "40", "--json", "--out", str(out), "--save", str(rrd)]) == 0
     doc = json.loads(capsys.readouterr().out)
-    full = doc["errors"]["strings + tendons"]
-    base = doc["errors"]["tendons only"]
-    assert doc["configurations"] == 32 and doc["skipped"] == []
+    full = doc["errors"]["strings"]
+    base = doc["errors"]["actuation only"]
+    assert doc["settled"] == 40 and doc["skipped"] == []
     # the strings make the estimate far better than the tendons alone (paper Table VI)
-    assert full["p_e(L) mm"]["max"] * 3 < base["p_e(L) mm"]["max"]
-    assert full["p_e(L) mm"]["mean"] < 5.0
-    assert doc["not_converged"] == 0
+    assert full["p_e(L)"]["max"] * 2 < base["p_e(L)"]["max"]
+    assert doc["not_converged"]["strings"] == 0
+    assert rrd.exists() and out.with_suffix(".json").exists()
 
 
 def test_bench_sensing_quick_json(capsys):
@@ -59,8 +61,8 @@ def test_bench_sensing_quick_json(capsys):
 
 
 def test_bad_argument_is_reported(capsys):
-    assert main(["demo", "--levels", "1000"]) == 2
-    assert "--levels" in capsys.readouterr().err
+    assert main(["demo", "--limit", "0"]) == 2
+    assert "--limit" in capsys.readouterr().err
 
 
 def test_readme_examples_run(tmp_path, monkeypatch):

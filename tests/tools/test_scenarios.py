@@ -1,0 +1,196 @@
+"""Scenarios, the runner, its outputs and the rerun recording."""
+
+import json
+
+import numpy as np
+import pytest
+from rerun.chunk import RrdReader
+
+from tools.cli import main
+from tools.runner import budget_table, error_table, run_scenario, write_outputs
+from tools.scenarios import (
+    SCENARIOS,
+    bellows_sweep,
+    get_scenario,
+    planar_design,
+    quintic,
+    soft_helical_loads,
+)
+
+
+def test_scenario_definitions_follow_the_paper():
+    sc = soft_helical_loads()
+    assert len(sc.steps) == 480  # 8 directions x 12 wrenches x 5 increments
+    assert {s.tensions for s in sc.steps[:60]} == {sc.steps[0].tensions}
+    assert max(max(s.tensions) for s in sc.steps) == pytest.approx(325.0)
+    assert min(min(s.tensions) for s in sc.steps) == pytest.approx(25.0)
+    forces = np.array([s.force for s in sc.steps])
+    moments = np.array([s.moment for s in sc.steps])
+    assert np.abs(forces).max() == pytest.approx(20.0) and np.abs(moments).max() == pytest.approx(
+        4.0
+    )
+    b = bellows_sweep(samples=4)
+    assert len(b.steps) == 2 * 3 * 4 * 4
+    assert {s.base_deg for s in b.steps} == {0.0, 45.0, 90.0}
+    assert max(abs(x) for s in b.steps for x in s.capstan_deg) == pytest.approx(500.0)
+    assert quintic(0.0) == 0 and quintic(1.0) == 1 and quintic(0.5) == pytest.approx(0.5)
+    # eq. 36: the 3-string design has the tendon at 0.25 L on the end disk and distinct anchors
+    d = planar_design(3)
+    assert d[0] == (pytest.approx(0.075), pytest.approx(0.3))
+    assert len({a for _, a in d}) == 3
+
+
+def test_unknown_scenario_lists_valid_names():
+    with pytest.raises(ValueError, match=r"bellows-sweep.*planar-wrenches.*soft-helical-loads"):
+        get_scenario("moonwalk")
+    assert sorted(SCENARIOS) == ["bellows-sweep", "planar-wrenches", "soft-helical-loads"]
+
+
+def test_runner_tables_outputs_and_budget(tmp_path):
+    sc = soft_helical_loads()
+    res = run_scenario(sc, limit=20, progress=False)
+    assert len(res.rows) == 20 and not res.skipped
+    s = res.summary()
+    # strings beat the actuation-only baseline; the budget grows from truncation to readings
+    assert s["strings"]["p_e(L)"]["max"] < s["actuation only"]["p_e(L)"]["max"]
+    assert s["truncation only"]["p_e(L)"]["mean"] <= s["+ hole-to-hole strings"]["p_e(L)"]["mean"]
+    assert "p_e(s_4) mm" in error_table(res) and "modal truncation" in budget_table(res)
+    files = write_outputs(res, tmp_path / "run")
+    doc = json.loads(files[0].read_text())
+    assert doc["settled"] == 20 and doc["errors"]["strings"]["p_e(L)"]["mean"] > 0
+    lines = files[1].read_text().splitlines()
+    assert len(lines) == 21 and lines[0].startswith("index,label,group")
+    assert not list(tmp_path.glob(".*.tmp"))
+
+
+def test_unsettled_configuration_is_reported_and_skipped(monkeypatch):
+    from models.robot import SettleError, SettleResult, VirtualRobot
+
+    sc = soft_helical_loads()
+    sc.steps = sc.steps[:3]
+    orig = VirtualRobot.settle
+    calls = {"n": 0}
+
+    def settle(self, *a, **k):
+        calls["n"] += 1
+        if calls["n"] == 2:  # the robot's own failure path, forced for one configuration
+            raise SettleError("settle: Newton failed", SettleResult(False, float("nan"), 9, 9))
+        return orig(self, *a, **k)
+
+    monkeypatch.setattr(VirtualRobot, "settle", settle)
+    res = run_scenario(sc, progress=False)
+    assert [s["index"] for s in res.skipped] == [1]
+    assert "settle" in res.skipped[0]["reason"] and len(res.rows) == 2
+
+
+def test_recording_has_the_entities_and_counts(tmp_path):
+    path = tmp_path / "run.rrd"
+    assert (
+        main(
+            [
+                "scenario",
+                "soft-helical-loads",
+                "--limit",
+                "6",
+                "--save",
+                str(path),
+                "--out",
+                str(tmp_path / "res"),
+                "--quiet",
+                "--json",
+            ]
+        )
+        == 0
+    )
+    assert path.exists() and not list(tmp_path.glob(".*.tmp"))
+    rows, static = {}, {}
+    for ch in RrdReader(str(path)).store().stream().to_chunks():
+        p = str(ch.entity_path)
+        d = static if ch.is_static else rows
+        d[p] = d.get(p, 0) + ch.num_rows
+    for ent in (
+        "/world/true/disks",
+        "/world/true/backbone",
+        "/world/true/lines",
+        "/world/estimate/strings/disks",
+        "/world/estimate/strings/backbone",
+        "/world/estimate/actuation_only/backbone",
+        "/world/estimate/uncertainty",
+        "/world/loads",
+        "/errors/position/strings/end_disk",
+        "/errors/angle/strings/disk_k",
+        "/lengths/measured/string1",
+        "/lengths/predicted/tendon4",
+        "/lengths/residual/string4",
+    ):
+        assert rows.get(ent) == 6, (ent, rows.get(ent))
+    assert "/world/base_plate" in static
+
+
+def test_interrupted_run_leaves_no_files(tmp_path, monkeypatch):
+    import tools.runner as runner
+
+    calls = {"n": 0}
+    orig = runner._errors
+
+    def boom(*a, **k):
+        calls["n"] += 1
+        if calls["n"] > 10:
+            raise KeyboardInterrupt
+        return orig(*a, **k)
+
+    monkeypatch.setattr(runner, "_errors", boom)
+    with pytest.raises(KeyboardInterrupt):
+        main(
+            [
+                "scenario",
+                "soft-helical-loads",
+                "--limit",
+                "20",
+                "--save",
+                str(tmp_path / "x.rrd"),
+                "--out",
+                str(tmp_path / "x"),
+                "--quiet",
+            ]
+        )
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_planar_sweep_falls_with_strings(tmp_path, capsys):
+    assert (
+        main(
+            [
+                "scenario",
+                "planar-wrenches",
+                "--limit",
+                "12",
+                "--quiet",
+                "--json",
+                "--out",
+                str(tmp_path / "p"),
+                "--no-noise",
+            ]
+        )
+        == 0
+    )
+    doc = json.loads(capsys.readouterr().out)
+    means = [doc["fig7"][str(p)]["testbed"] for p in (1, 2, 3, 4)]
+    assert means[0] > 5 * means[1] > 0 and means[1] > means[2] > means[3]
+
+
+def test_user_scenario_file(tmp_path, capsys):
+    f = tmp_path / "mine.toml"
+    f.write_text(
+        'name = "mine"\npreset = "soft_helical"\nintermediate_disk = 5\n'
+        "baseline_orders = [2, 2, 0]\n"
+        "[[steps]]\ntensions = [125, 25, 25, 25]\nrepeat = 2\n"
+        "[[steps]]\ntensions = [25, 125, 25, 25]\nforce = [0, 5, 0]\n"
+    )
+    assert main(["scenario", str(f), "--quiet", "--json", "--out", str(tmp_path / "o")]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["settled"] == 3 and doc["intermediate_disk"] == 5
+    f.write_text('preset = "soft_helical"\nwobble = 3\n')
+    assert main(["scenario", str(f)]) == 2
+    assert "unknown key" in capsys.readouterr().err
+    assert main(["scenario", "soft-helical-loads", "--save", str(tmp_path / "x.txt")]) == 2
