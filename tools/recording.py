@@ -82,6 +82,7 @@ class Recorder:
             recording=self.rec,
         )
         self._disk_geom = (t, r)
+        self._disks_logged: set[str] = set()
         self._s = np.linspace(0.0, spec.length, self.samples)
 
     # -------------------------------------------------------------- per configuration
@@ -127,18 +128,23 @@ class Recorder:
         rr.log("config/label", rr.TextLog(step.label), recording=rec)
 
     def _log_disks(self, path, T, rgb) -> None:
-        t, r = self._disk_geom
-        rr.log(
-            path,
-            rr.Cylinders3D(
-                lengths=np.full(len(T), t),
-                radii=np.full(len(T), r),
-                centers=T[:, :3, 3],
-                quaternions=_quat_xyzw(T[:, :3, :3]),
-                colors=[rgb] * len(T),
-            ),
-            recording=self.rec,
-        )
+        """One entity per disk: a static cylinder in the disk frame, moved by Transform3D."""
+        if path not in self._disks_logged:
+            t, r = self._disk_geom
+            for k in range(len(T)):
+                rr.log(
+                    f"{path}/disk{k + 1}",
+                    rr.Cylinders3D(lengths=[t], radii=[r], colors=[rgb]),
+                    static=True,
+                    recording=self.rec,
+                )
+            self._disks_logged.add(path)
+        for k, q in enumerate(_quat_xyzw(T[:, :3, :3])):
+            rr.log(
+                f"{path}/disk{k + 1}",
+                rr.Transform3D(translation=T[k, :3, 3], quaternion=rr.Quaternion(xyzw=q)),
+                recording=self.rec,
+            )
 
     def _log_backbone(self, path, P, rgb) -> None:
         rr.log(path, rr.LineStrips3D([P], colors=[rgb], radii=[0.0015]), recording=self.rec)

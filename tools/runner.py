@@ -204,7 +204,14 @@ def run_scenario(
         truth = robot.disk_poses()[idx]
         reading = robot.read(noise=noise)
         y = reading.channels
-        row = {"index": i, "label": step.label, "group": step.group, "errors": {}, "converged": {}}
+        row = {
+            "index": i,
+            "label": step.label,
+            "group": step.group,
+            "errors": {},
+            "converged": {},
+            "measured": y.tolist(),
+        }
         estimates = {}
         for e in ests:
             t0 = time.perf_counter()

@@ -42,6 +42,37 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--json", action="store_true", help="print one JSON document instead")
 
 
+ROUTINGS = {
+    "bellows-sweep": ("end disk", "third disk"),
+    "soft-helical-loads": ("end disk", "fourth disk"),
+}
+
+
+def routing_table(docs: list[dict], routings) -> str:
+    """Paper Tables IV / VI: one column per routing (and its hole-to-hole model), then the
+    actuation-only baseline; mean (max), mm and degrees."""
+    k = docs[0]["intermediate_disk"]
+    cols = []
+    for d, r in zip(docs, routings, strict=True):
+        cols += [
+            (f"{r} routing", d["errors"]["strings"]),
+            (f"{r}, hole-to-hole model", d["errors"]["strings, hole-to-hole"]),
+        ]
+    if "actuation only" in docs[0]["errors"]:
+        cols.append(("w/o passive strings", docs[0]["errors"]["actuation only"]))
+    rows = []
+    for m in ("p_e(L)", "p_e(s_k)", "theta_e(L)", "theta_e(s_k)"):
+        rows.append(
+            [m.replace("s_k", f"s_{k}")]
+            + [f"{e[m]['mean']:.3g} ({e[m]['max']:.3g})" for _, e in cols]
+        )
+    return format_table(
+        ["mean (max)", *[c for c, _ in cols]],
+        rows,
+        title="the paper's table: errors in mm and deg, per routing",
+    )
+
+
 def _run_one(sc, args, out: Path, save: Path | None):
     recorder = None
     if save is not None:
@@ -83,8 +114,11 @@ def run(args: argparse.Namespace) -> int:
     if args.save is not None and args.save.suffix != ".rrd":
         raise ValueError(f"--save: a rerun recording ends in .rrd, got {args.save}")
     sweep = args.name == "planar-wrenches" and args.strings is None
+    routings = ROUTINGS.get(args.name) if args.routing is None else None
     if sweep:  # Fig. 7: the same wrenches with 1, 2, 3 and 4 strings
         scenarios = [get_scenario(args.name, strings=p) for p in (1, 2, 3, 4)]
+    elif routings:  # the paper's tables compare both optimised routings
+        scenarios = [get_scenario(args.name, routing=r) for r in routings]
     else:
         try:
             scenarios = [get_scenario(args.name, **kwargs)]
@@ -99,7 +133,9 @@ def run(args: argparse.Namespace) -> int:
     base = args.out or Path("out") / scenarios[0].name
     docs, texts, files = [], [], []
     for k, sc in enumerate(scenarios):
-        suffix = f"_p{k + 1}" if sweep else ""
+        suffix = (
+            f"_p{k + 1}" if sweep else (f"_{routings[k].replace(' ', '_')}" if routings else "")
+        )
         save = None
         if args.save is not None:
             save = args.save.with_name(args.save.stem + suffix + ".rrd")
@@ -114,6 +150,8 @@ def run(args: argparse.Namespace) -> int:
             f"skipped {[s['index'] for s in res.skipped]}",
         ]
     out_doc = docs[0] if len(docs) == 1 else {"runs": docs}
+    if routings:
+        texts.append(routing_table(docs, routings))
     if sweep:
         from .figures import FIG7, strings_sweep
 

@@ -42,14 +42,17 @@ def test_demo_json_is_one_document(capsys, tmp_path):
     out = tmp_path / "demo"
     rrd = tmp_path / "demo.rrd"
     assert main(["demo", "--limit", "40", "--json", "--out", str(out), "--save", str(rrd)]) == 0
-    doc = json.loads(capsys.readouterr().out)
+    both = json.loads(capsys.readouterr().out)
+    assert len(both["runs"]) == 2  # the end-disk and the fourth-disk routing
+    doc = both["runs"][0]
     full = doc["errors"]["strings"]
     base = doc["errors"]["actuation only"]
     assert doc["settled"] == 40 and doc["skipped"] == []
     # the strings make the estimate far better than the tendons alone (paper Table VI)
     assert full["p_e(L)"]["max"] * 2 < base["p_e(L)"]["max"]
     assert doc["not_converged"]["strings"] == 0
-    assert rrd.exists() and out.with_suffix(".json").exists()
+    assert (tmp_path / "demo_end_disk.rrd").exists()
+    assert (tmp_path / "demo_fourth_disk.json").exists()
 
 
 def test_bench_sensing_quick_json(capsys):

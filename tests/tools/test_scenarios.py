@@ -92,6 +92,8 @@ def test_recording_has_the_entities_and_counts(tmp_path):
                 "soft-helical-loads",
                 "--limit",
                 "6",
+                "--routing",
+                "end disk",
                 "--save",
                 str(path),
                 "--out",
@@ -109,10 +111,11 @@ def test_recording_has_the_entities_and_counts(tmp_path):
         d = static if ch.is_static else rows
         d[p] = d.get(p, 0) + ch.num_rows
     for ent in (
-        "/world/true/disks",
+        "/world/true/disks/disk1",
+        "/world/true/disks/disk10",
         "/world/true/backbone",
         "/world/true/lines",
-        "/world/estimate/strings/disks",
+        "/world/estimate/strings/disks/disk4",
         "/world/estimate/strings/backbone",
         "/world/estimate/actuation_only/backbone",
         "/world/estimate/uncertainty",
@@ -124,7 +127,7 @@ def test_recording_has_the_entities_and_counts(tmp_path):
         "/lengths/residual/string4",
     ):
         assert rows.get(ent) == 6, (ent, rows.get(ent))
-    assert "/world/base_plate" in static
+    assert "/world/base_plate" in static and "/world/true/disks/disk10" in static
 
 
 def test_interrupted_run_leaves_no_files(tmp_path, monkeypatch):
