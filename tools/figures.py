@@ -38,10 +38,11 @@ def histograms(res, out: Path, char_length: float | None = None) -> list[Path]:
 
     c_l = char_length if char_length is not None else 0.03
     fig, axes = plt.subplots(1, 2, figsize=(10, 3.6))
-    for name in res.estimators:
-        en = normalized_errors(res, name, c_l)
-        for j, ax in enumerate(axes):
-            ax.hist(en[:, j], bins=30, alpha=0.55, label=name)
+    data = {name: normalized_errors(res, name, c_l) for name in res.estimators}
+    for j, ax in enumerate(axes):
+        edges = np.histogram_bin_edges(np.concatenate([e[:, j] for e in data.values()]), 40)
+        for name, en in data.items():
+            ax.hist(en[:, j], bins=edges, alpha=0.55, label=name)
     axes[0].set_title("end disk")
     axes[1].set_title(f"disk {res.intermediate_disk}")
     for ax in axes:

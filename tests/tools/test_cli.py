@@ -77,7 +77,7 @@ def test_readme_examples_run(tmp_path, monkeypatch):
     text = (pathlib.Path(__file__).resolve().parents[2] / "README.md").read_text()
     blocks = re.findall(r"```python\n(.*?)```", text, re.S)
     toml = re.findall(r"```toml\n(.*?)```", text, re.S)
-    assert len(blocks) == 3 and len(toml) == 1
+    assert len(blocks) == 3 and len(toml) == 2
     ns: dict = {}
     exec(blocks[0], ns)
     assert ns["est"].converged and abs(ns["est"].c - ns["c"]).max() < 1e-9
@@ -90,3 +90,5 @@ def test_readme_examples_run(tmp_path, monkeypatch):
     exec(blocks[2], ns)
     robot = ns["VirtualRobot"](ns["spec"])
     assert ns["spec"].length == 0.25 and robot.settle().converged
+    (tmp_path / "my_run.toml").write_text(toml[1])
+    assert main(["scenario", "my_run.toml", "--quiet", "--json", "--out", "o"]) == 0
