@@ -12,11 +12,15 @@ from sensing.paper import (
     BELLOWS_KINEMATIC_RADIUS,
     BELLOWS_LENGTH,
     BELLOWS_STRING_RADIUS,
+    BELLOWS_TENDON_ANGLES,
     HELICAL_CHAR_LENGTH,
     HELICAL_LENGTH,
     HELICAL_ROUTING_RADIUS,
     HELICAL_ROUTINGS,
+    HELICAL_TENDON_ANCHORS,
+    HELICAL_TENDON_ANGLES,
     ROUTINGS,
+    STRING_ANGLES,
     helical_twist_rate,
 )
 
@@ -108,19 +112,9 @@ def bellows(routing: str = "end disk") -> RobotSpec:
             mount="end",
             preload=3.3,
         )
-        for i, (a, d) in enumerate(zip((45, 135, 225, 315), ROUTINGS[routing], strict=True))
+        for i, (a, d) in enumerate(zip(STRING_ANGLES, ROUTINGS[routing], strict=True))
     ]
-    half = 10.0
-    cols = {
-        5: -half,
-        6: half,
-        7: 90 - half,
-        8: 90 + half,
-        9: 180 - half,
-        10: 180 + half,
-        11: 270 - half,
-        12: 270 + half,
-    }
+    cols = BELLOWS_TENDON_ANGLES
     lines += [
         LineSpec(
             name=f"tendon{k}",
@@ -193,7 +187,7 @@ def soft_helical(routing: str = "end disk", n_skip: float = 1.0) -> RobotSpec:
             role="tendon",
             preload=25.0,
         )
-        for i, (a, d) in enumerate(zip((0, 90, 180, 270), (10, 10, 7, 7), strict=True))
+        for i, (a, d) in enumerate(zip(HELICAL_TENDON_ANGLES, HELICAL_TENDON_ANCHORS, strict=True))
     ]
     lines += [
         LineSpec(
@@ -203,7 +197,7 @@ def soft_helical(routing: str = "end disk", n_skip: float = 1.0) -> RobotSpec:
             role="string",
             preload=3.3,
         )
-        for i, (a, d) in enumerate(zip((45, 135, 225, 315), HELICAL_ROUTINGS[routing], strict=True))
+        for i, (a, d) in enumerate(zip(STRING_ANGLES, HELICAL_ROUTINGS[routing], strict=True))
     ]
     return RobotSpec(
         name="soft_helical",

@@ -25,6 +25,9 @@ HELICAL_CHAR_LENGTH = 0.0375  # m, the segment radius (Section VI)
 # these: aleph_g(J_lxi(L)) = 4.3e-3 for "end disk" (paper 3.47e-3) and aleph_g(J_lxi(s_4)) =
 # 7.9e-5 for "fourth disk" (paper 8.85e-5); both with n = +1.
 HELICAL_ROUTINGS = {"end disk": (4, 4, 10, 5), "fourth disk": (4, 2, 5, 2)}
+HELICAL_TENDON_ANGLES = (0, 90, 180, 270)  # deg on the hole circle
+HELICAL_TENDON_ANCHORS = (10, 10, 7, 7)  # disk numbers (Section VI)
+STRING_ANGLES = (45, 135, 225, 315)  # deg; strings 1 and 3, 2 and 4 radially opposite
 
 
 def helical_twist_rate(n_skip: float, length: float = HELICAL_LENGTH) -> float:
@@ -51,13 +54,13 @@ def helical_segment(
     R = HELICAL_ROUTING_RADIUS
     lines = [
         String(ConstantPitch.polar(R, np.deg2rad(a)), d * ds, name=f"tendon{i + 1}", role="tendon")
-        for i, (a, d) in enumerate(zip((0, 90, 180, 270), (10, 10, 7, 7), strict=True))
+        for i, (a, d) in enumerate(zip(HELICAL_TENDON_ANGLES, HELICAL_TENDON_ANCHORS, strict=True))
     ]
     if strings:
         w = helical_twist_rate(n_skip)
         lines += [
             String(Helical(R, w, np.deg2rad(a)), d * ds, name=f"string{i + 1}")
-            for i, (a, d) in enumerate(zip((45, 135, 225, 315), string_anchors, strict=True))
+            for i, (a, d) in enumerate(zip(STRING_ANGLES, string_anchors, strict=True))
         ]
     else:
         orders = (2, 2, 0)
@@ -82,6 +85,18 @@ BELLOWS_DISKS = 6  # 5 intermediate disks and the end disk
 BELLOWS_KINEMATIC_RADIUS = 0.0652  # m, tendon bushing circle (Fig. 10, 130.4 mm diameter)
 BELLOWS_STRING_RADIUS = 0.0652  # m, assumed: the paper does not give the string hole circle
 ROUTINGS = {"end disk": (4, 4, 2, 2), "third disk": (1, 1, 3, 3)}
+# tendon bushings 5..12 (Fig. 10(c) is not given): pairs 20 deg apart about the four axes
+_HALF = 10.0
+BELLOWS_TENDON_ANGLES = {
+    5: -_HALF,
+    6: _HALF,
+    7: 90 - _HALF,
+    8: 90 + _HALF,
+    9: 180 - _HALF,
+    10: 180 + _HALF,
+    11: 270 - _HALF,
+    12: 270 + _HALF,
+}
 
 
 def bellows_segment(
@@ -102,7 +117,7 @@ def bellows_segment(
     ds = L / BELLOWS_DISKS
     lines: list[String] = []
     if strings:
-        for i, (a, d) in enumerate(zip((45, 135, 225, 315), string_anchors, strict=True)):
+        for i, (a, d) in enumerate(zip(STRING_ANGLES, string_anchors, strict=True)):
             if not 1 <= d <= BELLOWS_DISKS - 1:
                 raise ValueError(f"string_anchors[{i}]: disk must be in 1..5, got {d}")
             lines.append(
@@ -114,17 +129,7 @@ def bellows_segment(
                 )
             )
     Rk = BELLOWS_KINEMATIC_RADIUS
-    half = 10.0  # deg, half the spacing of the two bushings of one loop near each axis
-    tendon_angles = {
-        5: -half,
-        6: half,
-        7: 90 - half,
-        8: 90 + half,
-        9: 180 - half,
-        10: 180 + half,
-        11: 270 - half,
-        12: 270 + half,
-    }
+    tendon_angles = BELLOWS_TENDON_ANGLES
     first = len(lines)
     for k, a in tendon_angles.items():
         lines.append(
