@@ -29,7 +29,6 @@ from .metrics import (
 )
 from .model import (
     Channel,
-    NotConverged,
     SensingModel,
     SolveResult,
     differential_pair,
@@ -49,7 +48,6 @@ __all__ = [
     "LegendreBasis",
     "ModalBasis",
     "MonomialBasis",
-    "NotConverged",
     "Path",
     "SensingModel",
     "SolveResult",

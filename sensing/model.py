@@ -85,10 +85,6 @@ class BatchSolveResult:
     noise_amplification: np.ndarray  # (B,)
 
 
-class NotConverged(RuntimeError):
-    """Raised by callers that asked for a converged solution and did not get one."""
-
-
 @dataclass
 class SensingModel:
     """The estimator's model of a segment: modal basis, routed lines, quadrature, Magnus.
