@@ -66,11 +66,19 @@ class SolveResult:
     iterations: int
     message: str = ""
     cusp_margin: float = float("nan")  # min over lines and nodes of w'.e3 (eq. 14), must be > 0
-    noise_amplification: float = float("nan")  # aleph(J) at the solution (eq. 23)
+    jacobian: np.ndarray | None = field(default=None, repr=False)  # (n, m) at the solution
+    aleph: float | None = field(default=None, repr=False)
 
     @property
     def admissible(self) -> bool:
         return bool(self.cusp_margin > 0)
+
+    @property
+    def noise_amplification(self) -> float:
+        """aleph(J) at the solution (eq. 23), computed on first use."""
+        if self.aleph is None:
+            self.aleph = float("nan") if self.jacobian is None else _aleph(self.jacobian)
+        return self.aleph
 
 
 @dataclass
@@ -452,11 +460,11 @@ class SensingModel:
             margin = float(self.cusp_margin(c))
             if rank < m:
                 msg = self._singular_message(J, rank)
-                return SolveResult(c, False, J @ c + y0 - y, 0, msg, margin, 0.0)
+                return SolveResult(c, False, J @ c + y0 - y, 0, msg, margin, J, 0.0)
             message = "constant J_lc: closed form"
             if margin <= 0:
                 message += "; the solution violates the no-cusp constraint (eq. 14)"
-            return SolveResult(c, True, J @ c + y0 - y, 1, message, margin, _aleph(J))
+            return SolveResult(c, True, J @ c + y0 - y, 1, message, margin, J)
         c = np.zeros(m) if c0 is None else np.array(c0, dtype=float).reshape(m)
         if not np.all(np.isfinite(c)):
             raise ValueError("c0: the warm start must be finite")
@@ -467,6 +475,7 @@ class SensingModel:
         if sw is not None:
             r, J = r * sw, J * sw[:, None]
         cost = r @ r
+        pivots = None
         ftol2 = ftol * ftol
         lam = 0.0
         converged = False
@@ -479,7 +488,8 @@ class SensingModel:
                 break
             if lam == 0.0 and square:
                 # plain Gauss-Newton on a square system: one LU solve, no normal equations
-                _, _, dc, info = _dgesv(J, -r)
+                lu, _, dc, info = _dgesv(J, -r)
+                pivots = np.abs(np.diagonal(lu))
             else:
                 H = J.T @ J
                 if lam:
@@ -511,15 +521,17 @@ class SensingModel:
                     break
         resid = r / sw if sw is not None else r
         Jm = J / sw[:, None] if sw is not None else J
-        sv = np.linalg.svd(Jm, compute_uv=False)
-        rank = int(np.sum(sv > sv[0] * 1e-10)) if sv[0] > 0 else 0
-        if rank < m:
-            converged = False
-            message = self._singular_message(Jm, rank)
-        aleph = float(sv[-1] ** 2 / sv[0]) if sv[0] > 0 else 0.0
+        # c is unique only where J has full rank.  The last LU's pivots settle that cheaply
+        # when they are all well away from zero; otherwise the SVD decides.
+        if pivots is None or pivots.min() <= 1e-8 * pivots.max():
+            sv = np.linalg.svd(Jm, compute_uv=False)
+            rank = int(np.sum(sv > sv[0] * 1e-10)) if sv[0] > 0 else 0
+            if rank < m:
+                converged = False
+                message = self._singular_message(Jm, rank)
         if margin <= 0:
             message += "; the solution violates the no-cusp constraint (eq. 14)"
-        return SolveResult(c, converged, resid, it, message, float(margin), aleph)
+        return SolveResult(c, converged, resid, it, message, float(margin), Jm)
 
     def solve_batch(
         self,
