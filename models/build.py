@@ -68,6 +68,16 @@ def _element_joints(spec: RobotSpec, b: np.ndarray):
     return h, mids, kb, kt
 
 
+def _pull_motor(s: mujoco.MjSpec, name: str, tendon: str, max_force: float) -> str:
+    """A motor that only pulls on a tendon: gear -1, ctrl in [0, max_force] is tension (N)."""
+    a = s.add_actuator(name=name, trntype=TENDON, target=tendon)
+    a.set_to_motor()
+    a.gear[0] = -1.0
+    a.ctrlrange = [0.0, max_force]
+    a.ctrllimited = True
+    return a.name
+
+
 def build_mjspec(spec: RobotSpec, timestep: float = 1e-3) -> tuple[mujoco.MjSpec, BuildInfo]:
     """Assemble the robot as an MjSpec (not compiled)."""
     s = mujoco.MjSpec()
@@ -202,19 +212,13 @@ def build_mjspec(spec: RobotSpec, timestep: float = 1e-3) -> tuple[mujoco.MjSpec
             objname=ln.name,
         )
         if ln.role == "string" and ln.preload > 0:
-            a = s.add_actuator(name=f"spring:{ln.name}", trntype=TENDON, target=ln.name)
-            a.set_to_motor()
-            a.gear[0] = -1.0
-            a.ctrlrange = [0.0, ln.preload]
-            a.ctrllimited = True
-            info.spring_actuators[ln.name] = a.name
+            info.spring_actuators[ln.name] = _pull_motor(
+                s, f"spring:{ln.name}", ln.name, ln.preload
+            )
         if ln.role == "tendon" and spec.actuation.mode == "tension":
-            a = s.add_actuator(name=f"motor:{ln.name}", trntype=TENDON, target=ln.name)
-            a.set_to_motor()
-            a.gear[0] = -1.0
-            a.ctrlrange = [0.0, spec.actuation.max_tension]
-            a.ctrllimited = True
-            info.tendon_actuators[ln.name] = a.name
+            info.tendon_actuators[ln.name] = _pull_motor(
+                s, f"motor:{ln.name}", ln.name, spec.actuation.max_tension
+            )
 
     act = spec.actuation
     caps = {lp: cap for cap in act.capstans for lp in (*cap.haul, *cap.payout)}
