@@ -68,6 +68,20 @@ def _element_joints(spec: RobotSpec, b: np.ndarray):
     return h, mids, kb, kt
 
 
+def _spatial_tendon(s: mujoco.MjSpec, name: str, sites: list[str], width: float, rgba) -> str:
+    """A spatial tendon through ``sites`` in order, with a ``len:<name>`` tendonpos sensor."""
+    t = s.add_tendon(name=name, width=width, rgba=rgba)
+    for site in sites:
+        t.wrap_site(site)
+    s.add_sensor(
+        name=f"len:{name}",
+        type=mujoco.mjtSensor.mjSENS_TENDONPOS,
+        objtype=mujoco.mjtObj.mjOBJ_TENDON,
+        objname=name,
+    )
+    return name
+
+
 def _pull_motor(s: mujoco.MjSpec, name: str, tendon: str, max_force: float) -> str:
     """A motor that only pulls on a tendon: gear -1, ctrl in [0, max_force] is tension (N)."""
     a = s.add_actuator(name=name, trntype=TENDON, target=tendon)
@@ -197,19 +211,13 @@ def build_mjspec(spec: RobotSpec, timestep: float = 1e-3) -> tuple[mujoco.MjSpec
             body.add_site(
                 name=f"{ln.name}@{k}", pos=[float(r[0]), float(r[1]), 0.0], size=[0.0015, 0, 0]
             )
-        t = s.add_tendon(
-            name=f"{ln.name}",
-            width=0.0008 if ln.role == "string" else 0.0012,
-            rgba=STRING_RGBA if ln.role == "string" else TENDON_RGBA,
-        )
-        for k in ks:
-            t.wrap_site(f"{ln.name}@{k}")
-        info.line_tendons[ln.name] = ln.name
-        s.add_sensor(
-            name=f"len:{ln.name}",
-            type=mujoco.mjtSensor.mjSENS_TENDONPOS,
-            objtype=mujoco.mjtObj.mjOBJ_TENDON,
-            objname=ln.name,
+        string = ln.role == "string"
+        info.line_tendons[ln.name] = _spatial_tendon(
+            s,
+            ln.name,
+            [f"{ln.name}@{k}" for k in ks],
+            0.0008 if string else 0.0012,
+            STRING_RGBA if string else TENDON_RGBA,
         )
         if ln.role == "string" and ln.preload > 0:
             info.spring_actuators[ln.name] = _pull_motor(
@@ -223,21 +231,13 @@ def build_mjspec(spec: RobotSpec, timestep: float = 1e-3) -> tuple[mujoco.MjSpec
     act = spec.actuation
     caps = {lp: cap for cap in act.capstans for lp in (*cap.haul, *cap.payout)}
     for lp in act.loops:
-        t = s.add_tendon(name=f"loop:{lp.name}", width=0.0012, rgba=TENDON_RGBA)
-        for k in range(0, n + 1):
-            t.wrap_site(f"{lp.up}@{k}")
-        for k in range(n, -1, -1):
-            t.wrap_site(f"{lp.down}@{k}")
-        info.loop_tendons[lp.name] = t.name
-        s.add_sensor(
-            name=f"len:loop:{lp.name}",
-            type=mujoco.mjtSensor.mjSENS_TENDONPOS,
-            objtype=mujoco.mjtObj.mjOBJ_TENDON,
-            objname=t.name,
-        )
+        sites = [f"{lp.up}@{k}" for k in range(0, n + 1)]
+        sites += [f"{lp.down}@{k}" for k in range(n, -1, -1)]
+        tname = _spatial_tendon(s, f"loop:{lp.name}", sites, 0.0012, TENDON_RGBA)
+        info.loop_tendons[lp.name] = tname
         if act.mode == "capstan" and lp.name in caps:
             cap = caps[lp.name]
-            a = s.add_actuator(name=f"servo:{lp.name}", trntype=TENDON, target=t.name)
+            a = s.add_actuator(name=f"servo:{lp.name}", trntype=TENDON, target=tname)
             a.set_to_position(kp=cap.stiffness)
             a.ctrlrange = [0.0, 100.0]
             a.ctrllimited = True
