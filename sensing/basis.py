@@ -7,6 +7,7 @@ is absent from c.  c is stacked ``[c_x; c_y; c_z]`` (eq. 4), so m = n_x + n_y + 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 from numpy.polynomial import chebyshev, legendre
@@ -42,7 +43,7 @@ class ModalBasis:
             raise ValueError(f"length: must be a finite arc length > 0 m, got {self.length!r}")
         object.__setattr__(self, "orders", _check_orders(tuple(self.orders)))
 
-    @property
+    @cached_property  # read in the solver's hot path
     def m(self) -> int:
         """Number of modal coefficients (columns of Phi)."""
         return int(sum(self.orders))

@@ -4,8 +4,9 @@ Quadrature.  Lengths (eq. 12) and J_lc (eq. 18) are integrals of smooth function
 curvature is a low-degree polynomial and the path a polynomial or a helix.  Composite
 Gauss-Legendre (``panels`` sub-intervals of ``nodes`` points over each line's interval) is
 exact for polynomial integrands up to degree 2 * nodes - 1 and converges exponentially for the
-helix: the default 2 x 8 points give lengths within 3e-14 m and J_lc within 1e-11 relative of a
-16 x 12 rule on the Section VI segment, where the paper's 80-point trapezoid rule is
+helix: the default single panel of 12 points gives lengths within 3e-13 m and J_lc within
+1e-12 of a 16 x 12 rule over 200 admissible shapes of the Section VI segment (2 x 8 points:
+3e-14 m, at a third more solver time), where the paper's 80-point trapezoid rule is
 second-order (about 1e-6 m here).  ``quadrature="trapezoid"`` reproduces the paper.
 
 Measurement channels.  What the robot reports need not be single line lengths: a capstan
@@ -17,7 +18,8 @@ motor encoder zeroed at home does.  Without channels each line is its own channe
 from __future__ import annotations
 
 import itertools
-from collections.abc import Sequence
+import math
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -27,6 +29,15 @@ from .basis import ModalBasis
 from .lie import hat3
 from .magnus import MagnusGrid
 from .paths import String
+
+# ufunc reductions called directly: ndarray.min/max go through a Python wrapper that costs more
+# than the 8-element reduction in the solver's hot path
+_min, _max = np.minimum.reduce, np.maximum.reduce
+_STATUS = {
+    "ftol": "residual below ftol",
+    "xtol": "step below xtol",
+    "max_iter": "maximum iterations reached",
+}
 
 
 @dataclass(frozen=True)
@@ -66,7 +77,8 @@ class SolveResult:
     iterations: int
     message: str = ""
     cusp_margin: float = float("nan")  # min over lines and nodes of w'.e3 (eq. 14), must be > 0
-    jacobian: np.ndarray | None = field(default=None, repr=False)  # (n, m) at the solution
+    # (n, m) d measure / dc at c, or a function that computes it on first use
+    _J: np.ndarray | Callable[[], np.ndarray] | None = field(default=None, repr=False)
     aleph: float | None = field(default=None, repr=False)
 
     @property
@@ -74,10 +86,18 @@ class SolveResult:
         return bool(self.cusp_margin > 0)
 
     @property
+    def jacobian(self) -> np.ndarray | None:
+        """(n, m) d measure / dc at the solution, metres per (1/m), computed on first use."""
+        if callable(self._J):
+            self._J = self._J()
+        return self._J
+
+    @property
     def noise_amplification(self) -> float:
         """aleph(J) at the solution (eq. 23), computed on first use."""
         if self.aleph is None:
-            self.aleph = float("nan") if self.jacobian is None else _aleph(self.jacobian)
+            J = self.jacobian
+            self.aleph = float("nan") if J is None else _aleph(J)
         return self.aleph
 
 
@@ -111,8 +131,8 @@ class SensingModel:
     length: float | None = None
     channels: Sequence[Channel] | None = None
     quadrature: str = "gauss"
-    panels: int = 2
-    nodes: int = 8
+    panels: int = 1
+    nodes: int = 12
     magnus_order: int = 4
     steps: int = 32
     routing: str = "continuous"
@@ -210,6 +230,18 @@ class SensingModel:
         for i in range(p):
             agg[i, i * Q : (i + 1) * Q] = self._w[i]
         self._agg = agg
+        # Solver hot path (see _eval1).  With c^ = [c; 1] and per node the bordered matrix
+        # K^ = [[M^T M, M^T b], [b^T M, b.b]], |w'|^2 = c^.K^ c^ and the first m entries of
+        # K^ c^ are M^T w', so d|w'|/dc = (K^ c^)[:m] / |w'|: one mat-vec gives both.
+        m, N = self.m, p * Q
+        b3 = b.reshape(N, 3)
+        Kh = np.empty((N, m + 1, m + 1))
+        Kh[:, :m, :m] = np.einsum("nim,nik->nmk", M3 := self._M3, M3)
+        Kh[:, :m, m] = Kh[:, m, :m] = np.einsum("nim,ni->nm", M3, b3)
+        Kh[:, m, m] = np.einsum("ni,ni->n", b3, b3)
+        self._Kht = np.ascontiguousarray(Kh.reshape(N * (m + 1), m + 1).T)
+        self._vshape = (N, m + 1)
+        self._Mzh = np.ascontiguousarray(np.concatenate([M3[:, 2, :], b3[:, 2:3]], axis=1))
 
     def _build_discrete(self) -> None:
         """Hole-to-hole segments of every line: which knots they join and r at both ends."""
@@ -355,18 +387,67 @@ class SensingModel:
         ell, J = self.lengths_and_jacobian(c)
         return ell @ self._C.T - self._offset, self._C @ J
 
-    def _eval_generic(self, c: np.ndarray) -> tuple[np.ndarray, np.ndarray, float]:
-        f, J = self._measure_and_jacobian(c)
-        return f, J, float(self.cusp_margin(c))
+    def _eval_generic(self, c: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        ell, J = self.lengths_and_jacobian(c)
+        return ell @ self._C.T, self._C @ J
 
-    def _eval1(self, c: np.ndarray) -> tuple[np.ndarray, np.ndarray, float]:
-        """Solver hot path for one c (m,): measurements, their Jacobian and the cusp margin,
-        with the channel weights folded into the quadrature weights (fewest numpy calls)."""
-        wp = (c @ self._MflatT + self._bflat).reshape(-1, 3)
-        sq = wp * wp
-        n = np.sqrt(sq[:, 0] + sq[:, 1] + sq[:, 2])
-        Z = np.einsum("ni,nim->nm", wp / n[:, None], self._M3)
-        return self._aggc @ n - self._offset, self._aggc @ Z, wp[:, 2].min()
+    def _eval1(self, c: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Solver hot path for one c (m,): channel values before the offset (n,) and their
+        Jacobian (n, m).  Written with the bordered quadratic form per quadrature node
+        (``_Kht``) so that it takes a handful of small numpy calls: the call overhead, not
+        the arithmetic, bounds a single solve."""
+        ch = np.append(c, 1.0)
+        v = (ch @ self._Kht).reshape(self._vshape)  # (N, m + 1): [M^T w', b.w']
+        n = np.sqrt(v @ ch)  # |w'| per node
+        return self._aggc @ n, (v.T @ (self._aggc / n).T)[:-1].T
+
+    def _gauss_newton1(self, y, c, xtol, ftol, max_iter):
+        """Undamped Gauss-Newton for a square continuous-routing system, inlined.
+
+        y: channel sums to match (offset added); c: start.  Returns (c^, r, lu, it, status)
+        (c^ = [c; 1])
+        with status "ftol" or "xtol" when converged, "max_iter", or "fallback" when a step
+        failed to lower the residual or J was singular (then c, r are the last accepted
+        iterate and the damped loop takes over).  J is formed only after a step is accepted,
+        as the transpose of a product so that it reaches LAPACK in Fortran order without a
+        copy; the accepted step's LU (J one step back) is returned for the rank check.
+        """
+        Kht, ag, shape, sqrt = self._Kht, self._aggc, self._vshape, np.sqrt
+        m = shape[1] - 1
+        ch = np.append(c, 1.0)  # the iterate with the border entry, which steps never touch
+        dh = np.zeros(m + 1)
+        v = (ch @ Kht).reshape(shape)
+        n = sqrt(v @ ch)
+        r = ag @ n - y
+        J = (v.T @ (ag / n).T)[:m].T
+        cost = r @ r
+        ftol2, xtol2 = ftol * ftol, xtol * xtol
+        lu = None
+        for it in range(1, max_iter + 1):
+            if cost <= ftol2:
+                return ch, r, lu, it, "ftol"
+            lu_k, _, dc, info = _dgesv(J, r)  # dc is minus the step
+            dc2 = dc @ dc
+            if info or not dc2 < np.inf:
+                return ch, r, lu, it, "fallback"
+            dh[:m] = dc
+            c_new = ch - dh
+            v = (c_new @ Kht).reshape(shape)
+            n = sqrt(v @ c_new)
+            r_new = ag @ n - y
+            cost_new = r_new @ r_new
+            small = dc2 <= xtol2 * 1e6 and dc2 <= xtol2 * (ch @ ch)  # c^.c^ = 1 + c.c
+            if not (cost_new <= cost or small):
+                return ch, r, lu, it, "fallback"
+            ch, r, cost, lu = c_new, r_new, cost_new, lu_k
+            if small:
+                return ch, r, lu, it, "xtol"
+            J = (v.T @ (ag / n).T)[:m].T
+        return ch, r, lu, max_iter, "max_iter"
+
+    def _margin1(self, c: np.ndarray) -> float:
+        """cusp_margin for one c (m,) without the batching machinery."""
+        return float(_min(self._Mzh @ np.append(c, 1.0)))
 
     # ------------------------------------------------------------------ backbone
     def frames(self, c: np.ndarray, s: np.ndarray) -> np.ndarray:
@@ -397,6 +478,8 @@ class SensingModel:
                 f"measured: {n} measurements cannot determine m = {self.m} modal coefficients "
                 "(need at least as many measurements as modes, eq. 16)"
             )
+        if y.ndim == 1 and math.isfinite(y @ y):  # one dot product for the common case
+            return y
         bad = ~np.isfinite(y)
         if np.any(bad):
             idx = np.argwhere(bad)[:5].tolist()
@@ -451,7 +534,15 @@ class SensingModel:
         rather than scipy.optimize.least_squares because the problem is tiny (8 x 8) and its
         per-call overhead is 20-50x the work; ``bench sensing`` measures both side by side.
         """
-        y = self._check_measured(measured)
+        y = measured
+        if not (  # the common case in one test; anything else gets the full checks
+            type(y) is np.ndarray
+            and y.dtype == np.float64
+            and y.shape == self._C.shape[:1]
+            and self._C.shape[0] >= self.m
+            and math.isfinite(y @ y)
+        ):
+            y = self._check_measured(measured)
         sw = self._weight_vector(weights)
         m = self.m
         if self.constant_jacobian and sw is None:
@@ -466,50 +557,65 @@ class SensingModel:
                 message += "; the solution violates the no-cusp constraint (eq. 14)"
             return SolveResult(c, True, J @ c + y0 - y, 1, message, margin, J)
         c = np.zeros(m) if c0 is None else np.array(c0, dtype=float).reshape(m)
-        if not np.all(np.isfinite(c)):
+        if not math.isfinite(c @ c):
             raise ValueError("c0: the warm start must be finite")
         square = self.n_channels == m
-        ev = self._eval1 if self.routing == "continuous" else self._eval_generic
-        f, J, margin = ev(c)
+        if self.routing == "continuous":
+            ev, margin_of = self._eval1, self._margin1
+        else:
+            ev, margin_of = self._eval_generic, lambda x: float(self.cusp_margin(x))
+        y = y + self._offset  # compare raw channel sums, saving a subtraction per evaluation
+        it0 = 0
+        if self.routing == "continuous" and square and sw is None:
+            ch, r, lu, it0, status = self._gauss_newton1(y, c, xtol, ftol, max_iter)
+            if status != "fallback":
+                return self._result1(ch, r, lu, it0, status)
+            c = ch[:m].copy()
+        f, J = ev(c)
         r = f - y
         if sw is not None:
             r, J = r * sw, J * sw[:, None]
         cost = r @ r
-        pivots = None
+        lu = None
         ftol2 = ftol * ftol
+        xtol2 = xtol * xtol
         lam = 0.0
         converged = False
         message = "maximum iterations reached"
         it = 0
-        # scalar tests use dot products: np.max/np.abs wrappers cost more than the solve
-        for it in range(1, max_iter + 1):  # noqa: B007 - it is reported
+        # Scalar tests are dot products on 8-vectors: np.max/np.abs wrappers would cost more
+        # than the linear algebra here.
+        for it in range(it0 + 1, max_iter + 1):  # noqa: B007 - it is reported
             if cost <= ftol2:
                 converged, message = True, "residual below ftol"
                 break
             if lam == 0.0 and square:
                 # plain Gauss-Newton on a square system: one LU solve, no normal equations
-                lu, _, dc, info = _dgesv(J, -r)
-                pivots = np.abs(np.diagonal(lu))
+                lu_k, _, dc, info = _dgesv(J, r)  # dc is minus the step
+                if info == 0:
+                    lu = lu_k
             else:
                 H = J.T @ J
                 if lam:
                     H = H + lam * np.diag(np.diag(H) + 1e-12)
-                _, _, dc, info = _dgesv(H, -(J.T @ r))
-            if info != 0 or not np.isfinite(dc @ dc):
+                _, _, dc, info = _dgesv(H, J.T @ r)
+                lu = None
+            dc2 = dc @ dc
+            if info != 0 or not dc2 < np.inf:
                 lam = max(lam * 10.0, 1e-6)
                 if lam > 1e12:
                     message = "damping diverged: no descent direction"
                     break
                 continue
-            c_new = c + dc
-            f_new, J_new, margin_new = ev(c_new)
+            c_new = c - dc
+            f_new, J_new = ev(c_new)
             r_new = f_new - y
             if sw is not None:
                 r_new, J_new = r_new * sw, J_new * sw[:, None]
             cost_new = r_new @ r_new
-            small = dc @ dc <= xtol * xtol * (1.0 + c @ c)
+            small = dc2 <= xtol2 * 1e6 and dc2 <= xtol2 * (1.0 + c @ c)
             if cost_new <= cost or small:
-                c, r, J, cost, margin = c_new, r_new, J_new, cost_new, margin_new
+                c, r, J, cost = c_new, r_new, J_new, cost_new
                 lam = lam / 10.0 if lam > 1e-9 else 0.0
                 if small:
                     converged, message = True, "step below xtol"
@@ -521,17 +627,41 @@ class SensingModel:
                     break
         resid = r / sw if sw is not None else r
         Jm = J / sw[:, None] if sw is not None else J
-        # c is unique only where J has full rank.  The last LU's pivots settle that cheaply
-        # when they are all well away from zero; otherwise the SVD decides.
-        if pivots is None or pivots.min() <= 1e-8 * pivots.max():
+        # c is unique only where J has full rank.  The last LU's pivots (J at the previous
+        # iterate, a step of at most ~sqrt(xtol) away) settle that cheaply when they are all
+        # well away from zero; otherwise the SVD of J at c decides.
+        pivots = None if lu is None else np.abs(lu.diagonal())
+        if pivots is None or _min(pivots) <= 1e-8 * _max(pivots):
             sv = np.linalg.svd(Jm, compute_uv=False)
             rank = int(np.sum(sv > sv[0] * 1e-10)) if sv[0] > 0 else 0
             if rank < m:
                 converged = False
                 message = self._singular_message(Jm, rank)
+        margin = margin_of(c)
         if margin <= 0:
             message += "; the solution violates the no-cusp constraint (eq. 14)"
-        return SolveResult(c, converged, resid, it, message, float(margin), Jm)
+        return SolveResult(c, converged, resid, it, message, margin, Jm)
+
+    def _result1(self, ch, r, lu, it, status) -> SolveResult:
+        """SolveResult of the fast Gauss-Newton path: rank from the LU pivots (SVD when they
+        are small), the no-cusp margin, J at c formed on first use."""
+        c = ch[:-1]
+        converged = status != "max_iter"
+        message = _STATUS[status]
+        J = None
+        pivots = None if lu is None else np.abs(lu.diagonal())
+        if pivots is None or _min(pivots) <= 1e-8 * _max(pivots):
+            J = self._eval1(c)[1]
+            sv = np.linalg.svd(J, compute_uv=False)
+            rank = int(np.sum(sv > sv[0] * 1e-10)) if sv[0] > 0 else 0
+            if rank < self.m:
+                converged = False
+                message = self._singular_message(J, rank)
+        margin = float(_min(self._Mzh @ ch))
+        if margin <= 0:
+            message += "; the solution violates the no-cusp constraint (eq. 14)"
+        lazy_J = J if J is not None else (lambda: self._eval1(c)[1])
+        return SolveResult(c, converged, r, it, message, margin, lazy_J)
 
     def solve_batch(
         self,

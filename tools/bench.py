@@ -31,6 +31,20 @@ def median_rate(fn: Callable[[], int], repeats: int, min_time: float = 0.05) -> 
     return float(np.median(rates))
 
 
+def paired_rates(
+    fn: Callable[[], int], base: Callable[[], int], repeats: int, min_time: float = 0.1
+) -> tuple[float, float, float]:
+    """Median rates of ``fn`` and of its baseline ``base``, run alternately in each repeat, and
+    the median of the per-repeat ratios.  Pairing cancels the slow drifts of a shared
+    machine's load, which would otherwise land on one side of the ratio only."""
+    a, b = [], []
+    for _ in range(repeats):
+        a.append(median_rate(fn, 1, min_time))
+        b.append(median_rate(base, 1, min_time))
+    a, b = np.array(a), np.array(b)
+    return float(np.median(a)), float(np.median(b)), float(np.median(a / b))
+
+
 def helical_workspace(model) -> AdmissibleWorkspace:
     """Section VI admissible set: <= 10 deg bend and <= 7.5 deg twist per subsegment."""
     ds = HELICAL_LENGTH / HELICAL_DISKS
@@ -91,8 +105,13 @@ def bench_sensing(repeats: int = 7, quick: bool = False) -> dict:
         return run
 
     rows = {}
-    rows["solve_warm"] = median_rate(warm, repeats)
-    rows["solve_cold"] = median_rate(cold, repeats)
+    paired = {}
+    rows["solve_warm"], rows["scipy_fd_warm"], paired["warm"] = paired_rates(
+        warm, scipy_fd(warm0), repeats
+    )
+    rows["solve_cold"], rows["scipy_fd_cold"], paired["cold"] = paired_rates(
+        cold, scipy_fd(None), repeats
+    )
 
     def batch_warm():
         r = model.solve_batch(Y, c0=warm0)
@@ -106,8 +125,6 @@ def bench_sensing(repeats: int = 7, quick: bool = False) -> dict:
 
     rows["batch_warm"] = median_rate(batch_warm, repeats)
     rows["batch_cold"] = median_rate(batch_cold, repeats)
-    rows["scipy_fd_warm"] = median_rate(scipy_fd(warm0), max(3, repeats // 2))
-    rows["scipy_fd_cold"] = median_rate(scipy_fd(None), max(3, repeats // 2))
     s100 = np.linspace(0.0, HELICAL_LENGTH, 100)
 
     def fk():
@@ -140,8 +157,8 @@ def bench_sensing(repeats: int = 7, quick: bool = False) -> dict:
         "batch": n_cfg,
         "rates_per_s": rows,
         "ratios": {
-            "warm_vs_scipy_fd_warm": rows["solve_warm"] / rows["scipy_fd_warm"],
-            "cold_vs_scipy_fd_cold": rows["solve_cold"] / rows["scipy_fd_cold"],
+            "warm_vs_scipy_fd_warm": paired["warm"],  # median of paired per-repeat ratios
+            "cold_vs_scipy_fd_cold": paired["cold"],
             "batch_warm_vs_scipy_fd_warm": rows["batch_warm"] / rows["scipy_fd_warm"],
             "batch_cold_vs_scipy_fd_cold": rows["batch_cold"] / rows["scipy_fd_cold"],
             "fk_vs_paper_45Hz": rows["fk_100_frames"] / 45.0,
@@ -212,7 +229,8 @@ def _sensing_text(doc: dict) -> str:
     return format_table(
         ["benchmark", "median /s", "goal", "baseline", "baseline /s", "ratio"],
         rows,
-        title=f"bench sensing (median of {doc['repeats']} runs)",
+        title=f"bench sensing (median of {doc['repeats']} runs; single solves and scipy run "
+        "alternately, ratio = median of the paired ratios; goal >= 20x)",
     )
 
 

@@ -219,7 +219,7 @@ def test_trapezoid_matches_paper_rule_and_gauss_is_tighter(configs):
     c = configs[2]
     e_gauss = np.abs(gauss.lengths(c) - fine.lengths(c)).max()
     e_trap = np.abs(trap.lengths(c) - fine.lengths(c)).max()
-    assert e_gauss < 1e-13
+    assert e_gauss < 1e-12
     assert 1e-9 < e_trap < 1e-5
 
 
