@@ -222,3 +222,32 @@ def test_discrete_routing_lengths_and_jacobian(shapes):
         SensingModel(cont.basis, cont.lines, routing="discrete", holes=holes[::2])
     with pytest.raises(ValueError, match="routing"):
         SensingModel(cont.basis, cont.lines, routing="zigzag")
+
+
+def test_fast_gauss_newton_path_agrees_with_damped_loop(helical, shapes):
+    """solve() takes an inlined Gauss-Newton path for square, unweighted systems; unit weights
+    send the same problem through the general damped loop, which must agree."""
+    rng = np.random.default_rng(7)
+    for c in shapes[:20]:
+        y = helical.measure(c)
+        c0 = c + rng.normal(scale=0.1, size=c.shape)
+        fast = helical.solve(y, c0=c0)
+        slow = helical.solve(y, c0=c0, weights=np.ones(helical.n_channels))
+        assert fast.converged and slow.converged
+        assert np.allclose(fast.c, slow.c, atol=1e-10)
+        # the Jacobian the fast path hands out lazily is J at the solution
+        assert np.allclose(fast.jacobian, helical.measurement_jacobian(fast.c), rtol=1e-12)
+        assert np.isclose(fast.cusp_margin, float(helical.cusp_margin(fast.c)))
+        assert np.isclose(fast.noise_amplification, slow.noise_amplification, rtol=1e-8)
+
+
+def test_fast_path_hands_over_when_a_step_overshoots(helical, shapes):
+    """From far away a full Gauss-Newton step can raise the residual: the damped loop must
+    take over and still converge (and the iteration count includes both phases)."""
+    c = shapes[0]
+    y = helical.measure(c)
+    status = helical._gauss_newton1(y + helical._offset, -3.0 * c, 1e-11, 1e-14, 60)[-1]
+    assert status == "fallback"  # the case this test is about does happen
+    r = helical.solve(y, c0=-3.0 * c)
+    assert r.converged
+    assert np.allclose(r.c, c, atol=1e-9)
