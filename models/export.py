@@ -48,6 +48,15 @@ def scene_xml(spec: RobotSpec) -> str:
     )
 
 
+def _basis_row(spec) -> tuple[str, str, str]:
+    b = spec.basis
+    kind, value = b.kind, f"orders (x, y, z) = {tuple(b.orders)}"
+    if b.jumps:
+        kind += " + steps H(s_b - s) on x, y"
+        value += f", s_b = {', '.join(_fmt(x) for x in b.jumps)} m"
+    return ("estimator basis", kind, value + f", m = {b.make(spec.length).m}")
+
+
 def _fmt(x: float) -> str:
     return f"{x:.4g}"
 
@@ -114,7 +123,7 @@ def readme(name: str, spec: RobotSpec) -> str:
             f"{_fmt(enc.noise * 1e6)} um, {_fmt(enc.bias * 1e6)} um",
         ),
         ("characteristic length c_l", "Section III", f"{_fmt(spec.char_length)} m"),
-        ("estimator basis", spec.basis.kind, f"orders (x, y, z) = {tuple(spec.basis.orders)}"),
+        _basis_row(spec),
     ]
     lines = [
         f"# {name}",

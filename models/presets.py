@@ -161,6 +161,13 @@ def bellows(routing: str = "end disk") -> RobotSpec:
     )
 
 
+def tendon_jumps(lines: list[LineSpec], length: float, n_disks: int) -> tuple[float, ...]:
+    """Arc lengths of the disks where a tendon ends before the end disk (m): the bending moment
+    steps there, so the estimator's basis carries a jump (see ``sensing.basis``)."""
+    anchors = {ln.anchor_disk for ln in lines if ln.role == "tendon"}
+    return tuple(length * k / n_disks for k in sorted(anchors) if k < n_disks)
+
+
 def soft_helical(routing: str = "end disk", n_skip: float = 1.0) -> RobotSpec:
     """Section VI soft segment: 293 mm Nitinol rod, 10 disks of 37.5 mm radius, 32 holes.
 
@@ -172,6 +179,9 @@ def soft_helical(routing: str = "end disk", n_skip: float = 1.0) -> RobotSpec:
     Tendons (straight, 30 mm, 0/90 deg at disk 10, 180/270 deg at disk 7, Section VI) and 4
     helical strings (30 mm, n = 1 hole per disk, anchors from this project's eq. 27 search).
     Disks 5 mm thick, 1500 kg/m^3 effective with their silicone (assumed).
+    Estimator basis: 8 modes like the paper's eq. 52, but with T2 on x and y traded for a step
+    at disk 7, where tendons 3 and 4 end: their pull steps the bending moment there, and eq. 52
+    aliases that step into every mode (soft-helical-loads reports both bases).
     """
     if routing not in HELICAL_ROUTINGS:
         raise ValueError(f"routing: must be one of {sorted(HELICAL_ROUTINGS)}, got {routing!r}")
@@ -212,7 +222,7 @@ def soft_helical(routing: str = "end disk", n_skip: float = 1.0) -> RobotSpec:
         lines=tuple(lines),
         actuation=ActuationSpec(mode="tension", max_tension=400.0),
         encoder=EncoderSpec(noise=1e-5),
-        basis=BasisSpec("chebyshev", (3, 3, 2)),
+        basis=BasisSpec("chebyshev", (2, 2, 2), jumps=tendon_jumps(lines, L, n)),
         char_length=HELICAL_CHAR_LENGTH,
         gravity=True,
     )

@@ -328,8 +328,16 @@ class EncoderSpec(_Spec):
 
 @dataclass(frozen=True)
 class BasisSpec(_Spec):
+    """The estimator's modal basis: polynomial terms per axis (x, y, z), plus a step mode on
+    each bending axis at every arc length in ``jumps`` (m), e.g. where a tendon ends."""
+
     kind: Literal["chebyshev", "legendre", "monomial", "constant"] = "chebyshev"
     orders: tuple[int, int, int] = (3, 3, 2)
+    jumps: tuple[float, ...] = field(default=(), metadata={"seq_dim": "length"})
+
+    def make(self, length: float):
+        """The sensing basis on [0, length]."""
+        return make_basis(self.kind, length, tuple(self.orders), tuple(self.jumps))
 
 
 @dataclass(frozen=True)
@@ -437,7 +445,10 @@ class RobotSpec(_Spec):
                 f"got {self.basis.orders}"
             )
         if self.lines:
-            make_basis(self.basis.kind, L, tuple(self.basis.orders))
+            try:
+                self.basis.make(L)
+            except ValueError as exc:
+                raise ValueError(f"BasisSpec.{exc}") from None
 
     # ------------------------------------------------------------------ derived geometry
     @property
@@ -499,7 +510,7 @@ class RobotSpec(_Spec):
     def sensing_model(self, use_strings: bool = True, basis=None, **kwargs) -> SensingModel:
         """The estimator's model of this robot (continuous routing, the spec's modal basis)."""
         if basis is None:
-            basis = make_basis(self.basis.kind, self.length, tuple(self.basis.orders))
+            basis = self.basis.make(self.length)
         return SensingModel(
             basis, self.sensing_lines(), channels=self.channels(use_strings), **kwargs
         )

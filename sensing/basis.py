@@ -2,6 +2,14 @@
 
 ``orders = (n_x, n_y, n_z)`` is the number of terms per curvature axis; an axis with 0 terms
 is absent from c.  c is stacked ``[c_x; c_y; c_z]`` (eq. 4), so m = n_x + n_y + n_z.
+
+Jumps (beyond the paper).  A tendon anchored at an intermediate disk s_b pulls that disk with a
+point force, so the bending moment, and with it the curvature, steps at s_b.  A polynomial
+basis cannot follow the step, and with as many modes as measurements the misfit does not stay
+local: it aliases into every coefficient (on the Section VI segment it is most of the end-disk
+error).  ``jumps = (s_b, ...)`` appends the mode H(s_b - s) (1 before s_b, 0 after) to each
+bending axis (x and y, where they have terms), so m grows by one per jump and bending axis.
+The model then splits its quadrature and Magnus intervals at s_b, where Phi is discontinuous.
 """
 
 from __future__ import annotations
@@ -34,6 +42,7 @@ class ModalBasis:
 
     length: float
     orders: tuple[int, int, int]
+    jumps: tuple[float, ...] = ()  # arc lengths (m) where the bending curvature may step
 
     kind = "abstract"
     _symmetric = True  # x(s) = (2 s - L) / L when True, s / L when False
@@ -42,16 +51,33 @@ class ModalBasis:
         if not (np.isfinite(self.length) and self.length > 0):
             raise ValueError(f"length: must be a finite arc length > 0 m, got {self.length!r}")
         object.__setattr__(self, "orders", _check_orders(tuple(self.orders)))
+        j = tuple(float(x) for x in np.atleast_1d(np.asarray(self.jumps, dtype=float)))
+        if any(not (np.isfinite(x) and 0 < x < self.length) for x in j):
+            raise ValueError(
+                f"jumps: arc lengths must lie strictly inside (0, L = {self.length:g}) m, got {j}"
+            )
+        if len(set(j)) != len(j):
+            raise ValueError(f"jumps: arc lengths must be distinct, got {j}")
+        if j and not (self.orders[0] or self.orders[1]):
+            raise ValueError("jumps: need a bending axis with terms (orders[0] or orders[1] > 0)")
+        object.__setattr__(self, "jumps", tuple(sorted(j)))
+
+    @cached_property
+    def counts(self) -> tuple[int, int, int]:
+        """Columns of Phi per axis: the polynomial terms plus one per jump on bending axes."""
+        nj = len(self.jumps)
+        nx, ny, nz = self.orders
+        return (nx + nj if nx else 0, ny + nj if ny else 0, nz)
 
     @cached_property  # read in the solver's hot path
     def m(self) -> int:
         """Number of modal coefficients (columns of Phi)."""
-        return int(sum(self.orders))
+        return int(sum(self.counts))
 
     @property
     def slices(self) -> tuple[slice, slice, slice]:
         """Where c_x, c_y, c_z sit in c."""
-        nx, ny, nz = self.orders
+        nx, ny, nz = self.counts
         return slice(0, nx), slice(nx, nx + ny), slice(nx + ny, nx + ny + nz)
 
     def x(self, s: np.ndarray) -> np.ndarray:
@@ -71,9 +97,14 @@ class ModalBasis:
         out = np.zeros((*s.shape, 3, self.m))
         nmax = max(self.orders)
         f = self.functions(s, nmax)
+        steps = [(s < b).astype(float) for b in self.jumps]  # H(s_b - s)
         for axis, (n, sl) in enumerate(zip(self.orders, self.slices, strict=True)):
             if n:
-                out[..., axis, sl] = f[..., :n]
+                cols = out[..., axis, sl]
+                cols[..., :n] = f[..., :n]
+                if axis < 2:
+                    for k, h in enumerate(steps):
+                        cols[..., n + k] = h
         return out
 
     def curvature(self, c: np.ndarray, s: np.ndarray) -> np.ndarray:
@@ -81,7 +112,8 @@ class ModalBasis:
         return np.einsum("kim,...m->...ki", self.phi(s), np.asarray(c, dtype=float))
 
     def describe(self) -> str:
-        return f"{self.kind} basis, orders (x, y, z) = {self.orders}, m = {self.m}"
+        j = f", jumps at s = {list(self.jumps)} m" if self.jumps else ""
+        return f"{self.kind} basis, orders (x, y, z) = {self.orders}{j}, m = {self.m}"
 
 
 @dataclass(frozen=True)
@@ -143,10 +175,12 @@ BASES: dict[str, type[ModalBasis]] = {
 }
 
 
-def make_basis(kind: str, length: float, orders: tuple[int, int, int]) -> ModalBasis:
-    """Basis by name (one of :data:`BASES`)."""
+def make_basis(
+    kind: str, length: float, orders: tuple[int, int, int], jumps: tuple[float, ...] = ()
+) -> ModalBasis:
+    """Basis by name (one of :data:`BASES`), optionally with curvature jumps at ``jumps`` (m)."""
     try:
         cls = BASES[kind]
     except KeyError:
         raise ValueError(f"basis kind: {kind!r} is not one of {sorted(BASES)}") from None
-    return cls(length=length, orders=tuple(orders))
+    return cls(length=length, orders=tuple(orders), jumps=tuple(jumps))

@@ -124,8 +124,11 @@ class MagnusGrid:
             )
         if self.steps < 1:
             raise ValueError(f"steps: must be >= 1, got {self.steps}")
-        # query points as knots; gaps longer than L / steps are cut into equal pieces
+        # query points and the basis' jumps (Phi is discontinuous there) as knots; gaps longer
+        # than L / steps are cut into equal pieces
         pts = np.union1d([0.0], np.clip(q, 0.0, L))
+        jumps = [b for b in getattr(self.basis, "jumps", ()) if b < pts[-1]]
+        pts = np.union1d(pts, jumps)
         hmax = L / self.steps
         pieces = [
             np.linspace(a, b, int(np.ceil((b - a) / hmax - 1e-9)) + 1)[:-1]

@@ -206,10 +206,19 @@ class SensingModel:
         else:
             raise ValueError(f"quadrature: must be 'gauss' or 'trapezoid', got {self.quadrature!r}")
         s_nodes, weights = [], []
+        jumps = np.asarray(self.basis.jumps, dtype=float)
         for ln in self.lines:
             s0, s1 = ln.interval(L)
-            s_nodes.append(s0 + (s1 - s0) * t)
-            weights.append((s1 - s0) * wt)
+            # Every line gets 1 + len(jumps) pieces, split at the jumps inside its interval
+            # (where Phi is discontinuous) and then at the midpoint of its longest piece, so
+            # that all lines keep the same node count (the hot path relies on it).
+            cuts = [s0, *jumps[(jumps > s0) & (jumps < s1)], s1]
+            while len(cuts) < len(jumps) + 2:
+                k = int(np.argmax(np.diff(cuts)))
+                cuts.insert(k + 1, 0.5 * (cuts[k] + cuts[k + 1]))
+            a, b = np.array(cuts[:-1]), np.array(cuts[1:])
+            s_nodes.append((a[:, None] + (b - a)[:, None] * t[None, :]).reshape(-1))
+            weights.append(((b - a)[:, None] * wt[None, :]).reshape(-1))
         s = np.array(s_nodes)  # (p, Q)
         self._s = s
         self._w = np.array(weights)  # (p, Q)

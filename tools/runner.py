@@ -105,6 +105,23 @@ def _estimators(sc: Scenario) -> tuple[list[Estimator], SensingModel, int]:
             slice(None),
         ),
     ]
+    if sc.compare_basis is not None:
+        label, bspec = sc.compare_basis
+        other = spec.sensing_model(basis=bspec.make(spec.length))
+        ests += [
+            Estimator(f"strings, {label}", other, slice(None)),
+            Estimator(
+                f"strings, hole-to-hole, {label}",
+                SensingModel(
+                    other.basis,
+                    other.lines,
+                    channels=other.channels,
+                    routing="discrete",
+                    holes=spec.disks,
+                ),
+                slice(None),
+            ),
+        ]
     if sc.baseline_orders is not None:
         basis = make_basis(sc.baseline_kind, spec.length, sc.baseline_orders)
         base = spec.sensing_model(use_strings=False, basis=basis)

@@ -58,6 +58,11 @@ def routing_table(docs: list[dict], routings) -> str:
             (f"{r} routing", d["errors"]["strings"]),
             (f"{r}, hole-to-hole model", d["errors"]["strings, hole-to-hole"]),
         ]
+        cols += [  # the comparison basis with the paper's continuous model
+            (f"{r}, {n.removeprefix('strings, ')}", e)
+            for n, e in d["errors"].items()
+            if n.startswith("strings, ") and "hole-to-hole" not in n
+        ]
     if "actuation only" in docs[0]["errors"]:
         cols.append(("w/o passive strings", docs[0]["errors"]["actuation only"]))
     rows = []

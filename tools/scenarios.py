@@ -17,7 +17,7 @@ import numpy as np
 from scipy.optimize import minimize
 
 from models.presets import PRESETS, preset
-from models.spec import LineSpec, PathSpec, RobotSpec
+from models.spec import BasisSpec, LineSpec, PathSpec, RobotSpec
 from sensing import ConstantPitch, String, noise_amplification
 from sensing.basis import ChebyshevBasis
 from sensing.model import SensingModel
@@ -50,6 +50,8 @@ class Scenario:
     baseline_orders: tuple[int, int, int] | None  # actuation-only basis; None: no baseline
     baseline_kind: str = "chebyshev"
     variants: list[Scenario] = field(default_factory=list)  # e.g. the other routing
+    # a second basis for the strings estimate, reported beside the spec's (label, basis)
+    compare_basis: tuple[str, BasisSpec] | None = None
 
     def __post_init__(self) -> None:
         n = len(self.spec.disks)
@@ -75,6 +77,9 @@ def _direction_tensions(k: int, extra: float, preload: float = 25.0) -> tuple[fl
     w = np.maximum(0.0, np.cos(a - np.array([0, 90, 180, 270]) * DEG))
     w /= w.max()
     return tuple(float(x) for x in preload + extra * w)
+
+
+PAPER_BASIS_LABEL = "eq. 52 basis"
 
 
 def soft_helical_loads(routing: str = "end disk", increments: int = 5) -> Scenario:
@@ -115,6 +120,7 @@ def soft_helical_loads(routing: str = "end disk", increments: int = 5) -> Scenar
         steps=steps,
         intermediate_disk=4,
         baseline_orders=(2, 2, 0),
+        compare_basis=(PAPER_BASIS_LABEL, BasisSpec("chebyshev", (3, 3, 2))),
     )
 
 

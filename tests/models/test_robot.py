@@ -128,9 +128,14 @@ def test_straight_line_lengths_equal_the_analytic_paths(name):
 
 
 def test_preset_sensing_model_is_the_paper_segment(rng):
+    """Same lines as sensing.paper's Section VI segment (compared in the paper's eq. 52 basis);
+    the preset's own basis trades T2 on x, y for a step where tendons 3 and 4 end."""
     spec = preset("soft_helical")
-    mine = spec.sensing_model()
     paper = helical_segment()
+    own = spec.sensing_model().basis
+    assert own.m == paper.m == 8
+    assert own.jumps == (spec.disks[6],)
+    mine = spec.sensing_model(basis=paper.basis)
     c = rng.normal(size=8)
     by_name = dict(zip([ln.name for ln in paper.lines], paper.lengths(c), strict=True))
     ell = dict(zip([ln.name for ln in mine.lines], mine.lengths(c), strict=True))

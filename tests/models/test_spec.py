@@ -154,3 +154,17 @@ def test_line_checks():
 def test_unknown_preset_lists_valid_names():
     with pytest.raises(ValueError, match=r"bellows.*planar.*soft_helical"):
         preset("octopus")
+
+
+def test_basis_jumps_in_toml_with_units_and_range_checked():
+    spec = preset("soft_helical")
+    text = spec.to_toml()
+    i = text.index("jumps = [")
+    j = text.index("]", i)
+    text = text[:i] + 'jumps = ["205.1 mm"]' + text[j + 1 :]
+    back = RobotSpec.from_toml(text)
+    assert back.basis.jumps == pytest.approx((0.2051,))
+    assert back.sensing_model().m == 8
+    bad = dataclasses.replace(spec.basis, jumps=(0.4,))
+    with pytest.raises(ValueError, match=r"BasisSpec\.jumps.*\(0, L = 0\.293\)"):
+        spec.replace(basis=bad)
