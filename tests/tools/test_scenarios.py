@@ -1,5 +1,6 @@
 """Scenarios, the runner, its outputs and the rerun recording."""
 
+import dataclasses
 import json
 
 import numpy as np
@@ -197,3 +198,23 @@ def test_user_scenario_file(tmp_path, capsys):
     assert main(["scenario", str(f)]) == 2
     assert "unknown key" in capsys.readouterr().err
     assert main(["scenario", "soft-helical-loads", "--save", str(tmp_path / "x.txt")]) == 2
+
+
+def test_soft_helical_accuracy_on_a_spread_subset():
+    """Issue #5 acceptance on every 8th configuration (all 8 bend directions, all 12 wrenches):
+    with the hole-to-hole model the end disk is within the paper's Table VI (1.29 (3.39) mm,
+    1.17 (3.04) deg); the jump basis beats the paper's eq. 52 basis; the actuation-only max
+    position error is at least 4x ours."""
+    sc = soft_helical_loads()
+    sub = dataclasses.replace(sc, steps=sc.steps[::8])
+    res = run_scenario(sub, progress=False)
+    assert len(res.rows) == 60 and not res.skipped
+    s = res.summary()
+    h2h = s["strings, hole-to-hole"]
+    assert h2h["p_e(L)"]["mean"] < 1.29 and h2h["p_e(L)"]["max"] < 3.39
+    assert h2h["theta_e(L)"]["mean"] < 1.17 and h2h["theta_e(L)"]["max"] < 3.04
+    paper_basis = s["strings, hole-to-hole, eq. 52 basis"]
+    assert h2h["p_e(L)"]["mean"] < 0.5 * paper_basis["p_e(L)"]["mean"]
+    assert s["actuation only"]["p_e(L)"]["max"] > 4 * s["strings"]["p_e(L)"]["max"]
+    # the budget: with exact continuous lengths the jump basis leaves well under a millimetre
+    assert s["truncation only"]["p_e(L)"]["mean"] < 0.5
