@@ -422,36 +422,37 @@ class SensingModel:
         copy; the accepted step's LU (J one step back) is returned for the rank check.
         """
         Kht, ag, shape, sqrt = self._Kht, self._aggc, self._vshape, np.sqrt
+        dot = np.dot  # np.dot dispatches faster than the @ operator on these tiny operands
         m = shape[1] - 1
         ch = np.append(c, 1.0)  # the iterate with the border entry, which steps never touch
         dh = np.zeros(m + 1)
-        v = (ch @ Kht).reshape(shape)
-        n = sqrt(v @ ch)
-        r = ag @ n - y
-        J = (v.T @ (ag / n).T)[:m].T
-        cost = r @ r
+        v = dot(ch, Kht).reshape(shape)
+        n = sqrt(dot(v, ch))
+        r = dot(ag, n) - y
+        J = dot(v.T, (ag / n).T)[:m].T
+        cost = dot(r, r)
         ftol2, xtol2 = ftol * ftol, xtol * xtol
         lu = None
         for it in range(1, max_iter + 1):
             if cost <= ftol2:
                 return ch, r, lu, it, "ftol"
             lu_k, _, dc, info = _dgesv(J, r)  # dc is minus the step
-            dc2 = dc @ dc
+            dc2 = dot(dc, dc)
             if info or not dc2 < np.inf:
                 return ch, r, lu, it, "fallback"
             dh[:m] = dc
             c_new = ch - dh
-            v = (c_new @ Kht).reshape(shape)
-            n = sqrt(v @ c_new)
-            r_new = ag @ n - y
-            cost_new = r_new @ r_new
-            small = dc2 <= xtol2 * 1e6 and dc2 <= xtol2 * (ch @ ch)  # c^.c^ = 1 + c.c
+            v = dot(c_new, Kht).reshape(shape)
+            n = sqrt(dot(v, c_new))
+            r_new = dot(ag, n) - y
+            cost_new = dot(r_new, r_new)
+            small = dc2 <= xtol2 * 1e6 and dc2 <= xtol2 * dot(ch, ch)  # c^.c^ = 1 + c.c
             if not (cost_new <= cost or small):
                 return ch, r, lu, it, "fallback"
             ch, r, cost, lu = c_new, r_new, cost_new, lu_k
             if small:
                 return ch, r, lu, it, "xtol"
-            J = (v.T @ (ag / n).T)[:m].T
+            J = dot(v.T, (ag / n).T)[:m].T
         return ch, r, lu, max_iter, "max_iter"
 
     def _margin1(self, c: np.ndarray) -> float:
@@ -549,7 +550,7 @@ class SensingModel:
             and y.dtype == np.float64
             and y.shape == self._C.shape[:1]
             and self._C.shape[0] >= self.m
-            and math.isfinite(y @ y)
+            and math.isfinite(np.dot(y, y))
         ):
             y = self._check_measured(measured)
         sw = self._weight_vector(weights)
@@ -566,7 +567,7 @@ class SensingModel:
                 message += "; the solution violates the no-cusp constraint (eq. 14)"
             return SolveResult(c, True, J @ c + y0 - y, 1, message, margin, J)
         c = np.zeros(m) if c0 is None else np.array(c0, dtype=float).reshape(m)
-        if not math.isfinite(c @ c):
+        if not math.isfinite(np.dot(c, c)):
             raise ValueError("c0: the warm start must be finite")
         square = self.n_channels == m
         if self.routing == "continuous":
@@ -666,7 +667,7 @@ class SensingModel:
             if rank < self.m:
                 converged = False
                 message = self._singular_message(J, rank)
-        margin = float(_min(self._Mzh @ ch))
+        margin = float(_min(np.dot(self._Mzh, ch)))
         if margin <= 0:
             message += "; the solution violates the no-cusp constraint (eq. 14)"
         lazy_J = J if J is not None else (lambda: self._eval1(c)[1])
