@@ -20,6 +20,8 @@ from scipy.spatial.transform import Rotation
 TRUE_RGB = [70, 130, 220]
 EST_RGB = [240, 140, 30]
 BASE_RGB = [150, 150, 150]
+# further estimators' backbones, in the order the runner lists them after "strings"
+OTHER_RGB = [[60, 180, 90], [170, 90, 200], [220, 90, 140], [120, 200, 220]]
 STRING_RGB = [250, 170, 40]
 TENDON_RGB = [40, 40, 40]
 
@@ -93,14 +95,17 @@ class Recorder:
         T_true = robot.disk_poses()
         self._log_disks("world/true/disks", T_true, TRUE_RGB)
         self._log_backbone("world/true/backbone", robot.backbone_points(self._s), TRUE_RGB)
+        others = iter(OTHER_RGB * len(ests))
         for e in ests:
             r = estimates[e.name]
             tag = slug(e.name)
-            T = e.model.frames(r.c, np.asarray(spec.disks))
             P = e.model.frames(r.c, self._s)[:, :3, 3]
-            rgb = EST_RGB if e.name == "strings" else BASE_RGB
             if e.name == "strings":
+                rgb = EST_RGB
+                T = e.model.frames(r.c, np.asarray(spec.disks))
                 self._log_disks(f"world/estimate/{tag}/disks", T, rgb)
+            else:
+                rgb = BASE_RGB if e.name == "actuation only" else next(others)
             self._log_backbone(f"world/estimate/{tag}/backbone", P, rgb)
         # the estimate's uncertainty as a band of 2-sigma spheres along the backbone
         full = ests[0]

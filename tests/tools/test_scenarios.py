@@ -119,6 +119,8 @@ def test_recording_has_the_entities_and_counts(tmp_path):
         "/world/estimate/strings/disks/disk4",
         "/world/estimate/strings/backbone",
         "/world/estimate/actuation_only/backbone",
+        "/world/estimate/strings_hole_to_hole/backbone",
+        "/world/estimate/strings_eq_52_basis/backbone",
         "/world/estimate/uncertainty",
         "/world/loads",
         "/errors/position/strings/end_disk",
