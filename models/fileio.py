@@ -7,6 +7,14 @@ import tempfile
 from pathlib import Path
 
 
+def default_mode() -> int:
+    """The permissions a plain ``open(path, "w")`` would give: 0o666 less the umask
+    (mkstemp's temporary files are 0o600, which a rename would carry over)."""
+    mask = os.umask(0)
+    os.umask(mask)
+    return 0o666 & ~mask
+
+
 def atomic_write(path: str | os.PathLike, data: bytes | str) -> Path:
     """Write to a temporary file beside ``path`` and rename it over: whole or not at all."""
     path = Path(path)
@@ -18,6 +26,7 @@ def atomic_write(path: str | os.PathLike, data: bytes | str) -> Path:
             f.write(data)
             f.flush()
             os.fsync(f.fileno())
+        os.chmod(tmp, default_mode())
         os.replace(tmp, path)
     except BaseException:
         try:

@@ -17,6 +17,8 @@ import rerun as rr
 import rerun.blueprint as rrb
 from scipy.spatial.transform import Rotation
 
+from models.fileio import default_mode
+
 TRUE_RGB = [70, 130, 220]
 EST_RGB = [240, 140, 30]
 BASE_RGB = [150, 150, 150]
@@ -200,6 +202,7 @@ class Recorder:
         self.rec.flush()
         self.rec.disconnect()
         if keep:
+            os.chmod(self._tmp, default_mode())
             os.replace(self._tmp, self.path)
             return self.path
         self._tmp.unlink(missing_ok=True)

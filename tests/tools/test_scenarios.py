@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 from rerun.chunk import RrdReader
 
+from models.fileio import default_mode
 from tools.cli import main
 from tools.runner import budget_table, error_table, run_scenario, write_outputs
 from tools.scenarios import (
@@ -62,6 +63,8 @@ def test_runner_tables_outputs_and_budget(tmp_path):
     lines = files[1].read_text().splitlines()
     assert len(lines) == 21 and lines[0].startswith("index,label,group")
     assert not list(tmp_path.glob(".*.tmp"))
+    # written atomically, yet with the permissions a plain open() gives (not mkstemp's 0600)
+    assert all(f.stat().st_mode & 0o777 == default_mode() for f in files)
 
 
 def test_unsettled_configuration_is_reported_and_skipped(monkeypatch):
@@ -106,6 +109,7 @@ def test_recording_has_the_entities_and_counts(tmp_path):
         == 0
     )
     assert path.exists() and not list(tmp_path.glob(".*.tmp"))
+    assert path.stat().st_mode & 0o777 == default_mode()
     rows, static = {}, {}
     for ch in RrdReader(str(path)).store().stream().to_chunks():
         p = str(ch.entity_path)
