@@ -42,7 +42,8 @@ def histograms(res, out: Path, char_length: float | None = None) -> list[Path]:
     for j, ax in enumerate(axes):
         edges = np.histogram_bin_edges(np.concatenate([e[:, j] for e in data.values()]), 40)
         for name, en in data.items():
-            ax.hist(en[:, j], bins=edges, alpha=0.55, label=name)
+            # outlines, not filled bars: up to five estimators overlap here
+            ax.hist(en[:, j], bins=edges, histtype="step", linewidth=1.4, label=name)
     axes[0].set_title("end disk")
     axes[1].set_title(f"disk {res.intermediate_disk}")
     for ax in axes:
