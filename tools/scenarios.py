@@ -287,6 +287,9 @@ def load_scenario_file(path: Path) -> Scenario:
     preset = "soft_helical"          # or robot = "my_segment.toml"
     intermediate_disk = 4
     baseline_orders = [2, 2, 0]      # optional
+    [compare_basis]                  # optional: a second basis for the strings estimate
+    label = "plain Chebyshev"
+    orders = [3, 3, 2]               # kind and jumps as in [basis] of a RobotSpec
     [[steps]]
     tensions = [125, 25, 25, 25]
     force = [0, 5, 0]
@@ -303,6 +306,7 @@ def load_scenario_file(path: Path) -> Scenario:
         "intermediate_disk",
         "baseline_orders",
         "baseline_kind",
+        "compare_basis",
         "steps",
     }
     unknown = sorted(set(data) - allowed)
@@ -329,6 +333,16 @@ def load_scenario_file(path: Path) -> Scenario:
                 st[k] = tuple(float(x) for x in st[k])
         steps += [Step(**st)] * rep
     orders = data.get("baseline_orders")
+    compare = None
+    if "compare_basis" in data:
+        table = dict(data["compare_basis"]) if isinstance(data["compare_basis"], dict) else {}
+        label = str(table.pop("label", "compare basis"))
+        b = BasisSpec.from_dict(table, f"{path}: compare_basis")
+        try:
+            b.make(spec.length)
+        except ValueError as exc:
+            raise ValueError(f"{path}: compare_basis.{exc}") from None
+        compare = (label, b)
     return Scenario(
         name=data.get("name", Path(path).stem),
         description=data.get("description", ""),
@@ -337,4 +351,5 @@ def load_scenario_file(path: Path) -> Scenario:
         intermediate_disk=int(data.get("intermediate_disk", max(1, len(spec.disks) // 2))),
         baseline_orders=tuple(orders) if orders else None,
         baseline_kind=data.get("baseline_kind", "chebyshev"),
+        compare_basis=compare,
     )

@@ -200,6 +200,19 @@ def test_user_scenario_file(tmp_path, capsys):
     assert main(["scenario", str(f), "--quiet", "--json", "--out", str(tmp_path / "o")]) == 0
     doc = json.loads(capsys.readouterr().out)
     assert doc["settled"] == 3 and doc["intermediate_disk"] == 5
+    assert "strings, eq. 52 basis" not in doc["errors"]
+    # a second basis for the strings estimate, reported beside the spec's
+    f.write_text(
+        f.read_text().replace(
+            "[[steps]]", '[compare_basis]\nlabel = "plain"\norders = [3, 3, 2]\n[[steps]]', 1
+        )
+    )
+    assert main(["scenario", str(f), "--quiet", "--json", "--out", str(tmp_path / "o")]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert {"strings, plain", "strings, hole-to-hole, plain"} <= set(doc["errors"])
+    f.write_text('preset = "soft_helical"\n[compare_basis]\norders = [3, 3, 2]\njumps = [0.5]\n')
+    assert main(["scenario", str(f)]) == 2
+    assert "compare_basis.jumps" in capsys.readouterr().err
     f.write_text('preset = "soft_helical"\nwobble = 3\n')
     assert main(["scenario", str(f)]) == 2
     assert "unknown key" in capsys.readouterr().err
