@@ -15,7 +15,9 @@ from sensing import (
     String,
 )
 from sensing.basis import make_basis
-from sensing.lie import hat6, inv_se3, vee6
+from sensing.lie import hat6
+
+from .fd import fd_body_jacobian, fd_length_jacobian
 
 L = 0.293
 SB = 0.2051  # disk 7 of the Section VI segment
@@ -105,16 +107,9 @@ def test_jacobians_match_central_differences(rng):
     for _ in range(3):
         c = rng.normal(scale=2.0, size=8)
         J = model.length_jacobian(c)
-        fd = np.stack(
-            [(model.lengths(c + h * e) - model.lengths(c - h * e)) / (2 * h) for e in np.eye(8)], 1
-        )
-        assert np.max(np.abs(J - fd)) <= 1e-6 * np.max(np.abs(J))
-        T, Jb = model.frames_and_jacobian(c, s)
-        fdb = np.zeros_like(Jb)
-        for k, e in enumerate(np.eye(8)):
-            dT = (model.frames(c + h * e, s) - model.frames(c - h * e, s)) / (2 * h)
-            fdb[:, :, k] = vee6(inv_se3(T) @ dT)
-        assert np.max(np.abs(Jb - fdb)) <= 1e-6 * np.max(np.abs(Jb))
+        assert np.max(np.abs(J - fd_length_jacobian(model, c, h))) <= 1e-6 * np.max(np.abs(J))
+        Jb = model.frames_and_jacobian(c, s)[1]
+        assert np.max(np.abs(Jb - fd_body_jacobian(model, c, s, h))) <= 1e-6 * np.max(np.abs(Jb))
 
 
 def test_round_trip_on_the_soft_helical_preset():
@@ -139,10 +134,7 @@ def test_discrete_routing_jacobian_with_a_jump(rng):
     h = 1e-6
     c = rng.normal(scale=2.0, size=8)
     J = disc.length_jacobian(c)
-    fd = np.stack(
-        [(disc.lengths(c + h * e) - disc.lengths(c - h * e)) / (2 * h) for e in np.eye(8)], 1
-    )
-    assert np.max(np.abs(J - fd)) <= 1e-6 * np.max(np.abs(J))
+    assert np.max(np.abs(J - fd_length_jacobian(disc, c, h))) <= 1e-6 * np.max(np.abs(J))
 
 
 def test_make_basis_passes_jumps():

@@ -19,6 +19,8 @@ from sensing.lie import hat6, inv_se3, vee6
 from sensing.paper import helical_segment
 from tools.bench import sample_helical
 
+from .fd import fd_body_jacobian, fd_length_jacobian
+
 L = 0.293
 
 
@@ -65,10 +67,7 @@ def test_length_jacobian_matches_central_differences(name, configs):
     h = 1e-6
     for c in configs:
         J = model.length_jacobian(c)
-        fd = np.stack(
-            [(model.lengths(c + h * e) - model.lengths(c - h * e)) / (2 * h) for e in np.eye(8)], 1
-        )
-        assert np.max(np.abs(J - fd)) <= 1e-6 * np.max(np.abs(J))
+        assert np.max(np.abs(J - fd_length_jacobian(model, c, h))) <= 1e-6 * np.max(np.abs(J))
 
 
 @pytest.mark.parametrize("name", ["straight", "helical", "curved"])
@@ -125,12 +124,8 @@ def test_body_jacobian_matches_central_differences(name, configs):
     s = np.array([0.05, 0.1465, L])
     h = 1e-6
     for c in configs[:3]:
-        T, J = model.frames_and_jacobian(c, s)
-        fd = np.zeros_like(J)
-        for k, e in enumerate(np.eye(8)):
-            dT = (model.frames(c + h * e, s) - model.frames(c - h * e, s)) / (2 * h)
-            fd[:, :, k] = vee6(inv_se3(T) @ dT)
-        assert np.max(np.abs(J - fd)) <= 1e-6 * np.max(np.abs(J))
+        J = model.frames_and_jacobian(c, s)[1]
+        assert np.max(np.abs(J - fd_body_jacobian(model, c, s, h))) <= 1e-6 * np.max(np.abs(J))
         # scalar s returns a single (6, m) Jacobian
         assert model.body_jacobian(c, float(s[1])).shape == (6, 8)
 
