@@ -540,9 +540,11 @@ class SensingModel:
         measured: (n,) channel values (m); c0: warm start (m,), default straight; weights:
         per-channel weights (e.g. 1 / sigma^2), least squares when n > m.  Converged when the
         weighted residual norm is below ``ftol`` (m) or the step below ``xtol`` relative to
-        c, and J at the solution has full rank (else c is not unique).  Hand-written
+        c, and J at the solution has full rank (else c is not unique).  A square, unweighted
+        system with continuous routing first runs undamped Gauss-Newton inline and hands over
+        to the damped loop at the first step that does not lower the residual.  Hand-written
         rather than scipy.optimize.least_squares because the problem is tiny (8 x 8) and its
-        per-call overhead is 20-50x the work; ``bench sensing`` measures both side by side.
+        per-call overhead is 20x the work; ``bench sensing`` measures both side by side.
         """
         y = measured
         if not (  # the common case in one test; anything else gets the full checks
@@ -566,7 +568,9 @@ class SensingModel:
             if margin <= 0:
                 message += "; the solution violates the no-cusp constraint (eq. 14)"
             return SolveResult(c, True, J @ c + y0 - y, 1, message, margin, J)
-        c = np.zeros(m) if c0 is None else np.array(c0, dtype=float).reshape(m)
+        c = np.zeros(m) if c0 is None else np.array(c0, dtype=float)
+        if c.shape != (m,):
+            raise ValueError(f"c0: the warm start must have shape ({m},), got {c.shape}")
         if not math.isfinite(np.dot(c, c)):
             raise ValueError("c0: the warm start must be finite")
         square = self.n_channels == m

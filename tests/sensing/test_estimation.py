@@ -126,6 +126,8 @@ def test_bad_input_is_named(helical):
         helical.solve(helical.measure(np.zeros(8)), weights=-1.0)
     with pytest.raises(ValueError, match="c0"):
         helical.solve(helical.measure(np.zeros(8)), c0=np.full(8, np.inf))
+    with pytest.raises(ValueError, match=r"c0: .*shape \(8,\)"):
+        helical.solve(helical.measure(np.zeros(8)), c0=np.zeros(7))
     with pytest.raises(ValueError, match="c:"):
         helical.lengths(np.zeros(5))
     # fewer measurements than modes
