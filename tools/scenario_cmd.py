@@ -25,7 +25,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     )
     p.add_argument("--strings", type=int, default=None, help="planar-wrenches: lines 1..4")
     p.add_argument(
-        "--noise", type=float, default=None, help="encoder noise std, m (default: the preset's)"
+        "--noise", type=float, default=None, help="encoder noise std, m; None keeps the preset's"
     )
     p.add_argument("--no-noise", action="store_true", help="read the encoders without noise")
     p.add_argument("--limit", type=int, default=None, help="only the first N configurations")
