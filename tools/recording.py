@@ -39,10 +39,19 @@ def _quat_xyzw(R: np.ndarray) -> np.ndarray:
     return Rotation.from_matrix(R).as_quat()
 
 
-def blueprint() -> rrb.Blueprint:
+def blueprint(length: float | None = None) -> rrb.Blueprint:
+    """3D view beside the error and length-residual plots; with the segment ``length`` (m)
+    the camera looks at the segment's middle from 45 deg off its bending planes."""
+    eye = None
+    if length is not None:
+        eye = rrb.EyeControls3D(
+            position=[0.8 * length, -0.8 * length, 0.75 * length],
+            look_target=[0.0, 0.0, 0.5 * length],
+            eye_up=[0.0, 0.0, 1.0],
+        )
     return rrb.Blueprint(
         rrb.Horizontal(
-            rrb.Spatial3DView(name="robot", origin="world"),
+            rrb.Spatial3DView(name="robot", origin="world", eye_controls=eye),
             rrb.Vertical(
                 rrb.TimeSeriesView(name="position error (mm)", origin="errors/position"),
                 rrb.TimeSeriesView(name="angle error (deg)", origin="errors/angle"),
@@ -75,6 +84,9 @@ class Recorder:
     # -------------------------------------------------------------- static
     def static(self, robot, model) -> None:
         spec = robot.spec
+        rr.send_blueprint(
+            blueprint(spec.length), make_active=True, make_default=True, recording=self.rec
+        )
         rr.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True, recording=self.rec)
         d = spec.disk
         r = d.radius if d else 0.01
