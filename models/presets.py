@@ -161,11 +161,11 @@ def bellows(routing: str = "end disk") -> RobotSpec:
     )
 
 
-def tendon_jumps(lines: list[LineSpec], length: float, n_disks: int) -> tuple[float, ...]:
+def tendon_jumps(lines: list[LineSpec], disks: tuple[float, ...]) -> tuple[float, ...]:
     """Arc lengths of the disks where a tendon ends before the end disk (m): the bending moment
     steps there, so the estimator's basis carries a jump (see ``sensing.basis``)."""
     anchors = {ln.anchor_disk for ln in lines if ln.role == "tendon"}
-    return tuple(length * k / n_disks for k in sorted(anchors) if k < n_disks)
+    return tuple(disks[k - 1] for k in sorted(anchors) if k < len(disks))
 
 
 def soft_helical(routing: str = "end disk", n_skip: float = 1.0) -> RobotSpec:
@@ -189,6 +189,7 @@ def soft_helical(routing: str = "end disk", n_skip: float = 1.0) -> RobotSpec:
     n = 10
     R = HELICAL_ROUTING_RADIUS
     w = helical_twist_rate(n_skip)
+    disks = tuple(L * k / n for k in range(1, n + 1))
     lines = [
         LineSpec(
             name=f"tendon{i + 1}",
@@ -214,7 +215,7 @@ def soft_helical(routing: str = "end disk", n_skip: float = 1.0) -> RobotSpec:
         description=f"Section VI soft segment with helical strings, {routing} routing",
         length=L,
         rod=RodSpec(diameter=0.004, **NITINOL),
-        disks=tuple(L * k / n for k in range(1, n + 1)),
+        disks=disks,
         disk=DiskSpec(radius=0.0375, thickness=0.005, density=1500.0),
         extra=StiffnessSpec(bending=2.56, torsion=1.5),
         elements=5,
@@ -222,7 +223,7 @@ def soft_helical(routing: str = "end disk", n_skip: float = 1.0) -> RobotSpec:
         lines=tuple(lines),
         actuation=ActuationSpec(mode="tension", max_tension=400.0),
         encoder=EncoderSpec(noise=1e-5),
-        basis=BasisSpec("chebyshev", (2, 2, 2), jumps=tendon_jumps(lines, L, n)),
+        basis=BasisSpec("chebyshev", (2, 2, 2), jumps=tendon_jumps(lines, disks)),
         char_length=HELICAL_CHAR_LENGTH,
         gravity=True,
     )

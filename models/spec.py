@@ -20,6 +20,7 @@ import tomli_w
 from sensing import (
     ConstantPitch,
     Helical,
+    ModalBasis,
     SensingModel,
     String,
     differential_pair,
@@ -335,7 +336,7 @@ class BasisSpec(_Spec):
     orders: tuple[int, int, int] = (3, 3, 2)
     jumps: tuple[float, ...] = field(default=(), metadata={"seq_dim": "length"})
 
-    def make(self, length: float):
+    def make(self, length: float) -> ModalBasis:
         """The sensing basis on [0, length]."""
         return make_basis(self.kind, length, tuple(self.orders), tuple(self.jumps))
 

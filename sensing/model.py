@@ -33,6 +33,7 @@ from .paths import String
 # ufunc reductions called directly: ndarray.min/max go through a Python wrapper that costs more
 # than the 8-element reduction in the solver's hot path
 _min, _max = np.minimum.reduce, np.maximum.reduce
+_CUSP_MESSAGE = "; the solution violates the no-cusp constraint (eq. 14)"
 _STATUS = {
     "ftol": "residual below ftol",
     "xtol": "step below xtol",
@@ -232,9 +233,6 @@ class SensingModel:
         self._b = b.reshape(p, Q * 3)
         self._M = M.reshape(p, Q * 3, self.m)
         self._Mflat = M.reshape(p * Q * 3, self.m)
-        self._M3 = M.reshape(p * Q, 3, self.m)
-        self._MflatT = np.ascontiguousarray(self._Mflat.T)
-        self._bflat = b.reshape(-1)
         agg = np.zeros((p, p * Q))  # quadrature weights laid out per line
         for i in range(p):
             agg[i, i * Q : (i + 1) * Q] = self._w[i]
@@ -245,7 +243,8 @@ class SensingModel:
         m, N = self.m, p * Q
         b3 = b.reshape(N, 3)
         Kh = np.empty((N, m + 1, m + 1))
-        Kh[:, :m, :m] = np.einsum("nim,nik->nmk", M3 := self._M3, M3)
+        M3 = M.reshape(N, 3, m)
+        Kh[:, :m, :m] = np.einsum("nim,nik->nmk", M3, M3)
         Kh[:, :m, m] = Kh[:, m, :m] = np.einsum("nim,ni->nm", M3, b3)
         Kh[:, m, m] = np.einsum("ni,ni->n", b3, b3)
         self._Kht = np.ascontiguousarray(Kh.reshape(N * (m + 1), m + 1).T)
@@ -393,10 +392,11 @@ class SensingModel:
         return self._C @ self.length_jacobian(c)
 
     def _measure_and_jacobian(self, c):
-        ell, J = self.lengths_and_jacobian(c)
-        return ell @ self._C.T - self._offset, self._C @ J
+        f, J = self._eval_generic(c)
+        return f - self._offset, J
 
     def _eval_generic(self, c: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Channel values before the offset (..., n) and their Jacobian (..., n, m)."""
         ell, J = self.lengths_and_jacobian(c)
         return ell @ self._C.T, self._C @ J
 
@@ -566,7 +566,7 @@ class SensingModel:
                 return SolveResult(c, False, J @ c + y0 - y, 0, msg, margin, J, 0.0)
             message = "constant J_lc: closed form"
             if margin <= 0:
-                message += "; the solution violates the no-cusp constraint (eq. 14)"
+                message += _CUSP_MESSAGE
             return SolveResult(c, True, J @ c + y0 - y, 1, message, margin, J)
         c = np.zeros(m) if c0 is None else np.array(c0, dtype=float)
         if c.shape != (m,):
@@ -641,20 +641,26 @@ class SensingModel:
                     break
         resid = r / sw if sw is not None else r
         Jm = J / sw[:, None] if sw is not None else J
-        # c is unique only where J has full rank.  The last LU's pivots (J at the previous
-        # iterate, a step of at most ~sqrt(xtol) away) settle that cheaply when they are all
-        # well away from zero; otherwise the SVD of J at c decides.
-        pivots = None if lu is None else np.abs(lu.diagonal())
-        if pivots is None or _min(pivots) <= 1e-8 * _max(pivots):
-            sv = np.linalg.svd(Jm, compute_uv=False)
-            rank = int(np.sum(sv > sv[0] * 1e-10)) if sv[0] > 0 else 0
-            if rank < m:
-                converged = False
-                message = self._singular_message(Jm, rank)
+        singular = self._rank_deficiency(lu, lambda: Jm)[0]
+        if singular:
+            converged, message = False, singular
         margin = margin_of(c)
         if margin <= 0:
-            message += "; the solution violates the no-cusp constraint (eq. 14)"
+            message += _CUSP_MESSAGE
         return SolveResult(c, converged, resid, it, message, margin, Jm)
+
+    def _rank_deficiency(self, lu, jacobian: Callable[[], np.ndarray]):
+        """c is unique only where J has full rank.  The last LU's pivots (J at the previous
+        iterate, a step of at most ~sqrt(xtol) away) settle that cheaply when they are all
+        well away from zero; otherwise the SVD of ``jacobian()`` (J at c) decides.  Returns
+        (message or None, J if it was formed else None)."""
+        pivots = None if lu is None else np.abs(lu.diagonal())
+        if pivots is not None and _min(pivots) > 1e-8 * _max(pivots):
+            return None, None
+        J = jacobian()
+        sv = np.linalg.svd(J, compute_uv=False)
+        rank = int(np.sum(sv > sv[0] * 1e-10)) if sv[0] > 0 else 0
+        return (self._singular_message(J, rank) if rank < self.m else None), J
 
     def _result1(self, ch, r, lu, it, status) -> SolveResult:
         """SolveResult of the fast Gauss-Newton path: rank from the LU pivots (SVD when they
@@ -662,18 +668,12 @@ class SensingModel:
         c = ch[:-1]
         converged = status != "max_iter"
         message = _STATUS[status]
-        J = None
-        pivots = None if lu is None else np.abs(lu.diagonal())
-        if pivots is None or _min(pivots) <= 1e-8 * _max(pivots):
-            J = self._eval1(c)[1]
-            sv = np.linalg.svd(J, compute_uv=False)
-            rank = int(np.sum(sv > sv[0] * 1e-10)) if sv[0] > 0 else 0
-            if rank < self.m:
-                converged = False
-                message = self._singular_message(J, rank)
+        singular, J = self._rank_deficiency(lu, lambda: self._eval1(c)[1])
+        if singular:
+            converged, message = False, singular
         margin = float(_min(np.dot(self._Mzh, ch)))
         if margin <= 0:
-            message += "; the solution violates the no-cusp constraint (eq. 14)"
+            message += _CUSP_MESSAGE
         lazy_J = J if J is not None else (lambda: self._eval1(c)[1])
         return SolveResult(c, converged, r, it, message, margin, lazy_J)
 

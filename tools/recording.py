@@ -8,6 +8,7 @@ renamed when the run ends, so an interrupted run leaves no half-written ``.rrd``
 
 from __future__ import annotations
 
+import itertools
 import os
 import tempfile
 from pathlib import Path
@@ -109,7 +110,7 @@ class Recorder:
         T_true = robot.disk_poses()
         self._log_disks("world/true/disks", T_true, TRUE_RGB)
         self._log_backbone("world/true/backbone", robot.backbone_points(self._s), TRUE_RGB)
-        others = iter(OTHER_RGB * len(ests))
+        others = itertools.cycle(OTHER_RGB)
         for e in ests:
             r = estimates[e.name]
             tag = slug(e.name)

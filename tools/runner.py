@@ -91,37 +91,27 @@ class RunResult:
         }
 
 
+def _strings_estimators(model: SensingModel, disks, suffix: str = "") -> list[Estimator]:
+    """The strings estimate with ``model`` and with its hole-to-hole twin (discrete routing
+    through the holes at ``disks``)."""
+    h2h = SensingModel(
+        model.basis, model.lines, channels=model.channels, routing="discrete", holes=disks
+    )
+    return [
+        Estimator(f"strings{suffix}", model, slice(None)),
+        Estimator(f"strings, hole-to-hole{suffix}", h2h, slice(None)),
+    ]
+
+
 def _estimators(sc: Scenario) -> tuple[list[Estimator], SensingModel, int]:
     spec = sc.spec
     n_str = sum(ln.role == "string" for ln in spec.lines)
     full = spec.sensing_model()
-    ests = [
-        Estimator("strings", full, slice(None)),
-        Estimator(
-            "strings, hole-to-hole",
-            SensingModel(
-                full.basis, full.lines, channels=full.channels, routing="discrete", holes=spec.disks
-            ),
-            slice(None),
-        ),
-    ]
+    ests = _strings_estimators(full, spec.disks)
     if sc.compare_basis is not None:
         label, bspec = sc.compare_basis
         other = spec.sensing_model(basis=bspec.make(spec.length))
-        ests += [
-            Estimator(f"strings, {label}", other, slice(None)),
-            Estimator(
-                f"strings, hole-to-hole, {label}",
-                SensingModel(
-                    other.basis,
-                    other.lines,
-                    channels=other.channels,
-                    routing="discrete",
-                    holes=spec.disks,
-                ),
-                slice(None),
-            ),
-        ]
+        ests += _strings_estimators(other, spec.disks, f", {label}")
     if sc.baseline_orders is not None:
         basis = make_basis(sc.baseline_kind, spec.length, sc.baseline_orders)
         base = spec.sensing_model(use_strings=False, basis=basis)
