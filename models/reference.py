@@ -1,4 +1,4 @@
-"""External truth for the backbone model: SoRoSim static shapes (``shared/reference``).
+"""External truth for the backbone model: SoRoSim static shapes (``models/reference_data``).
 
 Each case is a clamped rod under gravity (direction varies), a point wrench at s = L/2 and one
 at s = L, both in the fixed frame; the file gives positions at 14 stations.  The rod points
@@ -53,12 +53,12 @@ PUBLISHED = {
 
 
 def reference_dir() -> Path:
-    """``shared/reference/sorosim_statics`` beside the repository (or $STRINGSENSE_REFERENCE)."""
+    """The SoRoSim CSVs shipped in ``models/reference_data/sorosim_statics`` (MIT licence and
+    attribution beside them), or $STRINGSENSE_REFERENCE when set."""
     env = os.environ.get("STRINGSENSE_REFERENCE")
     if env:
         return Path(env)
-    here = Path(__file__).resolve().parent.parent
-    return here.parent / "shared" / "reference" / "sorosim_statics"
+    return Path(__file__).resolve().parent / "reference_data" / "sorosim_statics"
 
 
 @dataclass

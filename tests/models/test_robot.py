@@ -143,10 +143,13 @@ def test_preset_sensing_model_is_the_paper_segment(rng):
         assert abs(v - by_name[k]) < 1e-14
 
 
-SOROSIM = reference_dir().exists()
+def test_sorosim_reference_ships_with_the_repository():
+    d = reference_dir()
+    assert (d / "LICENSE").read_text().startswith("MIT License")
+    assert (d / "SpringSteelRodMuJoCo_dataStatics.csv").stat().st_size > 100_000
+    assert (d / "TPURodMuJoCo_dataStatics.csv").stat().st_size > 100_000
 
 
-@pytest.mark.skipif(not SOROSIM, reason="shared/reference/sorosim_statics is not beside the repo")
 @pytest.mark.parametrize("rod", ["steel", "tpu"])
 def test_sorosim_subset_beats_half_the_published_error(rod):
     cases = load_cases(rod)
