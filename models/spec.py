@@ -1,14 +1,22 @@
 """RobotSpec: a continuum segment described once, for MuJoCo (``models.build``) and for the
 estimator (``RobotSpec.sensing_model``).  Frozen dataclasses, validated on construction, with a
 strict TOML round trip (unknown keys and wrong units are errors that name the field).
+
+Every field is checked against its type hint on construction (bools are bools, integers are
+integers, names are strings, nested specs are of their class, lists are lists) and against the
+range in its metadata; cross-field checks follow in each class's ``__post_init__``.  Every
+refusal is a ``ValueError`` that names the field (``RobotSpec.gravity``, ``CapstanSpec.haul``).
 """
 
 from __future__ import annotations
 
 import dataclasses
+import functools
 import itertools
 import math
+import re
 import tomllib
+import types
 import typing
 from dataclasses import dataclass, field
 from pathlib import Path as FsPath
@@ -32,11 +40,23 @@ from .fileio import atomic_write
 from .units import parse_quantity
 
 INF = math.inf
+# significant digits kept when writing TOML: 0.20509999999999998 is written 0.2051; the value
+# read back differs by at most 5e-13 relative (``_Spec.isclose`` compares within 1e-12)
+TOML_DIGITS = 13
+# names that become MuJoCo names (lines, loops, capstans): letters, digits, '_', '-', '.';
+# ':' and '@' are the separators of the generated names (models.build), so excluding them
+# keeps every generated name unique
+NAME_RE = re.compile(r"^[A-Za-z0-9_][A-Za-z0-9_.\-]*$")
 
 
 def q(dim: str, lo: float = -INF, hi: float = INF, *, lo_open=True, hi_open=False, unit=""):
     """Field metadata: physical dimension, allowed range (open/closed ends) and display unit."""
     return {"dim": dim, "range": (lo, hi, lo_open, hi_open), "unit": unit}
+
+
+def qi(lo: int = 0, hi: int | None = None, **extra) -> dict:
+    """Field metadata of an integer field: allowed range [lo, hi] (hi None: unbounded)."""
+    return {"int_range": (lo, hi), **extra}
 
 
 def _range_text(lo, hi, lo_open, hi_open, unit):
@@ -45,40 +65,194 @@ def _range_text(lo, hi, lo_open, hi_open, unit):
     return f"{a}{lo:g}, {hi:g}{b} {unit}".rstrip()
 
 
-class _Spec:
-    """Shared validation, dict/TOML conversion for the spec dataclasses."""
+def _is_number(v) -> bool:
+    return not isinstance(v, bool) and isinstance(v, int | float | np.floating | np.integer)
 
-    def __post_init__(self) -> None:
-        for f in dataclasses.fields(self):
-            meta = f.metadata
-            if "range" not in meta:
-                continue
-            v = getattr(self, f.name)
-            if isinstance(v, bool) or not isinstance(v, int | float | np.floating | np.integer):
-                raise ValueError(f"{self._label(f.name)}: expected a number, got {v!r}")
+
+def _is_integer(v) -> bool:
+    return not isinstance(v, bool | np.bool_) and isinstance(v, int | np.integer)
+
+
+def _got(v) -> str:
+    """``v`` for a message, with its TOML/Python kind where the repr does not show it."""
+    if isinstance(v, bool):
+        return f"{v!r} (a bool)"
+    if isinstance(v, str):
+        return f"the string {v!r}"
+    return f"{v!r} ({type(v).__name__})" if not _is_number(v) else repr(v)
+
+
+def check_value(label: str, v, hint, meta: dict | None = None):
+    """``v`` checked against the type hint ``hint`` (and range metadata ``meta``), normalised
+    (lists to tuples, numpy scalars to Python numbers); a ValueError naming ``label`` if not.
+
+    Hand-written: no library here validates frozen dataclasses against their hints with the
+    project's messages (field, allowed range, what was given)."""
+    meta = meta or {}
+    origin = typing.get_origin(hint)
+    args = typing.get_args(hint)
+    if hint is Any:
+        return v
+    if origin in (typing.Union, types.UnionType):
+        rest = [a for a in args if a is not type(None)]
+        if v is None and len(rest) < len(args):
+            return None
+        if len(rest) == 1:
+            try:
+                return check_value(label, v, rest[0], meta)
+            except ValueError as exc:
+                raise ValueError(f"{exc} (or None)") from None
+        raise TypeError(f"{label}: unsupported hint {hint}")  # pragma: no cover
+    if origin is Literal:
+        if isinstance(v, str) and v in args:
+            return v
+        allowed = ", ".join(repr(a) for a in args)
+        raise ValueError(f"{label}: must be one of {allowed}, got {_got(v)}")
+    if hint is bool:
+        if isinstance(v, bool | np.bool_):
+            return bool(v)
+        raise ValueError(f"{label}: must be true or false (a bool), got {_got(v)}")
+    if hint is int:
+        if not _is_integer(v):
+            raise ValueError(f"{label}: must be an integer, got {_got(v)}")
+        v = int(v)
+        lo, hi = meta.get("int_range", (None, None))
+        if (lo is not None and v < lo) or (hi is not None and v > hi):
+            rng = f">= {lo}" if hi is None else f"in [{lo}, {hi}]"
+            raise ValueError(f"{label}: must be an integer {rng}, got {v}")
+        return v
+    if hint is float:
+        if not _is_number(v):
+            raise ValueError(f"{label}: expected a number, got {_got(v)}")
+        v = float(v)
+        if "range" in meta:
             lo, hi, lo_open, hi_open = meta["range"]
-            v = float(v)
             bad = not math.isfinite(v)
             bad = bad or (v <= lo if lo_open else v < lo) or (v >= hi if hi_open else v > hi)
             if bad:
                 rng = _range_text(lo, hi, lo_open, hi_open, meta["unit"])
-                raise ValueError(f"{self._label(f.name)}: must be in {rng}, got {v:g}")
+                raise ValueError(f"{label}: must be in {rng}, got {v:g}")
+        elif not math.isfinite(v):
+            raise ValueError(f"{label}: must be finite, got {v:g}")
+        return v
+    if hint is str:
+        if not isinstance(v, str):
+            raise ValueError(f"{label}: expected a string, got {_got(v)}")
+        if meta.get("ident") and not NAME_RE.match(v):
+            raise ValueError(
+                f"{label}: a name of letters, digits, '_', '-' or '.' (not starting with '-' or "
+                f"'.'; no ':', '@' or spaces, which the MuJoCo names use), got {v!r}"
+            )
+        if meta.get("nonempty") and not v:
+            raise ValueError(f"{label}: must be a non-empty string")
+        return v
+    if isinstance(hint, type) and issubclass(hint, _Spec):
+        if not isinstance(v, hint):
+            raise ValueError(f"{label}: expected a {hint.__name__}, got {_got(v)}")
+        return v
+    if origin is tuple:
+        what = meta.get("what", "values")
+        if isinstance(v, str):
+            raise ValueError(
+                f"{label}: expected a list of {what}, got the string {v!r} (write [{v!r}])"
+            )
+        if isinstance(v, np.ndarray) and v.ndim == 1:
+            v = v.tolist()
+        if not isinstance(v, list | tuple):
+            raise ValueError(f"{label}: expected a list of {what}, got {_got(v)}")
+        if args and args[-1] is Ellipsis:
+            hints = [args[0]] * len(v)
+        else:
+            if len(v) != len(args):
+                raise ValueError(f"{label}: expected {len(args)} {what}, got {len(v)}: {list(v)}")
+            hints = list(args)
+        elem = meta.get("elem", {})
+        return tuple(
+            check_value(f"{label}[{i}]", x, h, elem)
+            for i, (x, h) in enumerate(zip(v, hints, strict=True))
+        )
+    raise TypeError(f"{label}: unsupported hint {hint}")  # pragma: no cover
+
+
+@functools.cache
+def _hints(cls) -> dict[str, Any]:
+    return typing.get_type_hints(cls)
+
+
+def validate_fields(obj, prefix: str | None = None) -> None:
+    """Check (and normalise in place, also on frozen dataclasses) every field of the
+    dataclass instance ``obj`` against its type hint and metadata; labels ``Class.field``."""
+    prefix = prefix or type(obj).__name__
+    hints = _hints(type(obj))
+    for f in dataclasses.fields(obj):
+        v = check_value(f"{prefix}.{f.name}", getattr(obj, f.name), hints[f.name], f.metadata)
+        object.__setattr__(obj, f.name, v)
+
+
+# below these (SI) a value is round-off, not a dimension: cos(pi / 2) * 0.03 m = 1.8e-18 m
+TOML_ZERO = {"length": 1e-15, "angle": 1e-15}
+
+
+def _toml_number(x: float, dim: str | None = None) -> float:
+    """``x`` to TOML_DIGITS significant digits (the shortest repr of the rounded value);
+    lengths and angles below TOML_ZERO (femtometres) written as 0."""
+    if not math.isfinite(x) or x == 0:
+        return x
+    if abs(x) < TOML_ZERO.get(dim, 0.0):
+        return 0.0
+    return float(f"{x:.{TOML_DIGITS}g}")
+
+
+def _close(a, b, rel: float) -> bool:
+    if isinstance(a, _Spec) and isinstance(b, _Spec):
+        return a.isclose(b, rel)
+    if isinstance(a, tuple) and isinstance(b, tuple):
+        return len(a) == len(b) and all(_close(x, y, rel) for x, y in zip(a, b, strict=True))
+    if isinstance(a, float) and isinstance(b, float):
+        return math.isclose(a, b, rel_tol=rel, abs_tol=max(TOML_ZERO.values())) or a == b
+    return type(a) is type(b) and a == b
+
+
+class _Spec:
+    """Shared validation, dict/TOML conversion for the spec dataclasses."""
+
+    def __post_init__(self) -> None:
+        validate_fields(self)
 
     def _label(self, name: str) -> str:
         return f"{type(self).__name__}.{name}"
 
-    def to_dict(self) -> dict[str, Any]:
+    def isclose(self, other, rel: float = 1e-12) -> bool:
+        """Equal but for floats within ``rel`` relative or 1e-15 absolute (what a TOML round
+        trip keeps: see ``to_toml``)."""
+        if type(other) is not type(self):
+            return False
+        return all(
+            _close(getattr(self, f.name), getattr(other, f.name), rel)
+            for f in dataclasses.fields(self)
+        )
+
+    def to_dict(self, toml: bool = False) -> dict[str, Any]:
+        """The fields as plain values (nested specs as dicts).  ``toml``: floats rounded to
+        TOML_DIGITS significant digits and None written as the field's ``none_token``."""
         out: dict[str, Any] = {}
         for f in dataclasses.fields(self):
             v = getattr(self, f.name)
             if v is None:
+                if "none_token" in f.metadata:
+                    out[f.name] = f.metadata["none_token"] if toml else None
                 continue
             if isinstance(v, _Spec):
-                out[f.name] = v.to_dict()
+                out[f.name] = v.to_dict(toml)
             elif isinstance(v, tuple) and v and isinstance(v[0], _Spec):
-                out[f.name] = [x.to_dict() for x in v]
+                out[f.name] = [x.to_dict(toml) for x in v]
             elif isinstance(v, tuple):
-                out[f.name] = list(v)
+                dim = f.metadata.get("seq_dim")
+                out[f.name] = [
+                    _toml_number(x, dim) if toml and isinstance(x, float) else x for x in v
+                ]
+            elif toml and isinstance(v, float):
+                out[f.name] = _toml_number(v, f.metadata.get("dim"))
             else:
                 out[f.name] = v
         return out
@@ -87,18 +261,20 @@ class _Spec:
     def from_dict(cls, data: dict[str, Any], where: str = ""):
         where = where or cls.__name__
         if not isinstance(data, dict):
-            raise ValueError(f"{where}: expected a table, got {type(data).__name__}")
+            raise ValueError(f"{where}: expected a table, got {_got(data)}")
         fields = {f.name: f for f in dataclasses.fields(cls)}
         unknown = sorted(set(data) - set(fields))
         if unknown:
             raise ValueError(f"{where}: unknown key(s) {unknown}; allowed: {sorted(fields)}")
-        hints = typing.get_type_hints(cls)
+        hints = _hints(cls)
         kwargs = {}
         for name, value in data.items():
             f = fields[name]
             label = f"{where}.{name}"
             sub = _spec_type(hints[name])
-            if sub is not None and isinstance(value, list):
+            if "none_token" in f.metadata and value == f.metadata["none_token"]:
+                kwargs[name] = None
+            elif sub is not None and isinstance(value, list):
                 kwargs[name] = tuple(sub.from_dict(v, f"{label}[{i}]") for i, v in enumerate(value))
             elif sub is not None:
                 kwargs[name] = sub.from_dict(value, label)
@@ -106,7 +282,7 @@ class _Spec:
                 kwargs[name] = parse_quantity(label, value, f.metadata["dim"])
             elif "seq_dim" in f.metadata:
                 if not isinstance(value, list):
-                    raise ValueError(f"{label}: expected a list")
+                    raise ValueError(f"{label}: expected a list, got {_got(value)}")
                 kwargs[name] = tuple(
                     parse_quantity(f"{label}[{i}]", v, f.metadata["seq_dim"])
                     for i, v in enumerate(value)
@@ -118,6 +294,8 @@ class _Spec:
         try:
             return cls(**kwargs)
         except TypeError as exc:
+            raise ValueError(f"{where}: {exc}") from None
+        except ValueError as exc:
             raise ValueError(f"{where}: {exc}") from None
 
 
@@ -205,8 +383,13 @@ class PathSpec(_Spec):
 
     def __post_init__(self) -> None:
         super().__post_init__()
-        if self.kind not in ("constant", "helical"):
-            raise ValueError(f"PathSpec.kind: must be 'constant' or 'helical', got {self.kind!r}")
+        own = ("rx", "ry") if self.kind == "constant" else ("radius", "twist_rate", "phase")
+        for name in ("rx", "ry", "radius", "twist_rate", "phase"):
+            if name not in own and getattr(self, name) != 0.0:
+                raise ValueError(
+                    f"PathSpec.{name}: not a field of a {self.kind!r} path (it would be "
+                    f"ignored; {self.kind!r} takes {', '.join(own)}), got {getattr(self, name):g}"
+                )
         self.to_path()  # raises on a zero pitch radius
 
     def to_path(self):
@@ -231,23 +414,17 @@ class LineSpec(_Spec):
     constant spring force or the tendon's minimum tension.
     """
 
-    name: str
+    name: str = field(metadata={"ident": True})
     path: PathSpec
-    anchor_disk: int
+    anchor_disk: int = field(metadata=qi(0))
     role: Literal["tendon", "string"] = "string"
     mount: Literal["base", "end"] = "base"
     preload: float = field(default=0.0, metadata=q("force", 0, 1e4, lo_open=False, unit="N"))
 
     def __post_init__(self) -> None:
         super().__post_init__()
-        if not self.name or not isinstance(self.name, str):
-            raise ValueError("LineSpec.name: must be a non-empty string")
-        if self.role not in ("tendon", "string"):
-            raise ValueError(f"LineSpec.role: must be 'tendon' or 'string', got {self.role!r}")
-        if self.mount not in ("base", "end"):
-            raise ValueError(f"LineSpec.mount: must be 'base' or 'end', got {self.mount!r}")
-        if isinstance(self.anchor_disk, bool) or not isinstance(self.anchor_disk, int):
-            raise ValueError(f"LineSpec.anchor_disk: must be an integer, got {self.anchor_disk!r}")
+        if self.name == "s":  # models.build names the backbone sites "s@<disk>"
+            raise ValueError("LineSpec.name: 's' is taken by the backbone sites (s@<disk>)")
 
 
 @dataclass(frozen=True)
@@ -258,24 +435,49 @@ class LoopSpec(_Spec):
     length is the sum of both (eq. 45).
     """
 
-    name: str
+    name: str = field(metadata={"ident": True})
     up: str
     down: str
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        if self.name == "base_tilt":  # models.build: actuator servo:<loop> vs servo:base_tilt
+            raise ValueError("LoopSpec.name: 'base_tilt' is taken by the base joint's servo")
+        if self.up == self.down:
+            raise ValueError(
+                f"LoopSpec.down of {self.name!r}: the loop goes up one column and down another, "
+                f"got {self.up!r} for both"
+            )
 
 
 @dataclass(frozen=True)
 class CapstanSpec(_Spec):
     """A capstan that hauls in ``haul`` loops and pays out ``payout`` loops (eq. 45, 46)."""
 
-    name: str
-    haul: tuple[str, ...]
-    payout: tuple[str, ...]
+    name: str = field(metadata={"ident": True})
+    haul: tuple[str, ...] = field(metadata={"what": "loop names"})
+    payout: tuple[str, ...] = field(metadata={"what": "loop names"})
     radius: float = field(default=0.01, metadata=q("length", 0, 1, unit="m"))
     lead: float = field(default=0.0, metadata=q("length", 0, 1, lo_open=False, unit="m"))
     max_angle: float = field(default=4 * math.pi, metadata=q("angle", 0, 1e3, unit="rad"))
     stiffness: float = field(default=2e5, metadata=q("lin_stiffness", 0, 1e9, unit="N/m"))
     max_tension: float = field(default=2000.0, metadata=q("force", 0, 1e6, unit="N"))
     pretension: float = field(default=20.0, metadata=q("force", 0, 1e6, lo_open=False, unit="N"))
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        if self.pretension > self.max_tension:
+            raise ValueError(
+                f"CapstanSpec.pretension of {self.name!r}: must not exceed max_tension "
+                f"{self.max_tension:g} N, got {self.pretension:g} N"
+            )
+        loops = [*self.haul, *self.payout]
+        twice = sorted({lp for lp in loops if loops.count(lp) > 1})
+        if twice:
+            raise ValueError(
+                f"CapstanSpec.payout of {self.name!r}: loop(s) {twice} listed twice (a loop is "
+                "either hauled in or paid out, once)"
+            )
 
     def displacement(self, angle):
         """Tendon displacement of eq. 46 for capstan angle(s) (rad): theta / 2 pi * sqrt(...)."""
@@ -296,10 +498,29 @@ class ActuationSpec(_Spec):
 
     def __post_init__(self) -> None:
         super().__post_init__()
-        if self.mode not in ("tension", "capstan"):
-            raise ValueError(f"ActuationSpec.mode: must be 'tension' or 'capstan', got {self.mode}")
         if self.mode == "capstan" and not self.capstans:
             raise ValueError("ActuationSpec.capstans: capstan mode needs at least one capstan")
+        if self.mode == "tension" and self.capstans:
+            raise ValueError(
+                "ActuationSpec.capstans: listed in tension mode, where they would be ignored "
+                "(set mode = 'capstan' or remove them)"
+            )
+        for what, names in (
+            ("loops", [lp.name for lp in self.loops]),
+            ("capstans", [c.name for c in self.capstans]),
+        ):
+            dup = sorted({x for x in names if names.count(x) > 1})
+            if dup:
+                raise ValueError(f"ActuationSpec.{what}: names must be unique, got {dup} twice")
+        owner: dict[str, str] = {}
+        for cap in self.capstans:
+            for lp in (*cap.haul, *cap.payout):
+                if lp in owner:
+                    raise ValueError(
+                        f"ActuationSpec.capstans: loop {lp!r} is on two capstans, "
+                        f"{owner[lp]!r} and {cap.name!r}"
+                    )
+                owner[lp] = cap.name
 
 
 @dataclass(frozen=True)
@@ -307,19 +528,15 @@ class EncoderSpec(_Spec):
     """Length encoders: a magnetic encoder of ``counts`` per turn on a capstan of ``radius``
     (resolution 2 pi r / counts), Gaussian ``noise`` and a constant ``bias`` (m), seeded."""
 
-    counts: int = 4096
+    counts: int = field(default=4096, metadata=qi(0, 2**32))  # per turn; 0: ideal
     radius: float = field(default=0.006, metadata=q("length", 0, 1, unit="m"))
     noise: float = field(default=0.0, metadata=q("length", 0, 1, lo_open=False, unit="m"))
     bias: float = field(default=0.0, metadata=q("length", -1, 1, unit="m"))
-    motor_counts: int = 4096  # capstan motor encoder counts per capstan turn
-    seed: int = 0
-
-    def __post_init__(self) -> None:
-        super().__post_init__()
-        for name in ("counts", "motor_counts"):
-            v = getattr(self, name)
-            if isinstance(v, bool) or not isinstance(v, int) or v < 0:
-                raise ValueError(f"EncoderSpec.{name}: must be an integer >= 0 (0: ideal), got {v}")
+    # capstan motor encoder counts per capstan turn; 0: ideal
+    motor_counts: int = field(default=4096, metadata=qi(0, 2**32))
+    # noise seed: an integer >= 0 repeats the noise; None (``seed = "random"`` in TOML, which
+    # has no null) draws fresh noise every run, and the results say they cannot be repeated
+    seed: int | None = field(default=0, metadata=qi(0, none_token="random"))
 
     @property
     def resolution(self) -> float:
@@ -333,8 +550,12 @@ class BasisSpec(_Spec):
     each bending axis at every arc length in ``jumps`` (m), e.g. where a tendon ends."""
 
     kind: Literal["chebyshev", "legendre", "monomial", "constant"] = "chebyshev"
-    orders: tuple[int, int, int] = (3, 3, 2)
-    jumps: tuple[float, ...] = field(default=(), metadata={"seq_dim": "length"})
+    orders: tuple[int, int, int] = field(
+        default=(3, 3, 2), metadata={"what": "term counts (x, y, z)", "elem": qi(0, 50)}
+    )
+    jumps: tuple[float, ...] = field(
+        default=(), metadata={"seq_dim": "length", "what": "arc lengths"}
+    )
 
     def make(self, length: float) -> ModalBasis:
         """The sensing basis on [0, length]."""
@@ -346,13 +567,15 @@ class RobotSpec(_Spec):
     """One continuum segment.  ``disks``: arc positions (m) of the disks, the last one the end
     disk at L (empty for a bare rod); ``elements``: rigid backbone elements per subsegment."""
 
-    name: str
+    name: str = field(metadata={"nonempty": True})
     length: float = field(metadata=q("length", 0, 10, unit="m"))
     rod: RodSpec
-    disks: tuple[float, ...] = field(default=(), metadata={"seq_dim": "length"})
+    disks: tuple[float, ...] = field(
+        default=(), metadata={"seq_dim": "length", "what": "arc positions"}
+    )
     disk: DiskSpec | None = None
     extra: StiffnessSpec = field(default_factory=StiffnessSpec)
-    elements: int = 5
+    elements: int = field(default=5, metadata=qi(1, 400))
     torsion: Literal["compliant", "stiff", "planar"] = "compliant"
     damping_time: float = field(default=0.02, metadata=q("time", 0, 10, unit="s"))
     lines: tuple[LineSpec, ...] = ()
@@ -366,17 +589,6 @@ class RobotSpec(_Spec):
     def __post_init__(self) -> None:
         super().__post_init__()
         L = self.length
-        if isinstance(self.elements, bool) or not isinstance(self.elements, int):
-            raise ValueError(
-                f"RobotSpec.elements: must be an integer in [1, 400], got {self.elements}"
-            )
-        if not 1 <= self.elements <= 400:
-            raise ValueError(f"RobotSpec.elements: must be in [1, 400], got {self.elements}")
-        if self.torsion not in ("compliant", "stiff", "planar"):
-            raise ValueError(
-                "RobotSpec.torsion: must be 'compliant', 'stiff' or 'planar' (bending about the "
-                f"local y axis only), got {self.torsion!r}"
-            )
         d = np.asarray(self.disks, dtype=float)
         if d.size:
             if not np.all(np.isfinite(d)) or np.any(np.diff(d) <= 0) or d[0] <= 0:
@@ -418,23 +630,46 @@ class RobotSpec(_Spec):
         act = self.actuation
         by_name = {ln.name: ln for ln in self.lines}
         loop_names = set()
+        column_of: dict[str, str] = {}
         for lp in act.loops:
-            for col in (lp.up, lp.down):
+            for key, col in (("up", lp.up), ("down", lp.down)):
                 if col not in by_name:
-                    raise ValueError(f"LoopSpec {lp.name!r}: unknown line {col!r}")
+                    raise ValueError(
+                        f"LoopSpec.{key} of {lp.name!r}: unknown line {col!r}; lines: {names}"
+                    )
                 ln = by_name[col]
                 if ln.role != "tendon" or ln.mount != "base" or ln.anchor_disk != n:
                     raise ValueError(
-                        f"LoopSpec {lp.name!r}: column {col!r} must be a base-mounted tendon "
-                        "anchored at the end disk"
+                        f"LoopSpec.{key} of {lp.name!r}: column {col!r} must be a base-mounted "
+                        "tendon anchored at the end disk"
                     )
+                if col in column_of:
+                    raise ValueError(
+                        f"LoopSpec.{key} of {lp.name!r}: line {col!r} is already a column of "
+                        f"loop {column_of[col]!r}"
+                    )
+                column_of[col] = lp.name
             loop_names.add(lp.name)
         for cap in act.capstans:
-            for lp in (*cap.haul, *cap.payout):
-                if lp not in loop_names:
-                    raise ValueError(f"CapstanSpec {cap.name!r}: unknown loop {lp!r}")
-        if len(self.basis.orders) != 3:
-            raise ValueError("BasisSpec.orders: three term counts (x, y, z)")
+            for key in ("haul", "payout"):
+                for lp in getattr(cap, key):
+                    if lp not in loop_names:
+                        raise ValueError(
+                            f"CapstanSpec.{key} of {cap.name!r}: unknown loop {lp!r}; loops: "
+                            f"{sorted(loop_names)}"
+                        )
+            if cap.name in by_name:  # channel names: strings, tendons, capstans
+                raise ValueError(
+                    f"CapstanSpec.name: {cap.name!r} is also a line's name (both name a "
+                    "measurement channel)"
+                )
+        if act.mode == "tension":
+            for ln in self.lines:
+                if ln.role == "tendon" and ln.preload > act.max_tension:
+                    raise ValueError(
+                        f"LineSpec.preload of {ln.name!r}: a tendon's minimum tension must not "
+                        f"exceed actuation.max_tension {act.max_tension:g} N, got {ln.preload:g} N"
+                    )
         if self.torsion == "stiff" and self.basis.orders[2] != 0:
             raise ValueError(
                 "BasisSpec.orders: a torsionally stiff segment has no z curvature terms "
@@ -447,9 +682,16 @@ class RobotSpec(_Spec):
             )
         if self.lines:
             try:
-                self.basis.make(L)
+                m = self.basis.make(L).m
             except ValueError as exc:
                 raise ValueError(f"BasisSpec.{exc}") from None
+            p = len(self.channels())
+            if m > p:
+                raise ValueError(
+                    f"BasisSpec.orders: {m} modes but only {p} measurement channels (strings, "
+                    "then tendons in tension mode or capstans in capstan mode): the estimate "
+                    f"would be underdetermined; use at most {p} modes or route more lines"
+                )
 
     # ------------------------------------------------------------------ derived geometry
     @property
@@ -518,9 +760,12 @@ class RobotSpec(_Spec):
 
     # ------------------------------------------------------------------ files
     def to_toml(self) -> str:
-        return tomli_w.dumps(self.to_dict())
+        """TOML text; floats to TOML_DIGITS significant digits (no 0.20509999999999998), so
+        ``from_toml(to_toml())`` equals the spec within 1e-12 relative (``isclose``)."""
+        return tomli_w.dumps(self.to_dict(toml=True))
 
     def save(self, path: str | FsPath) -> FsPath:
+        """Write the TOML file whole or not at all."""
         return atomic_write(path, self.to_toml())
 
     @classmethod
@@ -533,8 +778,15 @@ class RobotSpec(_Spec):
 
     @classmethod
     def load(cls, path: str | FsPath) -> RobotSpec:
+        """A robot file; a missing or unreadable file is a ValueError naming it."""
         p = FsPath(path)
-        return cls.from_toml(p.read_text(), where=p.name)
+        try:
+            text = p.read_text()
+        except OSError as exc:
+            raise ValueError(f"robot file {p}: cannot read it ({exc.strerror or exc})") from None
+        except UnicodeDecodeError as exc:
+            raise ValueError(f"robot file {p}: not a text file ({exc.reason})") from None
+        return cls.from_toml(text, where=p.name)
 
     def replace(self, **changes) -> RobotSpec:
         return dataclasses.replace(self, **changes)
