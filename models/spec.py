@@ -101,7 +101,10 @@ def check_value(label: str, v, hint, meta: dict | None = None):
             try:
                 return check_value(label, v, rest[0], meta)
             except ValueError as exc:
-                raise ValueError(f"{exc} (or None)") from None
+                msg = str(exc)
+                i = msg.rfind(", got ")
+                msg = f"{msg[:i]} (or None){msg[i:]}" if i >= 0 else f"{msg} (or None)"
+                raise ValueError(msg) from None
         raise TypeError(f"{label}: unsupported hint {hint}")  # pragma: no cover
     if origin is Literal:
         if isinstance(v, str) and v in args:

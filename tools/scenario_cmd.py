@@ -29,7 +29,12 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     )
     p.add_argument("--no-noise", action="store_true", help="read the encoders without noise")
     p.add_argument("--limit", type=int, default=None, help="only the first N configurations")
-    p.add_argument("--seed", type=int, default=0, help="encoder noise seed")
+    p.add_argument(
+        "--seed",
+        type=int,
+        default=None,
+        help="encoder noise seed, >= 0; default the robot's encoder.seed (0 for the presets)",
+    )
     p.add_argument("--save", type=Path, default=None, help="write a rerun recording (.rrd)")
     p.add_argument(
         "--out",
@@ -78,6 +83,15 @@ def routing_table(docs: list[dict], routings) -> str:
     )
 
 
+def _seed(sc, args) -> int | None:
+    """The noise seed: --seed, else the spec's encoder.seed (None: fresh noise every run)."""
+    if args.seed is not None:
+        if args.seed < 0:
+            raise ValueError(f"--seed: must be an integer >= 0, got {args.seed}")
+        return args.seed
+    return sc.spec.encoder.seed
+
+
 def _run_one(sc, args, out: Path, save: Path | None):
     recorder = None
     if save is not None:
@@ -89,7 +103,7 @@ def _run_one(sc, args, out: Path, save: Path | None):
             sc,
             noise=not args.no_noise,
             noise_std=args.noise,
-            seed=args.seed,
+            seed=_seed(sc, args),
             limit=args.limit,
             progress=not args.quiet and not args.json,
             recorder=recorder,
@@ -135,6 +149,7 @@ def run(args: argparse.Namespace) -> int:
         if spec.actuation.mode != sc.spec.actuation.mode or len(spec.lines) != len(sc.spec.lines):
             raise ValueError(f"--preset: {args.preset} is not actuated like {sc.spec.name}")
         sc.spec = spec
+        sc.validate()
     base = args.out or Path("out") / scenarios[0].name
     docs, texts, files = [], [], []
     for k, sc in enumerate(scenarios):
@@ -147,6 +162,14 @@ def run(args: argparse.Namespace) -> int:
         res, f = _run_one(sc, args, Path(str(base) + suffix), save)
         files += f
         doc = res.to_doc()
+        seed = _seed(sc, args)
+        doc.setdefault("seed", seed)
+        # seed None (encoder.seed = "random"): the noise differs on every run
+        doc["noise_repeatable"] = args.no_noise or seed is not None
+        if not doc["noise_repeatable"]:
+            texts.append(
+                "note: encoder seed None: the noise, and these results, cannot be repeated"
+            )
         docs.append(doc)
         texts += [
             error_table(res),

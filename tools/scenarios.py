@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 import tomllib
+import typing
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -17,7 +18,17 @@ import numpy as np
 from scipy.optimize import minimize
 
 from models.presets import PRESETS, preset
-from models.spec import BasisSpec, LineSpec, PathSpec, RobotSpec
+from models.spec import (
+    BasisSpec,
+    LineSpec,
+    PathSpec,
+    RobotSpec,
+    check_value,
+    q,
+    qi,
+    validate_fields,
+)
+from models.units import parse_quantity
 from sensing import ConstantPitch, String, noise_amplification
 from sensing.basis import ChebyshevBasis
 from sensing.model import SensingModel
@@ -25,19 +36,97 @@ from sensing.model import SensingModel
 DEG = math.pi / 180
 
 
+_FINITE = {"elem": {}}  # tuple elements: any finite number
+
+
 @dataclass(frozen=True)
 class Step:
-    """One configuration: commands and loads (world frame, at ``load_disk``, default the end)."""
+    """One configuration: commands and loads (world frame, at ``load_disk``, default the end
+    disk).  Checked on construction (types, finite, signs; a ValueError naming the field);
+    :func:`check_step` checks it against a robot (counts, limits, disk numbers)."""
 
     label: str
-    tensions: tuple[float, ...] | None = None  # N per tendon (tension mode)
-    capstan_deg: tuple[float, ...] | None = None  # deg per capstan (capstan mode)
-    base_deg: float | None = None
-    force: tuple[float, float, float] = (0.0, 0.0, 0.0)
-    moment: tuple[float, float, float] = (0.0, 0.0, 0.0)
-    load_disk: int | None = None
-    weight: float = 0.0  # kg hanging from the end disk
+    # N per tendon, every tendon of the robot in order (tension mode)
+    tensions: tuple[float, ...] | None = field(
+        default=None,
+        metadata={"what": "tensions (N)", "elem": q("force", 0, 1e6, lo_open=False, unit="N")},
+    )
+    # deg per capstan (capstan mode)
+    capstan_deg: tuple[float, ...] | None = field(
+        default=None, metadata={"what": "capstan angles (deg)", **_FINITE}
+    )
+    base_deg: float | None = field(
+        default=None, metadata=q("angle", -180, 180, lo_open=False, unit="deg")
+    )
+    force: tuple[float, float, float] = field(
+        default=(0.0, 0.0, 0.0), metadata={"what": "force components (N)", **_FINITE}
+    )
+    moment: tuple[float, float, float] = field(
+        default=(0.0, 0.0, 0.0), metadata={"what": "moment components (N m)", **_FINITE}
+    )
+    load_disk: int | None = field(default=None, metadata=qi(1))  # 1..n; None: the end disk
+    weight: float = field(  # kg hanging from the end disk
+        default=0.0, metadata=q("mass", 0, 1e4, lo_open=False, unit="kg")
+    )
     group: str = ""
+
+    def __post_init__(self) -> None:
+        validate_fields(self)
+
+
+def _check_load_disk(label: str, k, n: int) -> None:
+    if not 1 <= k <= n:
+        raise ValueError(
+            f"{label}: must be a disk in [1, {n}] ({n} is the end disk; leave load_disk out "
+            f"for the end disk), got {k}"
+        )
+
+
+def check_step(step: Step, spec: RobotSpec, where: str = "step") -> None:
+    """A ValueError naming ``where`` and the field if ``step`` cannot run on ``spec``: a
+    tension for every tendon within [preload, max_tension], an angle for every capstan
+    within its range, a base angle only with a base joint, load_disk in [1, n]."""
+    act = spec.actuation
+    n = len(spec.disks)
+    if step.tensions is not None:
+        if act.mode != "tension":
+            raise ValueError(f"{where}.tensions: {spec.name} is capstan-driven; use capstan_deg")
+        tendons = [ln for ln in spec.lines if ln.role == "tendon"]
+        if len(step.tensions) != len(tendons):
+            raise ValueError(
+                f"{where}.tensions: {spec.name} has {len(tendons)} tendons "
+                f"{[ln.name for ln in tendons]}: give a tension for each, got "
+                f"{len(step.tensions)} {list(step.tensions)}"
+            )
+        for i, (ln, t) in enumerate(zip(tendons, step.tensions, strict=True)):
+            if not ln.preload <= t <= act.max_tension:
+                raise ValueError(
+                    f"{where}.tensions[{i}]: {ln.name} must be in [{ln.preload:g} (its preload), "
+                    f"{act.max_tension:g}] N, got {t:g} N"
+                )
+    if step.capstan_deg is not None:
+        if act.mode != "capstan":
+            raise ValueError(f"{where}.capstan_deg: {spec.name} is tension-driven; use tensions")
+        caps = act.capstans
+        if len(step.capstan_deg) != len(caps):
+            raise ValueError(
+                f"{where}.capstan_deg: {spec.name} has {len(caps)} capstans "
+                f"{[c.name for c in caps]}: give an angle for each, got {len(step.capstan_deg)}"
+            )
+        for i, (cap, a) in enumerate(zip(caps, step.capstan_deg, strict=True)):
+            hi = math.degrees(cap.max_angle)
+            if abs(a) > hi:
+                raise ValueError(
+                    f"{where}.capstan_deg[{i}]: {cap.name} must be in [-{hi:g}, {hi:g}] deg, "
+                    f"got {a:g}"
+                )
+    if step.base_deg is not None and not act.base_joint:
+        raise ValueError(f"{where}.base_deg: {spec.name} has no base joint (actuation.base_joint)")
+    if step.load_disk is not None:
+        _check_load_disk(f"{where}.load_disk", step.load_disk, n)
+    loaded = any(step.force) or any(step.moment) or step.weight
+    if loaded and n == 0:
+        raise ValueError(f"{where}: {spec.name} has no disks to carry the load")
 
 
 @dataclass
@@ -54,13 +143,65 @@ class Scenario:
     compare_basis: tuple[str, BasisSpec] | None = None
 
     def __post_init__(self) -> None:
+        self.validate()
+
+    def validate(self) -> None:
+        """Check the whole scenario against its spec before anything runs (ValueError naming
+        ``steps[i].field``); call again after replacing ``spec``."""
+        if not isinstance(self.spec, RobotSpec):
+            raise ValueError(f"spec: expected a RobotSpec, got {type(self.spec).__name__}")
         n = len(self.spec.disks)
-        if not 1 <= self.intermediate_disk <= n:
-            raise ValueError(
-                f"intermediate_disk: must be in [1, {n}], got {self.intermediate_disk}"
-            )
+        k = check_value("intermediate_disk", self.intermediate_disk, int, qi(1))
+        if not 1 <= k <= n:
+            raise ValueError(f"intermediate_disk: must be in [1, {n}], got {k}")
         if not self.steps:
             raise ValueError("steps: a scenario needs at least one step")
+        for i, st in enumerate(self.steps):
+            if not isinstance(st, Step):
+                raise ValueError(f"steps[{i}]: expected a Step, got {type(st).__name__}")
+            check_step(st, self.spec, f"steps[{i}]")
+        first = self.steps[0]
+        tendons = [ln for ln in self.spec.lines if ln.role == "tendon"]
+        if (
+            self.spec.actuation.mode == "tension"
+            and first.tensions is None
+            and any(ln.preload > 0 for ln in tendons)
+        ):
+            raise ValueError(
+                "steps[0].tensions: the first step must set the tendon tensions (the motors "
+                "start at 0 N, below the tendons' preloads "
+                f"{[ln.preload for ln in tendons]} N)"
+            )
+        spec = self.spec
+        if self.baseline_orders is not None:
+            orders = check_value(
+                "baseline_orders", self.baseline_orders, tuple[int, int, int], {"elem": qi(0, 50)}
+            )
+            self.baseline_orders = orders
+            b = BasisSpec.from_dict(
+                {"kind": self.baseline_kind, "orders": list(orders)}, "baseline"
+            )
+            _check_basis("baseline_orders", b, spec, use_strings=False)
+        if self.compare_basis is not None:
+            label, b = self.compare_basis
+            if not isinstance(label, str) or not isinstance(b, BasisSpec):
+                raise ValueError("compare_basis: expected (label, BasisSpec)")
+            _check_basis("compare_basis", b, spec, use_strings=True)
+
+
+def _check_basis(where: str, b: BasisSpec, spec: RobotSpec, use_strings: bool) -> None:
+    """The basis builds on the segment and has no more modes than the channels it is fit to."""
+    try:
+        m = b.make(spec.length).m
+    except ValueError as exc:
+        raise ValueError(f"{where}.{exc}") from None  # exc: "jumps: ..."
+    p = len(spec.channels(use_strings=use_strings))
+    if m > p:
+        what = "measurement channels" if use_strings else "actuation channels"
+        raise ValueError(
+            f"{where}: {m} modes but {spec.name} has only {p} {what}; the estimate would be "
+            "underdetermined"
+        )
 
 
 def quintic(t: np.ndarray) -> np.ndarray:
@@ -266,90 +407,153 @@ def get_scenario(name: str, **kwargs) -> Scenario:
     raise ValueError(f"scenario: unknown {name!r}; valid: {sorted(SCENARIOS)} or a .toml file")
 
 
-STEP_KEYS = {
-    "label",
-    "tensions",
-    "capstan_deg",
-    "base_deg",
-    "force",
-    "moment",
-    "load_disk",
-    "weight",
-    "group",
-    "repeat",
+# scenario-file step keys -> (dimension of a unit string, SI -> the Step's unit factor);
+# bare numbers are the Step's own units (N, deg, N m, kg), a string carries its unit
+STEP_UNITS = {
+    "tensions": ("force", 1.0),
+    "capstan_deg": ("angle", 180 / math.pi),
+    "base_deg": ("angle", 180 / math.pi),
+    "force": ("force", 1.0),
+    "moment": ("moment", 1.0),
+    "weight": ("mass", 1.0),
+}
+STEP_KEYS = {*STEP_UNITS, "label", "load_disk", "group", "repeat"}
+MAX_REPEAT = 100_000
+FILE_KEYS = {
+    "name",
+    "description",
+    "preset",
+    "robot",
+    "intermediate_disk",
+    "baseline_orders",
+    "baseline_kind",
+    "compare_basis",
+    "steps",
 }
 
 
+def _quantity(label: str, value, dim: str, factor: float) -> float:
+    if isinstance(value, str):
+        return parse_quantity(label, value, dim) * factor
+    return check_value(label, value, float)  # a bare number in the Step's unit
+
+
+def _file_step(i: int, table, spec: RobotSpec) -> tuple[Step, int]:
+    """``steps[i]`` of a scenario file: (Step, repeat), checked against ``spec``."""
+    where = f"steps[{i}]"
+    if not isinstance(table, dict):
+        raise ValueError(f"{where}: expected a table ([[steps]]), got {type(table).__name__}")
+    bad = sorted(set(table) - STEP_KEYS)
+    if bad:
+        raise ValueError(f"{where}: unknown key(s) {bad}; allowed: {sorted(STEP_KEYS)}")
+    kw = {}
+    for key, value in table.items():
+        label = f"{where}.{key}"
+        if key in STEP_UNITS:
+            dim, factor = STEP_UNITS[key]
+            if key in ("base_deg", "weight"):
+                kw[key] = _quantity(label, value, dim, factor)
+            else:
+                if not isinstance(value, list):
+                    raise ValueError(f"{label}: expected a list, got {value!r}")
+                kw[key] = tuple(
+                    _quantity(f"{label}[{k}]", v, dim, factor) for k, v in enumerate(value)
+                )
+        elif key == "load_disk":
+            kw[key] = check_value(label, value, int)
+            _check_load_disk(label, kw[key], len(spec.disks))
+        elif key != "repeat":
+            kw[key] = value
+    rep = table.get("repeat", 1)
+    rep = check_value(f"{where}.repeat", rep, int, qi(1, MAX_REPEAT))
+    kw.setdefault("label", f"step {i}")
+    try:
+        step = Step(**kw)
+    except ValueError as exc:
+        raise ValueError(f"{where}: {exc}") from None
+    check_step(step, spec, where)
+    return step, rep
+
+
 def load_scenario_file(path: Path) -> Scenario:
-    """A user scenario::
+    """A user scenario, checked whole (every step, against the robot) before anything runs::
 
     name = "my-run"
-    preset = "soft_helical"          # or robot = "my_segment.toml"
+    preset = "soft_helical"          # or robot = "my_segment.toml" (beside this file)
     intermediate_disk = 4
     baseline_orders = [2, 2, 0]      # optional
     [compare_basis]                  # optional: a second basis for the strings estimate
     label = "plain Chebyshev"
     orders = [3, 3, 2]               # kind and jumps as in [basis] of a RobotSpec
     [[steps]]
-    tensions = [125, 25, 25, 25]
-    force = [0, 5, 0]
+    tensions = [125, "25 N", 25, 25] # one per tendon, N (or a unit string)
+    force = [0, 5, 0]                # N at load_disk (default the end disk), world frame
+    repeat = 2
+
+    Errors are ValueErrors that start with the file and name the key (``steps[21].load_disk``).
     """
+    path = Path(path)
     try:
-        data = tomllib.loads(Path(path).read_text())
-    except tomllib.TOMLDecodeError as exc:
+        data = tomllib.loads(path.read_text())
+    except OSError as exc:
+        raise ValueError(f"scenario file {path}: cannot read it ({exc.strerror or exc})") from None
+    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
         raise ValueError(f"{path}: not valid TOML: {exc}") from None
-    allowed = {
-        "name",
-        "description",
-        "preset",
-        "robot",
-        "intermediate_disk",
-        "baseline_orders",
-        "baseline_kind",
-        "compare_basis",
-        "steps",
-    }
-    unknown = sorted(set(data) - allowed)
+    try:
+        return _scenario_from_dict(data, path)
+    except ValueError as exc:
+        raise ValueError(f"{path}: {exc}") from None
+
+
+def _scenario_from_dict(data: dict, path: Path) -> Scenario:
+    unknown = sorted(set(data) - FILE_KEYS)
     if unknown:
-        raise ValueError(f"{path}: unknown key(s) {unknown}; allowed: {sorted(allowed)}")
+        raise ValueError(f"unknown key(s) {unknown}; allowed: {sorted(FILE_KEYS)}")
     if ("preset" in data) == ("robot" in data):
-        raise ValueError(f"{path}: give exactly one of preset = ... or robot = ...")
+        raise ValueError("give exactly one of preset = ... or robot = ...")
+    for key in ("name", "description", "preset", "robot"):
+        if key in data:
+            check_value(key, data[key], str)
     if "preset" in data:
         spec = preset(data["preset"])
     else:
-        spec = RobotSpec.load(Path(path).parent / data["robot"])
-    steps = []
-    for i, st in enumerate(data.get("steps", [])):
-        bad = sorted(set(st) - STEP_KEYS)
-        if bad:
-            raise ValueError(
-                f"{path}: steps[{i}]: unknown key(s) {bad}; allowed: {sorted(STEP_KEYS)}"
-            )
-        st = dict(st)
-        rep = int(st.pop("repeat", 1))
-        st.setdefault("label", f"step {i}")
-        for k in ("tensions", "capstan_deg", "force", "moment"):
-            if k in st:
-                st[k] = tuple(float(x) for x in st[k])
-        steps += [Step(**st)] * rep
+        robot = path.parent / data["robot"]
+        if not robot.is_file():
+            raise ValueError(f"robot: file {robot} does not exist (relative to the scenario file)")
+        spec = RobotSpec.load(robot)
     orders = data.get("baseline_orders")
+    if orders is not None:
+        orders = check_value("baseline_orders", orders, tuple[int, int, int], {"elem": qi(0, 50)})
+    kind = data.get("baseline_kind", "chebyshev")
+    check_value("baseline_kind", kind, typing.get_type_hints(BasisSpec)["kind"])
     compare = None
     if "compare_basis" in data:
-        table = dict(data["compare_basis"]) if isinstance(data["compare_basis"], dict) else {}
-        label = str(table.pop("label", "compare basis"))
-        b = BasisSpec.from_dict(table, f"{path}: compare_basis")
-        try:
-            b.make(spec.length)
-        except ValueError as exc:
-            raise ValueError(f"{path}: compare_basis.{exc}") from None
-        compare = (label, b)
+        table = data["compare_basis"]
+        if not isinstance(table, dict):
+            raise ValueError(f"compare_basis: expected a table, got {type(table).__name__}")
+        table = dict(table)
+        label = check_value("compare_basis.label", table.pop("label", "compare basis"), str)
+        compare = (label, BasisSpec.from_dict(table, "compare_basis"))
+        _check_basis("compare_basis", compare[1], spec, use_strings=True)
+    if orders is not None:
+        b = BasisSpec.from_dict({"kind": kind, "orders": list(orders)}, "baseline")
+        _check_basis("baseline_orders", b, spec, use_strings=False)
+    k = data.get("intermediate_disk", max(1, len(spec.disks) // 2))
+    k = check_value("intermediate_disk", k, int, qi(1))
+    steps_data = data.get("steps", [])
+    if not isinstance(steps_data, list) or not steps_data:
+        raise ValueError("steps: a scenario needs at least one [[steps]] table")
+    steps = []
+    for i, st in enumerate(steps_data):
+        step, rep = _file_step(i, st, spec)
+        steps += [step] * rep
     return Scenario(
         name=data.get("name", Path(path).stem),
         description=data.get("description", ""),
         spec=spec,
         steps=steps,
-        intermediate_disk=int(data.get("intermediate_disk", max(1, len(spec.disks) // 2))),
-        baseline_orders=tuple(orders) if orders else None,
-        baseline_kind=data.get("baseline_kind", "chebyshev"),
+        intermediate_disk=k,
+        baseline_orders=orders,
+        baseline_kind=kind,
         compare_basis=compare,
     )
