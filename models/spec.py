@@ -73,6 +73,11 @@ def _is_integer(v) -> bool:
     return not isinstance(v, bool | np.bool_) and isinstance(v, int | np.integer)
 
 
+def article(word: str) -> str:
+    """``word`` with its indefinite article: 'an angle', 'a force'."""
+    return f"{'an' if word[:1].lower() in 'aeiou' else 'a'} {word}"
+
+
 def _got(v) -> str:
     """``v`` for a message, with its TOML/Python kind where the repr does not show it."""
     if isinstance(v, bool):
@@ -151,13 +156,19 @@ def check_value(label: str, v, hint, meta: dict | None = None):
         return v
     if isinstance(hint, type) and issubclass(hint, _Spec):
         if not isinstance(v, hint):
-            raise ValueError(f"{label}: expected a {hint.__name__}, got {_got(v)}")
+            raise ValueError(f"{label}: expected {article(hint.__name__)}, got {_got(v)}")
         return v
     if origin is tuple:
-        what = meta.get("what", "values")
+        elem_hint = args[0] if args else None
+        spec_elem = isinstance(elem_hint, type) and issubclass(elem_hint, _Spec)
+        what = meta.get("what", f"{elem_hint.__name__} tables" if spec_elem else "values")
         if isinstance(v, str):
+            hint_text = f" (write [{v!r}])" if elem_hint is str else ""
+            raise ValueError(f"{label}: expected a list of {what}, got the string {v!r}{hint_text}")
+        if spec_elem and isinstance(v, elem_hint):
             raise ValueError(
-                f"{label}: expected a list of {what}, got the string {v!r} (write [{v!r}])"
+                f"{label}: expected a list of {what} (in TOML [[...]], not [...]), got a single "
+                f"{elem_hint.__name__}"
             )
         if isinstance(v, np.ndarray) and v.ndim == 1:
             v = v.tolist()
@@ -277,7 +288,7 @@ class _Spec:
             sub = _spec_type(hints[name])
             if "none_token" in f.metadata and value == f.metadata["none_token"]:
                 kwargs[name] = None
-            elif sub is not None and isinstance(value, list):
+            elif sub is not None and isinstance(value, list) and _is_tuple(hints[name]):
                 kwargs[name] = tuple(sub.from_dict(v, f"{label}[{i}]") for i, v in enumerate(value))
             elif sub is not None:
                 kwargs[name] = sub.from_dict(value, label)
@@ -300,6 +311,10 @@ class _Spec:
             raise ValueError(f"{where}: {exc}") from None
         except ValueError as exc:
             raise ValueError(f"{where}: {exc}") from None
+
+
+def _is_tuple(hint) -> bool:
+    return typing.get_origin(hint) is tuple
 
 
 def _spec_type(hint) -> type | None:
@@ -448,8 +463,8 @@ class LoopSpec(_Spec):
             raise ValueError("LoopSpec.name: 'base_tilt' is taken by the base joint's servo")
         if self.up == self.down:
             raise ValueError(
-                f"LoopSpec.down of {self.name!r}: the loop goes up one column and down another, "
-                f"got {self.up!r} for both"
+                f"LoopSpec.up and LoopSpec.down of {self.name!r}: the loop goes up one column and "
+                f"down another, got {self.up!r} for both"
             )
 
 
@@ -477,9 +492,10 @@ class CapstanSpec(_Spec):
         loops = [*self.haul, *self.payout]
         twice = sorted({lp for lp in loops if loops.count(lp) > 1})
         if twice:
+            where = [k for k in ("haul", "payout") if set(getattr(self, k)) & set(twice)]
             raise ValueError(
-                f"CapstanSpec.payout of {self.name!r}: loop(s) {twice} listed twice (a loop is "
-                "either hauled in or paid out, once)"
+                f"CapstanSpec.{' and '.join(where)} of {self.name!r}: loop(s) {twice} listed "
+                "twice (a loop is either hauled in or paid out, once)"
             )
 
     def displacement(self, angle):
@@ -597,7 +613,7 @@ class RobotSpec(_Spec):
             if not np.all(np.isfinite(d)) or np.any(np.diff(d) <= 0) or d[0] <= 0:
                 raise ValueError(
                     "RobotSpec.disks: arc positions must be finite and strictly increasing in "
-                    f"(0, L = {L:g}] m, got {list(d)}"
+                    f"(0, L = {L:g}] m, got {list(self.disks)}"
                 )
             if abs(d[-1] - L) > 1e-9 * L:
                 raise ValueError(
@@ -626,9 +642,10 @@ class RobotSpec(_Spec):
                 )
             r = ln.path.to_path().max_radius()
             if self.disk is not None and r > self.disk.radius:
+                fields = "rx, ry" if ln.path.kind == "constant" else "radius"
                 raise ValueError(
-                    f"PathSpec of {ln.name!r}: pitch radius {r:g} m lies outside the disks "
-                    f"(radius {self.disk.radius:g} m)"
+                    f"PathSpec.{fields} of {ln.name!r}: pitch radius {r:g} m lies outside the "
+                    f"disks (radius {self.disk.radius:g} m)"
                 )
         act = self.actuation
         by_name = {ln.name: ln for ln in self.lines}

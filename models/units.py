@@ -49,14 +49,26 @@ UNITS: dict[str, tuple[str, float]] = {
 _QTY = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(\S*)\s*$")
 
 
+def _a(dimension: str) -> str:
+    word = dimension.replace("_", " ")
+    if word == "dimensionless":
+        return "a dimensionless number"
+    return f"{'an' if word[0] in 'aeiou' else 'a'} {word}"
+
+
 def parse_quantity(field: str, value, dimension: str) -> float:
     """SI value of ``value`` for a field of the given dimension; errors name the field."""
     if isinstance(value, bool):
-        raise ValueError(f"{field}: expected a {dimension} (number or '<number> <unit>'), got bool")
+        raise ValueError(
+            f"{field}: expected {_a(dimension)} (a number or '<number> <unit>'), got a bool"
+        )
     if isinstance(value, int | float):
         return float(value)
     if not isinstance(value, str):
-        raise ValueError(f"{field}: expected a {dimension}, got {type(value).__name__}")
+        raise ValueError(
+            f"{field}: expected {_a(dimension)} (a number or '<number> <unit>'), got "
+            f"{type(value).__name__} {value!r}"
+        )
     m = _QTY.match(value)
     if not m:
         raise ValueError(f"{field}: cannot read {value!r} as '<number> <unit>'")
@@ -67,6 +79,6 @@ def parse_quantity(field: str, value, dimension: str) -> float:
     if dim != dimension:
         allowed = sorted(u for u, (d, _) in UNITS.items() if d == dimension)
         raise ValueError(
-            f"{field}: {value!r} is a {dim}, but this field is a {dimension} (units: {allowed})"
+            f"{field}: {value!r} is {_a(dim)}, but this field is {_a(dimension)} (units: {allowed})"
         )
     return number * factor
