@@ -10,6 +10,7 @@ from __future__ import annotations
 import dataclasses
 import inspect
 import math
+import types
 import typing
 
 import pytest
@@ -79,7 +80,7 @@ LEGIT = {
 def _range_values(meta) -> list:
     """Out-of-range numbers for a float field with range metadata, and the sign / zero cases
     (which LEGIT may declare valid)."""
-    lo, hi, lo_open, hi_open = meta["range"]
+    lo, hi, lo_open, _ = meta["range"]
     out = [NAN, INF, -INF]
     if math.isfinite(lo):
         out.append(lo - max(1.0, abs(lo)))
@@ -95,9 +96,7 @@ def bad_values(cls_name: str, f: dataclasses.Field, hint) -> list[tuple[str, obj
     """(kind, value) pairs: the proposals for one field; ``toml:`` kinds only go through the
     TOML loader (unit strings), ``py:`` kinds only through the constructor (None, objects)."""
     origin, args = typing.get_origin(hint), typing.get_args(hint)
-    optional = origin in (typing.Union, getattr(__import__("types"), "UnionType")) and (
-        type(None) in args
-    )
+    optional = origin in (typing.Union, types.UnionType) and (type(None) in args)
     if optional:
         hint = next(a for a in args if a is not type(None))
         origin, args = typing.get_origin(hint), typing.get_args(hint)

@@ -2,8 +2,10 @@
 
 import dataclasses
 
+import numpy as np
 import pytest
 
+from models.build import build_model
 from models.presets import PRESETS, preset
 from models.spec import (
     ActuationSpec,
@@ -168,3 +170,233 @@ def test_basis_jumps_in_toml_with_units_and_range_checked():
     bad = dataclasses.replace(spec.basis, jumps=(0.4,))
     with pytest.raises(ValueError, match=r"BasisSpec\.jumps.*\(0, L = 0\.293\)"):
         spec.replace(basis=bad)
+
+
+# ---------------------------------------------------------------- issue 10, items 11-14, 16, 18
+BELLOWS = preset("bellows")
+
+
+def _caps(**changes):
+    """The bellows actuation with capstan 1 changed."""
+    act = BELLOWS.actuation
+    cap = dataclasses.replace(act.capstans[0], **changes)
+    return dataclasses.replace(act, capstans=(cap, *act.capstans[1:]))
+
+
+def test_bool_fields_must_be_bools():
+    text = preset("soft_helical").to_toml()
+    assert "gravity = true" in text
+    with pytest.raises(ValueError, match=r"RobotSpec\.gravity: must be true or false"):
+        RobotSpec.from_toml(text.replace("gravity = true", 'gravity = "false"'))
+    with pytest.raises(ValueError, match=r"RobotSpec\.gravity"):
+        RobotSpec.from_toml(text.replace("gravity = true", "gravity = 0"))
+    btext = BELLOWS.to_toml()
+    with pytest.raises(ValueError, match=r"ActuationSpec\.base_joint: must be true or false"):
+        RobotSpec.from_toml(btext.replace("base_joint = true", 'base_joint = "false"'))
+    assert RobotSpec.from_toml(text.replace("gravity = true", "gravity = false")).gravity is False
+
+
+@pytest.mark.parametrize("seed", [-1, 2.5, "abc", True])
+def test_encoder_seed_is_validated(seed):
+    with pytest.raises(ValueError, match=r"EncoderSpec\.seed"):
+        EncoderSpec(seed=seed)
+
+
+def test_seed_none_round_trips_as_random():
+    spec = BASE.replace(encoder=EncoderSpec(noise=1e-5, seed=None))
+    text = spec.to_toml()
+    assert 'seed = "random"' in text
+    assert RobotSpec.from_toml(text).encoder.seed is None
+    assert RobotSpec.from_toml(text.replace('seed = "random"', "seed = 7")).encoder.seed == 7
+    # the Python dict keeps None (the runner rebuilds EncoderSpec from it)
+    assert EncoderSpec(**spec.encoder.to_dict()) == spec.encoder
+
+
+def test_capstan_cross_checks():
+    act = BELLOWS.actuation
+    with pytest.raises(ValueError, match=r"CapstanSpec\.haul and payout.*loop9_10.*twice"):
+        _caps(haul=("loop5_6", "loop9_10"))
+    with pytest.raises(ValueError, match=r"loop 'loop5_6' is on two capstans"):
+        c2 = dataclasses.replace(act.capstans[1], haul=("loop5_6",))
+        dataclasses.replace(act, capstans=(act.capstans[0], c2))
+    with pytest.raises(ValueError, match=r"ActuationSpec\.capstans: names must be unique"):
+        c2 = dataclasses.replace(act.capstans[1], name="capstan1")
+        dataclasses.replace(act, capstans=(act.capstans[0], c2))
+    with pytest.raises(ValueError, match=r"CapstanSpec\.name"):
+        _caps(name="")
+    with pytest.raises(ValueError, match=r"CapstanSpec\.pretension.*max_tension 3000"):
+        _caps(pretension=3500.0)
+    with pytest.raises(ValueError, match=r"ActuationSpec\.capstans: listed in tension mode"):
+        dataclasses.replace(act, mode="tension")
+    with pytest.raises(ValueError, match=r"ActuationSpec\.loops: names must be unique"):
+        dataclasses.replace(act, loops=(act.loops[0], act.loops[0]))
+    with pytest.raises(ValueError, match=r"line 'tendon5' is already a column of loop"):
+        lp = dataclasses.replace(act.loops[1], up="tendon5")
+        BELLOWS.replace(
+            actuation=dataclasses.replace(act, loops=(act.loops[0], lp, *act.loops[2:]))
+        )
+
+
+def test_haul_as_a_string_says_so():
+    """haul = "loop5_6" (a string, not a list) used to read as the loops 'l', 'o', ..."""
+    text = BELLOWS.to_toml().replace('haul = [\n    "loop5_6",\n]', 'haul = "loop5_6"')
+    assert 'haul = "loop5_6"' in text
+    with pytest.raises(
+        ValueError,
+        match=r"CapstanSpec\.haul: expected a list of loop names, got "
+        r"the string 'loop5_6' \(write \['loop5_6'\]\)",
+    ):
+        RobotSpec.from_toml(text)
+    # the constructor accepts any sequence and keeps a tuple
+    assert _caps(haul=["loop5_6"]).capstans[0].haul == ("loop5_6",)
+
+
+def test_tendon_preload_above_max_tension():
+    lines = (dataclasses.replace(BASE.lines[0], preload=500.0), *BASE.lines[1:])
+    with pytest.raises(ValueError, match=r"LineSpec\.preload of 'tendon1'.*max_tension 400"):
+        BASE.replace(lines=lines)
+
+
+README_SEGMENT = """
+name = "my_segment"
+length = "250 mm"
+disks = [0.05, 0.1, 0.15, 0.2, 0.25]
+elements = 6
+torsion = "compliant"
+char_length = "30 mm"
+[rod]
+diameter = "4 mm"
+youngs_modulus = "75 GPa"
+[disk]
+radius = "35 mm"
+thickness = "4 mm"
+density = 1200
+[[lines]]
+name = "tendon1"
+role = "tendon"
+anchor_disk = 5
+preload = "25 N"
+path = { kind = "constant", rx = 0.03, ry = 0.0 }
+[[lines]]
+name = "string1"
+role = "string"
+anchor_disk = 3
+preload = "3.3 N"
+path = { kind = "helical", radius = "30 mm", twist_rate = "6.7 rad/m", phase = "45 deg" }
+[actuation]
+mode = "tension"
+max_tension = "400 N"
+[basis]
+kind = "chebyshev"
+orders = [2, 2, 1]
+jumps = []
+"""
+
+
+def test_more_modes_than_channels_is_refused_at_load():
+    """The README's my_segment example had 2 channels and 5 modes: it failed only at solve()."""
+    with pytest.raises(ValueError, match=r"BasisSpec\.orders: 5 modes but only 2 measurement"):
+        RobotSpec.from_toml(README_SEGMENT)
+    fixed = RobotSpec.from_toml(README_SEGMENT.replace("orders = [2, 2, 1]", "orders = [1, 1, 0]"))
+    model = fixed.sensing_model()
+    assert model.m == 2 == len(fixed.channels())
+    c = np.array([1.5, -0.8])
+    est = model.solve(model.channels_from_lengths(model.lengths(c)))  # strings, then tendons
+    assert est.converged and np.abs(est.c - c).max() < 1e-9
+
+
+@pytest.mark.parametrize(
+    "name, match",
+    [
+        ("s", "taken by the backbone sites"),
+        ("a:b", "no ':'"),
+        ("t@1", "no ':', '@'"),
+        ("", "LineSpec.name"),
+        ("two words", "LineSpec.name"),
+    ],
+)
+def test_line_names_that_would_clash_in_mujoco(name, match):
+    with pytest.raises(ValueError, match=match):
+        LineSpec(name=name, path=PathSpec(rx=0.01), anchor_disk=1)
+
+
+@pytest.mark.parametrize("bad", [5, None, ("tendon1",)])
+def test_non_string_names_are_refused_by_name(bad):
+    with pytest.raises(ValueError, match=r"LineSpec\.name: expected a string"):
+        LineSpec(name=bad, path=PathSpec(rx=0.01), anchor_disk=1)
+
+
+def test_names_that_look_like_generated_ones_compile():
+    """Every allowed name builds: the generated MuJoCo names (s@k, <line>@k, loop:<loop>,
+    len:<tendon>, motor:/spring:/servo:, disk<k>, link<e>, j<e>) cannot collide."""
+    names = ["disk1", "link0", "j0", "mount", "len", "loop", "motor", "base_tilt", "s0", "rod0"]
+    lines = tuple(
+        dataclasses.replace(ln, name=names[i]) if i < len(names) else ln
+        for i, ln in enumerate(BASE.lines)
+    )
+    spec = BASE.replace(lines=lines)
+    model, info = build_model(spec)  # MuJoCo refuses a repeated name when compiling
+    assert set(info.line_tendons) == {ln.name for ln in lines} and model.ntendon == len(lines)
+    b = BELLOWS.actuation
+    loops = tuple(
+        dataclasses.replace(lp, name=n)
+        for lp, n in zip(b.loops, ["s", "j0", "len", "x"], strict=True)
+    )
+    rename = {old.name: new.name for old, new in zip(b.loops, loops, strict=True)}
+    caps = tuple(
+        dataclasses.replace(
+            c, haul=tuple(rename[x] for x in c.haul), payout=tuple(rename[x] for x in c.payout)
+        )
+        for c in b.capstans
+    )
+    spec = BELLOWS.replace(actuation=dataclasses.replace(b, loops=loops, capstans=caps))
+    _model, info = build_model(spec)
+    assert set(info.loop_tendons) == {"s", "j0", "len", "x"}
+
+
+@pytest.mark.parametrize(
+    "field_name, bad",
+    [
+        ("rod", DiskSpec(radius=0.03, thickness=0.005)),
+        ("rod", {"diameter": 0.004}),
+        ("disk", 5),
+        ("extra", "silicone"),
+        ("actuation", "tension"),
+        ("encoder", None),
+        ("basis", (3, 3, 2)),
+        ("lines", BASE.lines[0]),
+        ("lines", (5,)),
+    ],
+)
+def test_nested_specs_of_the_wrong_type_are_refused_by_name(field_name, bad):
+    with pytest.raises(ValueError, match=rf"RobotSpec\.{field_name}"):
+        BASE.replace(**{field_name: bad})
+
+
+def test_exported_files_have_no_float_noise():
+    """Exported robot.toml files are what users start from: no 0.20509999999999998."""
+    import re
+
+    from models.export import MODELS_DIR
+
+    for name in PRESETS:
+        text = (MODELS_DIR / name / "robot.toml").read_text()
+        assert text == preset(name).to_toml()
+        mantissas = re.findall(r"(?<![\w.])-?(\d+\.\d+)(?:e-?\d+)?", text)
+        assert mantissas
+        assert max(len(m.replace(".", "").lstrip("0")) for m in mantissas) <= 13
+    text = (MODELS_DIR / "soft_helical" / "robot.toml").read_text()
+    assert "0.2051," in text and "0.20509999999999998" not in text
+
+
+def test_isclose_is_a_real_tolerance():
+    """load(save(spec)) keeps a spec within 1e-12 relative, and isclose says when it does not."""
+    spec = preset("soft_helical")
+    back = RobotSpec.from_toml(spec.to_toml())
+    assert back != spec and back.isclose(spec)  # 0.2051 vs 0.20509999999999998
+    moved = spec.replace(
+        length=spec.length * (1 + 1e-9), disks=(*spec.disks[:-1], spec.length * (1 + 1e-9))
+    )
+    assert not moved.isclose(spec)
+    assert not spec.isclose(spec.replace(gravity=False))
+    assert not spec.isclose(preset("planar"))
