@@ -107,6 +107,8 @@ def check_value(label: str, v, hint, meta: dict | None = None):
                 return check_value(label, v, rest[0], meta)
             except ValueError as exc:
                 msg = str(exc)
+                if not msg.startswith(f"{label}:"):  # about an element: None is not its option
+                    raise
                 i = msg.rfind(", got ")
                 msg = f"{msg[:i]} (or None){msg[i:]}" if i >= 0 else f"{msg} (or None)"
                 raise ValueError(msg) from None

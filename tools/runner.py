@@ -52,6 +52,8 @@ class RunResult:
     rows: list[dict] = field(default_factory=list)
     skipped: list[dict] = field(default_factory=list)
     solve_ms: list[float] = field(default_factory=list)
+    seed: int | None = 0  # encoder noise seed used; None: fresh noise, not repeatable
+    noise_repeatable: bool = True
 
     def errors(self, name: str) -> np.ndarray:
         """(k, 4) p_e(L) mm, p_e(s_k) mm, theta_e(L) deg, theta_e(s_k) deg for one estimator."""
@@ -88,6 +90,8 @@ class RunResult:
                 n: int(sum(not r["converged"][n] for r in self.rows)) for n in self.estimators
             },
             "errors": self.summary(),
+            "seed": self.seed,
+            "noise_repeatable": self.noise_repeatable,
         }
 
 
@@ -175,7 +179,7 @@ def run_scenario(
     *,
     noise: bool = True,
     noise_std: float | None = None,
-    seed: int = 0,
+    seed: int | None = 0,
     limit: int | None = None,
     progress: bool = True,
     recorder=None,
@@ -195,6 +199,8 @@ def run_scenario(
     idx = [k - 1, len(spec.disks) - 1]
     budget = ["truncation only", "+ hole-to-hole strings"]
     res = RunResult(sc.name, spec.name, spec.length, k, [e.name for e in ests], budget)
+    res.seed = spec.encoder.seed if seed is None else seed  # what VirtualRobot uses
+    res.noise_repeatable = res.seed is not None or not noise or spec.encoder.noise == 0
     steps = sc.steps[:limit] if limit else sc.steps
     bar = Progress(len(steps), sc.name, progress)
     warm_budget = [None, None]

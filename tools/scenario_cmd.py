@@ -162,11 +162,7 @@ def run(args: argparse.Namespace) -> int:
         res, f = _run_one(sc, args, Path(str(base) + suffix), save)
         files += f
         doc = res.to_doc()
-        seed = _seed(sc, args)
-        doc.setdefault("seed", seed)
-        # seed None (encoder.seed = "random"): the noise differs on every run
-        doc["noise_repeatable"] = args.no_noise or seed is not None
-        if not doc["noise_repeatable"]:
+        if not doc["noise_repeatable"]:  # encoder.seed = "random": fresh noise every run
             texts.append(
                 "note: encoder seed None: the noise, and these results, cannot be repeated"
             )

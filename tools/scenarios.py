@@ -539,7 +539,7 @@ def _scenario_from_dict(data: dict, path: Path) -> Scenario:
         b = BasisSpec.from_dict({"kind": kind, "orders": list(orders)}, "baseline")
         _check_basis("baseline_orders", b, spec, use_strings=False)
     k = data.get("intermediate_disk", max(1, len(spec.disks) // 2))
-    k = check_value("intermediate_disk", k, int, qi(1))
+    k = check_value("intermediate_disk", k, int, qi(1, len(spec.disks)))
     steps_data = data.get("steps", [])
     if not isinstance(steps_data, list) or not steps_data:
         raise ValueError("steps: a scenario needs at least one [[steps]] table")
