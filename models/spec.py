@@ -639,8 +639,8 @@ class RobotSpec(_Spec):
             hi = n if ln.mount == "base" else n - 1
             if not lo <= ln.anchor_disk <= hi:
                 raise ValueError(
-                    f"LineSpec.anchor_disk of {ln.name!r}: a {ln.mount}-mounted line needs a disk "
-                    f"in [{lo}, {hi}] (this segment has {n} disks), got {ln.anchor_disk}"
+                    f"LineSpec.anchor_disk of {ln.name!r}: {article(ln.mount)}-mounted line needs "
+                    f"a disk in [{lo}, {hi}] (this segment has {n} disks), got {ln.anchor_disk}"
                 )
             r = ln.path.to_path().max_radius()
             if self.disk is not None and r > self.disk.radius:
