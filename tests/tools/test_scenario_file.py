@@ -275,6 +275,9 @@ def test_scenario_uses_the_encoder_seed(tmp_path, capsys):
     assert r["seed"] is None and r["noise_repeatable"] is False
     assert a["errors"] != r["errors"]  # fresh noise
     assert _planar_run(tmp_path, 7)["errors"] == a["errors"]
+    f = tmp_path / "run.toml"
+    assert main(["scenario", str(f), "--quiet", "--seed", "-1"]) == 2
+    assert "--seed: must be an integer >= 0, got -1" in capsys.readouterr().err
 
 
 def test_step_hints_are_all_checked():
