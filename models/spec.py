@@ -811,4 +811,9 @@ class RobotSpec(_Spec):
         return cls.from_toml(text, where=p.name)
 
     def replace(self, **changes) -> RobotSpec:
+        """A copy with ``changes``, checked like a new spec; an unknown field is named."""
+        unknown = sorted(set(changes) - {f.name for f in dataclasses.fields(self)})
+        if unknown:
+            fields = [f.name for f in dataclasses.fields(self)]
+            raise ValueError(f"RobotSpec.replace: unknown field(s) {unknown}; fields: {fields}")
         return dataclasses.replace(self, **changes)

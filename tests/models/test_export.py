@@ -14,7 +14,7 @@ def test_checked_in_models_are_not_stale():
 def test_scene_opens_and_matches_the_spec(name):
     m = mujoco.MjModel.from_xml_path(str(MODELS_DIR / name / "scene.xml"))
     spec = RobotSpec.load(MODELS_DIR / name / "robot.toml")
-    assert spec.isclose(PRESETS[name]())  # floats written to 12 digits
+    assert spec.isclose(PRESETS[name]())  # floats written to 13 digits
     assert m.ntendon >= len(spec.lines)
     assert mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, "floor") >= 0
     for k in range(1, len(spec.disks) + 1):

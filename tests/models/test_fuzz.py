@@ -227,9 +227,7 @@ def _set(d, loc, value):
 
 def _legit(cls_name, field_name, value) -> bool:
     return any(
-        (c, f) == (cls_name, field_name)
-        and (v == value or (isinstance(v, float) and v == value))
-        and type(v) is type(value)
+        (c, f) == (cls_name, field_name) and type(v) is type(value) and v == value
         for (c, f, v) in LEGIT
     )
 

@@ -389,6 +389,11 @@ def test_exported_files_have_no_float_noise():
     assert "0.2051," in text and "0.20509999999999998" not in text
 
 
+def test_replace_names_an_unknown_field():
+    with pytest.raises(ValueError, match=r"RobotSpec\.replace: unknown field\(s\) \['lenght'\]"):
+        BASE.replace(lenght=0.3)
+
+
 def test_isclose_is_a_real_tolerance():
     """load(save(spec)) keeps a spec within 1e-12 relative, and isclose says when it does not."""
     spec = preset("soft_helical")
