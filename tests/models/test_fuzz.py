@@ -242,10 +242,13 @@ def _expect_refused(build, cls_name, field_name, value):
     assert field_name in msg, msg
 
 
-@pytest.mark.parametrize("cls_name, host, field_name, kind, value", CASES)
+# unit strings and TOML spellings are the loader's; None and Python objects the constructor's
+PY_CASES = [c for c in CASES if not c[3].startswith("toml:")]
+TOML_CASES = [c for c in CASES if not c[3].startswith("py:")]
+
+
+@pytest.mark.parametrize("cls_name, host, field_name, kind, value", PY_CASES)
 def test_constructor_refuses(cls_name, host, field_name, kind, value):
-    if kind.startswith("toml:"):
-        return  # unit strings and TOML spellings are the loader's
     name, loc = HOSTS[host]
     spec = PRESETS[name]
     if kind == "single":  # one spec object where a tuple of them belongs
@@ -259,10 +262,8 @@ def _get(obj, loc):
     return obj
 
 
-@pytest.mark.parametrize("cls_name, host, field_name, kind, value", CASES)
+@pytest.mark.parametrize("cls_name, host, field_name, kind, value", TOML_CASES)
 def test_toml_loader_refuses(cls_name, host, field_name, kind, value):
-    if kind.startswith("py:"):
-        return  # TOML cannot spell None or a Python object
     name, loc = HOSTS[host]
     data = PRESETS[name].to_dict(toml=True)
     if kind == "single":  # one table where an array of tables belongs
