@@ -282,6 +282,15 @@ class _Spec:
         unknown = sorted(set(data) - set(fields))
         if unknown:
             raise ValueError(f"{where}: unknown key(s) {unknown}; allowed: {sorted(fields)}")
+        missing = [
+            f.name
+            for f in fields.values()
+            if f.name not in data
+            and f.default is dataclasses.MISSING
+            and f.default_factory is dataclasses.MISSING
+        ]
+        if missing:
+            raise ValueError(f"{where}: missing key(s) {missing}")
         hints = _hints(cls)
         kwargs = {}
         for name, value in data.items():

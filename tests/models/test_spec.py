@@ -405,3 +405,11 @@ def test_isclose_is_a_real_tolerance():
     assert not moved.isclose(spec)
     assert not spec.isclose(spec.replace(gravity=False))
     assert not spec.isclose(preset("planar"))
+
+
+def test_missing_keys_are_named():
+    text = 'name = "x"\nlength = 0.3\n[rod]\ndiameter = 0.004\n'
+    with pytest.raises(ValueError, match=r"a\.toml\.rod: missing key\(s\) \['youngs_modulus'\]"):
+        RobotSpec.from_toml(text, "a.toml")
+    with pytest.raises(ValueError, match=r"missing key\(s\) \['rod'\]"):
+        RobotSpec.from_toml('name = "x"\nlength = 0.3\n')
