@@ -85,10 +85,7 @@ def test_readme_examples_run(tmp_path, monkeypatch):
     exec(blocks[1], ns)
     assert ns["estimate"].converged and ns["truth"].shape == (10, 4, 4)
     monkeypatch.chdir(tmp_path)
-    # the README's example had 5 modes for 2 channels, which RobotSpec now refuses; until the
-    # coordinator merges the README fix (validation branch), run the corrected example
-    fixed = toml[0].replace("orders = [2, 2, 1] ", "orders = [1, 1, 0] ")
-    (tmp_path / "my_segment.toml").write_text(fixed)
+    (tmp_path / "my_segment.toml").write_text(toml[0])
     ns = {}
     exec(blocks[2], ns)
     robot = ns["VirtualRobot"](ns["spec"])
