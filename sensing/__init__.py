@@ -2,6 +2,11 @@
 
 Orekhov, Ahronovich, Simaan, "Lie group formulation and sensitivity analysis for shape sensing
 of variable curvature continuum robots with general string encoder routing", IEEE T-RO 2023.
+
+Modules: ``lie`` (SE(3), eq. 2-3, 21-22), ``basis`` (eq. 4, 6-9), ``paths`` (eq. 10-11, 51),
+``magnus`` (eq. 5), ``channels`` (eq. 45), ``model`` (the measurement model, eq. 12-13, 18-20),
+``estimation`` (eq. 16), ``conditioning`` (eq. 14-15, 23-33), ``metrics`` (eq. 37, 49-50),
+``paper`` (the paper's segments).
 """
 
 from .basis import (
@@ -13,6 +18,7 @@ from .basis import (
     MonomialBasis,
     make_basis,
 )
+from .channels import Channel, ChannelLayout, LayoutChannel, differential_pair, line_channel
 from .conditioning import (
     AdmissibleWorkspace,
     disk_collision_radius,
@@ -20,6 +26,7 @@ from .conditioning import (
     noise_amplification,
     task_jacobian,
 )
+from .estimation import BatchSolveResult, SolveResult, SolveStatus
 from .metrics import (
     angle_error,
     normalized_error,
@@ -27,30 +34,28 @@ from .metrics import (
     position_error_percent,
     summarize,
 )
-from .model import (
-    Channel,
-    SensingModel,
-    SolveResult,
-    differential_pair,
-    line_channel,
-)
+from .model import SensingModel
 from .paths import ConstantPitch, CustomPath, Helical, Path, String
 
 __all__ = [
     "BASES",
     "AdmissibleWorkspace",
+    "BatchSolveResult",
     "Channel",
+    "ChannelLayout",
     "ChebyshevBasis",
     "ConstantCurvatureBasis",
     "ConstantPitch",
     "CustomPath",
     "Helical",
+    "LayoutChannel",
     "LegendreBasis",
     "ModalBasis",
     "MonomialBasis",
     "Path",
     "SensingModel",
     "SolveResult",
+    "SolveStatus",
     "String",
     "angle_error",
     "differential_pair",

@@ -1,21 +1,36 @@
-"""Kinematic conditioning and the admissible workspace (Section III, eq. 14-15, 23-33)."""
+"""Kinematic conditioning and the admissible workspace (Section III).
+
+Noise amplification aleph (eq. 23) of J_lc and of the task Jacobian J_lxi (eq. 24-26, with the
+characteristic length c_l), its global mean over admissible configurations (eq. 27-28), the
+admissible set C_a (eq. 29) with the strain, disk-collision (eq. 30-33) and no-cusp
+(eq. 14-15) constraints.
+"""
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 from scipy.optimize import brentq
 
-from .model import SensingModel
+if TYPE_CHECKING:  # the model is only passed in: conditioning sits below the estimator
+    from .model import SensingModel
 
 
-def noise_amplification(A: np.ndarray) -> np.ndarray:
-    """Noise amplification index sigma_min^2 / sigma_max (eq. 23), batched: (..., r, k) -> (...)."""
-    sv = np.linalg.svd(np.asarray(A, dtype=float), compute_uv=False)
+def noise_amplification_from_singular_values(sv: np.ndarray) -> np.ndarray | float:
+    """sigma_min^2 / sigma_max (eq. 23) from singular values sv (..., k), largest first;
+    0 for a zero matrix.  The one place the formula is written."""
+    sv = np.asarray(sv, dtype=float)
     smax = sv[..., 0]
     out = np.where(smax > 0, sv[..., -1] ** 2 / np.where(smax > 0, smax, 1.0), 0.0)
     return out if out.ndim else float(out)
+
+
+def noise_amplification(A: np.ndarray) -> np.ndarray | float:
+    """Noise amplification index sigma_min^2 / sigma_max (eq. 23), batched: (..., r, k) -> (...)."""
+    sv = np.linalg.svd(np.asarray(A, dtype=float), compute_uv=False)
+    return noise_amplification_from_singular_values(sv)
 
 
 def task_jacobian(J_xic: np.ndarray, J_lc: np.ndarray, char_length: float) -> np.ndarray:

@@ -1,4 +1,5 @@
-"""String-length kinematics, shape estimation and its uncertainty (eq. 12-13, 16-20).
+"""The measurement model of a segment: routed lines, quadrature, lengths and J_lc, channels,
+frames and the body Jacobian (eq. 5, 10-13, 18-20; Section V-B for hole-to-hole routing).
 
 Quadrature.  Lengths (eq. 12) and J_lc (eq. 18) are integrals of smooth functions of s: the
 curvature is a low-degree polynomial and the path a polynomial or a helix.  Composite
@@ -9,109 +10,36 @@ helix: the default single panel of 12 points gives lengths within 3e-13 m and J_
 3e-14 m, at a third more solver time), where the paper's 80-point trapezoid rule is
 second-order (about 1e-6 m here).  ``quadrature="trapezoid"`` reproduces the paper.
 
-Measurement channels.  What the robot reports need not be single line lengths: a capstan
-measures a combination (the differential loops of eq. 45).  A channel is a row of weights over
-the lines; a ``relative`` channel reports the change from the straight configuration, as a
-motor encoder zeroed at home does.  Without channels each line is its own channel.
+Channels (``sensing.channels``) turn line lengths into what the robot reports.  Estimation
+(eq. 16) lives in ``sensing.estimation``; ``solve`` and ``solve_batch`` here hand over to it.
+The model precomputes what the estimator's fast routes need (the bordered quadratic forms and
+the constant-J_lc factorisation), because both are functions of the quadrature nodes.
 """
 
 from __future__ import annotations
 
 import itertools
-import math
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.linalg.lapack import dgesv as _dgesv
 
+from . import estimation
 from .basis import ModalBasis
+from .channels import Channel, differential_pair, line_channel
+from .estimation import BatchSolveResult, BorderedGaussNewton, ClosedForm, SolveResult
 from .lie import hat3
 from .magnus import MagnusGrid
 from .paths import String
 
-# ufunc reductions called directly: ndarray.min/max go through a Python wrapper that costs more
-# than the 8-element reduction in the solver's hot path
-_min, _max = np.minimum.reduce, np.maximum.reduce
-_CUSP_MESSAGE = "; the solution violates the no-cusp constraint (eq. 14)"
-_STATUS = {
-    "ftol": "residual below ftol",
-    "xtol": "step below xtol",
-    "max_iter": "maximum iterations reached",
-}
-
-
-@dataclass(frozen=True)
-class Channel:
-    """One measurement: ``sum_i weights[i] * l_i`` (minus its straight value if relative)."""
-
-    weights: tuple[tuple[int, float], ...]
-    relative: bool = False
-    name: str = ""
-
-
-def line_channel(i: int, name: str = "", relative: bool = False) -> Channel:
-    """The length of line i on its own."""
-    return Channel(((i, 1.0),), relative=relative, name=name)
-
-
-def differential_pair(
-    plus: Sequence[int], minus: Sequence[int], name: str = "", relative: bool = True
-) -> Channel:
-    """Capstan channel of eq. 45: half the difference of the two loop halves.
-
-    A capstan that hauls in loop ``plus`` by d pays out loop ``minus`` by d, so
-    Delta(sum plus) = -Delta(sum minus) = l_theta; both equations are used at once by
-    l_theta = (Delta sum(plus) - Delta sum(minus)) / 2.
-    """
-    w = [(int(i), 0.5) for i in plus] + [(int(i), -0.5) for i in minus]
-    return Channel(tuple(w), relative=relative, name=name)
-
-
-@dataclass
-class SolveResult:
-    """Result of :meth:`SensingModel.solve` (eq. 16)."""
-
-    c: np.ndarray  # (m,) modal coefficients, 1/m
-    converged: bool
-    residual: np.ndarray  # (n,) predicted minus measured, m
-    iterations: int
-    message: str = ""
-    cusp_margin: float = float("nan")  # min over lines and nodes of w'.e3 (eq. 14), must be > 0
-    # (n, m) d measure / dc at c, or a function that computes it on first use
-    _J: np.ndarray | Callable[[], np.ndarray] | None = field(default=None, repr=False)
-    aleph: float | None = field(default=None, repr=False)
-
-    @property
-    def admissible(self) -> bool:
-        return bool(self.cusp_margin > 0)
-
-    @property
-    def jacobian(self) -> np.ndarray | None:
-        """(n, m) d measure / dc at the solution, metres per (1/m), computed on first use."""
-        if callable(self._J):
-            self._J = self._J()
-        return self._J
-
-    @property
-    def noise_amplification(self) -> float:
-        """aleph(J) at the solution (eq. 23), computed on first use."""
-        if self.aleph is None:
-            J = self.jacobian
-            self.aleph = float("nan") if J is None else _aleph(J)
-        return self.aleph
-
-
-@dataclass
-class BatchSolveResult:
-    """Result of :meth:`SensingModel.solve_batch`: one row per problem."""
-
-    c: np.ndarray  # (B, m)
-    converged: np.ndarray  # (B,) bool, also False where J has lost rank
-    residual: np.ndarray  # (B, n) m
-    iterations: np.ndarray  # (B,)
-    cusp_margin: np.ndarray  # (B,)
-    noise_amplification: np.ndarray  # (B,)
+__all__ = [
+    "BatchSolveResult",
+    "Channel",
+    "SensingModel",
+    "SolveResult",
+    "differential_pair",
+    "line_channel",
+]
 
 
 @dataclass
@@ -124,7 +52,8 @@ class SensingModel:
     magnus_order: 4 or 6; steps: uniform Magnus intervals over [0, L] (query points are added);
     routing: "continuous" (the paper's path r(s), eq. 12) or "discrete" (straight segments
     from hole to hole at the arc lengths ``holes`` plus the base plate at s = 0, as a real
-    string runs; lengths from forward kinematics at the disks).
+    string runs; lengths from forward kinematics at the disks); noise: the channels' noise
+    std (m, scalar or per channel), the default ``sigma`` of the estimator's consistency test.
     """
 
     basis: ModalBasis
@@ -138,6 +67,7 @@ class SensingModel:
     steps: int = 32
     routing: str = "continuous"
     holes: Sequence[float] | None = None
+    noise: float | Sequence[float] | None = None
     _grids: dict = field(default_factory=dict, init=False, repr=False)
 
     def __post_init__(self) -> None:
@@ -149,6 +79,7 @@ class SensingModel:
                 f"length: the basis is defined on L = {self.basis.length} m but length = {L} m"
             )
         self.length = L
+        self._m = int(self.basis.m)  # read on every solve: basis.m sums its counts
         self.lines = tuple(self.lines)
         if not self.lines:
             raise ValueError("lines: at least one routed line is needed")
@@ -169,17 +100,24 @@ class SensingModel:
             and self.basis.orders[2] == 0
             and all(ln.path.constant_pitch for ln in self.lines)
         )
-        self._const = None
+        self.closed_form = None
         if self.constant_jacobian:
             zero = np.zeros(self.m)
-            y0 = self.measure(zero)
-            J = self.measurement_jacobian(zero)
-            self._const = (y0, J, np.linalg.pinv(J), int(np.linalg.matrix_rank(J)))
+            self.closed_form = ClosedForm.of(self.measure(zero), self.measurement_jacobian(zero))
+        self.gauss_newton = None
+        if self.routing == "continuous":
+            self.gauss_newton = BorderedGaussNewton(
+                Kht=self._Kht, agg=self._C @ self._agg, shape=self._vshape, Mzh=self._Mzh
+            )
+        if self.noise is not None:
+            estimation.noise_covariance(self.n_channels, self.noise)  # refuse a bad one now
+        self.redundancy = self.n_channels - self.m  # channels beyond the modes, n - m
+        self.residual_limit = estimation.default_residual_limit(self.redundancy, L)
 
     # ------------------------------------------------------------------ set-up
     @property
     def m(self) -> int:
-        return self.basis.m
+        return self._m
 
     @property
     def p(self) -> int:
@@ -237,9 +175,8 @@ class SensingModel:
         for i in range(p):
             agg[i, i * Q : (i + 1) * Q] = self._w[i]
         self._agg = agg
-        # Solver hot path (see _eval1).  With c^ = [c; 1] and per node the bordered matrix
-        # K^ = [[M^T M, M^T b], [b^T M, b.b]], |w'|^2 = c^.K^ c^ and the first m entries of
-        # K^ c^ are M^T w', so d|w'|/dc = (K^ c^)[:m] / |w'|: one mat-vec gives both.
+        # The bordered quadratic form of each node for estimation.BorderedGaussNewton (the
+        # derivation is in its docstring).
         m, N = self.m, p * Q
         b3 = b.reshape(N, 3)
         Kh = np.empty((N, m + 1, m + 1))
@@ -323,7 +260,7 @@ class SensingModel:
                 C[k, i] += w
         self.channels = chans
         self._C = C
-        self._aggc = C @ self._agg
+        self._nshape = (len(chans),)
         rel = np.array([ch.relative for ch in chans], dtype=bool)
         self._offset = np.where(rel, C @ self.lengths(np.zeros(self.m)), 0.0)
 
@@ -349,6 +286,8 @@ class SensingModel:
         c = np.asarray(c, dtype=float)
         if c.shape[-1:] != (self.m,):
             raise ValueError(f"c: expected shape (..., {self.m}), got {c.shape}")
+        if not np.all(np.isfinite(c)):
+            raise ValueError("c: modal coefficients must be finite (1/m), got NaN or inf")
         return c
 
     def lengths(self, c: np.ndarray) -> np.ndarray:
@@ -391,73 +330,10 @@ class SensingModel:
         """d measure / dc: (..., n_channels, m)."""
         return self._C @ self.length_jacobian(c)
 
-    def _measure_and_jacobian(self, c):
-        f, J = self._eval_generic(c)
-        return f - self._offset, J
-
     def _eval_generic(self, c: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Channel values before the offset (..., n) and their Jacobian (..., n, m)."""
         ell, J = self.lengths_and_jacobian(c)
         return ell @ self._C.T, self._C @ J
-
-    def _eval1(self, c: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Solver hot path for one c (m,): channel values before the offset (n,) and their
-        Jacobian (n, m).  Written with the bordered quadratic form per quadrature node
-        (``_Kht``) so that it takes a handful of small numpy calls: the call overhead, not
-        the arithmetic, bounds a single solve."""
-        ch = np.append(c, 1.0)
-        v = (ch @ self._Kht).reshape(self._vshape)  # (N, m + 1): [M^T w', b.w']
-        n = np.sqrt(v @ ch)  # |w'| per node
-        return self._aggc @ n, (v.T @ (self._aggc / n).T)[:-1].T
-
-    def _gauss_newton1(self, y, c, xtol, ftol, max_iter):
-        """Undamped Gauss-Newton for a square continuous-routing system, inlined.
-
-        y: channel sums to match (offset added); c: start.  Returns (c^, r, lu, it, status)
-        (c^ = [c; 1])
-        with status "ftol" or "xtol" when converged, "max_iter", or "fallback" when a step
-        failed to lower the residual or J was singular (then c, r are the last accepted
-        iterate and the damped loop takes over).  J is formed only after a step is accepted,
-        as the transpose of a product so that it reaches LAPACK in Fortran order without a
-        copy; the accepted step's LU (J one step back) is returned for the rank check.
-        """
-        Kht, ag, shape, sqrt = self._Kht, self._aggc, self._vshape, np.sqrt
-        dot = np.dot  # np.dot dispatches faster than the @ operator on these tiny operands
-        m = shape[1] - 1
-        ch = np.append(c, 1.0)  # the iterate with the border entry, which steps never touch
-        dh = np.zeros(m + 1)
-        v = dot(ch, Kht).reshape(shape)
-        n = sqrt(dot(v, ch))
-        r = dot(ag, n) - y
-        J = dot(v.T, (ag / n).T)[:m].T
-        cost = dot(r, r)
-        ftol2, xtol2 = ftol * ftol, xtol * xtol
-        lu = None
-        for it in range(1, max_iter + 1):
-            if cost <= ftol2:
-                return ch, r, lu, it, "ftol"
-            lu_k, _, dc, info = _dgesv(J, r)  # dc is minus the step
-            dc2 = dot(dc, dc)
-            if info or not dc2 < np.inf:
-                return ch, r, lu, it, "fallback"
-            dh[:m] = dc
-            c_new = ch - dh
-            v = dot(c_new, Kht).reshape(shape)
-            n = sqrt(dot(v, c_new))
-            r_new = dot(ag, n) - y
-            cost_new = dot(r_new, r_new)
-            small = dc2 <= xtol2 * 1e6 and dc2 <= xtol2 * dot(ch, ch)  # c^.c^ = 1 + c.c
-            if not (cost_new <= cost or small):
-                return ch, r, lu, it, "fallback"
-            ch, r, cost, lu = c_new, r_new, cost_new, lu_k
-            if small:
-                return ch, r, lu, it, "xtol"
-            J = dot(v.T, (ag / n).T)[:m].T
-        return ch, r, lu, max_iter, "max_iter"
-
-    def _margin1(self, c: np.ndarray) -> float:
-        """cusp_margin for one c (m,) without the batching machinery."""
-        return float(_min(self._Mzh @ np.append(c, 1.0)))
 
     # ------------------------------------------------------------------ backbone
     def frames(self, c: np.ndarray, s: np.ndarray) -> np.ndarray:
@@ -478,294 +354,69 @@ class SensingModel:
         return J[..., 0, :, :] if np.ndim(s) == 0 else J
 
     # ------------------------------------------------------------------ estimation
-    def _check_measured(self, measured: np.ndarray) -> np.ndarray:
-        y = np.asarray(measured, dtype=float)
-        n = self.n_channels
-        if y.shape[-1:] != (n,):
-            raise ValueError(f"measured: expected {n} channel values, got shape {y.shape}")
-        if n < self.m:
-            raise ValueError(
-                f"measured: {n} measurements cannot determine m = {self.m} modal coefficients "
-                "(need at least as many measurements as modes, eq. 16)"
-            )
-        if y.ndim == 1 and math.isfinite(y @ y):  # one dot product for the common case
-            return y
-        bad = ~np.isfinite(y)
-        if np.any(bad):
-            idx = np.argwhere(bad)[:5].tolist()
-            raise ValueError(f"measured: non-finite length(s) at {idx}; lengths must be finite m")
-        return y
-
-    def _weight_vector(self, weights) -> np.ndarray | None:
-        if weights is None:
-            return None
-        w = np.broadcast_to(np.asarray(weights, dtype=float), (self.n_channels,))
-        if not np.all(np.isfinite(w)) or np.any(w <= 0):
-            raise ValueError("weights: every channel weight must be finite and > 0")
-        return np.sqrt(w)
-
-    def solve_constant(self, measured: np.ndarray) -> np.ndarray:
-        """Closed-form solve for a constant J_lc (eq. 38, 44, 48), batched: (..., n) -> (..., m).
-
-        One matrix product with the stored pseudo-inverse; least squares when n > m.
-        """
-        if not self.constant_jacobian:
-            raise ValueError("solve_constant: this model's J_lc depends on c; use solve()")
-        y0, J, Jp, rank = self._const
-        y = self._check_measured(measured)
-        if rank < self.m:
-            raise np.linalg.LinAlgError(self._singular_message(J, rank))
-        return (y - y0) @ Jp.T
-
-    def _singular_message(self, J: np.ndarray, rank: int) -> str:
-        anchors = [(ln.name or f"line {i}", ln.anchor, ln.mount) for i, ln in enumerate(self.lines)]
-        return (
-            f"J_lc is rank-deficient (rank {rank} < m = {self.m}): the routing does not observe "
-            f"every mode. Repeated anchors on radially collinear lines cause this (Section V-A); "
-            f"anchors: {anchors}"
-        )
-
     def solve(
         self,
         measured: np.ndarray,
         c0: np.ndarray | None = None,
         *,
         weights=None,
+        sigma=None,
+        alpha: float = 1e-6,
+        max_residual: float | None = None,
         xtol: float = 1e-11,
         ftol: float = 1e-14,
         max_iter: int = 60,
     ) -> SolveResult:
-        """Solve l(c) = l* (eq. 16) for c by Gauss-Newton with Levenberg-Marquardt damping.
+        """Solve measure(c) = measured (eq. 16) for c: Gauss-Newton / Levenberg-Marquardt.
 
         measured: (n,) channel values (m); c0: warm start (m,), default straight; weights:
-        per-channel weights (e.g. 1 / sigma^2), least squares when n > m.  Converged when the
-        weighted residual norm is below ``ftol`` (m) or the step below ``xtol`` relative to
-        c, and J at the solution has full rank (else c is not unique).  A square, unweighted
-        system with continuous routing first runs undamped Gauss-Newton inline and hands over
-        to the damped loop at the first step that does not lower the residual.  Hand-written
-        rather than scipy.optimize.least_squares because the problem is tiny (8 x 8) and its
-        per-call overhead is 20x the work; ``bench sensing`` measures both side by side.
+        per-channel weights (e.g. 1 / sigma^2), least squares when n > m; sigma: channel noise
+        std (m; scalar, (n,) or an (n, n) covariance; default ``self.noise``) for the
+        chi-square consistency test at significance ``alpha`` where n > m; max_residual: the
+        largest |residual| (m) a converged solution may leave (default: 1e-8 L for a square
+        system, 1e-2 L otherwise).  Converged when the iteration stopped on ``ftol`` (weighted
+        residual norm, m) or ``xtol`` (step relative to c) and J has full rank, the solution
+        has no cusp (eq. 14), the residual is within max_residual and passes the test;
+        ``status`` and ``message`` say which check failed.  See ``sensing.estimation``.
         """
-        y = measured
-        if not (  # the common case in one test; anything else gets the full checks
-            type(y) is np.ndarray
-            and y.dtype == np.float64
-            and y.shape == self._C.shape[:1]
-            and self._C.shape[0] >= self.m
-            and math.isfinite(np.dot(y, y))
-        ):
-            y = self._check_measured(measured)
-        sw = self._weight_vector(weights)
-        m = self.m
-        if self.constant_jacobian and sw is None:
-            y0, J, Jp, rank = self._const
-            c = Jp @ (y - y0)
-            margin = float(self.cusp_margin(c))
-            if rank < m:
-                msg = self._singular_message(J, rank)
-                return SolveResult(c, False, J @ c + y0 - y, 0, msg, margin, J, 0.0)
-            message = "constant J_lc: closed form"
-            if margin <= 0:
-                message += _CUSP_MESSAGE
-            return SolveResult(c, True, J @ c + y0 - y, 1, message, margin, J)
-        c = np.zeros(m) if c0 is None else np.array(c0, dtype=float)
-        if c.shape != (m,):
-            raise ValueError(f"c0: the warm start must have shape ({m},), got {c.shape}")
-        if not math.isfinite(np.dot(c, c)):
-            raise ValueError("c0: the warm start must be finite")
-        square = self.n_channels == m
-        if self.routing == "continuous":
-            ev, margin_of = self._eval1, self._margin1
-        else:
-            ev, margin_of = self._eval_generic, lambda x: float(self.cusp_margin(x))
-        y = y + self._offset  # compare raw channel sums, saving a subtraction per evaluation
-        it0 = 0
-        if self.routing == "continuous" and square and sw is None:
-            ch, r, lu, it0, status = self._gauss_newton1(y, c, xtol, ftol, max_iter)
-            if status != "fallback":
-                return self._result1(ch, r, lu, it0, status)
-            c = ch[:m].copy()
-        f, J = ev(c)
-        r = f - y
-        if sw is not None:
-            r, J = r * sw, J * sw[:, None]
-        cost = r @ r
-        lu = None
-        ftol2 = ftol * ftol
-        xtol2 = xtol * xtol
-        lam = 0.0
-        converged = False
-        message = "maximum iterations reached"
-        it = 0
-        # Scalar tests are dot products on 8-vectors: np.max/np.abs wrappers would cost more
-        # than the linear algebra here.
-        for it in range(it0 + 1, max_iter + 1):  # noqa: B007 - it is reported
-            if cost <= ftol2:
-                converged, message = True, "residual below ftol"
-                break
-            if lam == 0.0 and square:
-                # plain Gauss-Newton on a square system: one LU solve, no normal equations
-                lu_k, _, dc, info = _dgesv(J, r)  # dc is minus the step
-                if info == 0:
-                    lu = lu_k
-            else:
-                H = J.T @ J
-                if lam:
-                    H = H + lam * np.diag(np.diag(H) + 1e-12)
-                _, _, dc, info = _dgesv(H, J.T @ r)
-                lu = None
-            dc2 = dc @ dc
-            if info != 0 or not dc2 < np.inf:
-                lam = max(lam * 10.0, 1e-6)
-                if lam > 1e12:
-                    message = "damping diverged: no descent direction"
-                    break
-                continue
-            c_new = c - dc
-            f_new, J_new = ev(c_new)
-            r_new = f_new - y
-            if sw is not None:
-                r_new, J_new = r_new * sw, J_new * sw[:, None]
-            cost_new = r_new @ r_new
-            small = dc2 <= xtol2 * 1e6 and dc2 <= xtol2 * (1.0 + c @ c)
-            if cost_new <= cost or small:
-                c, r, J, cost = c_new, r_new, J_new, cost_new
-                lam = lam / 10.0 if lam > 1e-9 else 0.0
-                if small:
-                    converged, message = True, "step below xtol"
-                    break
-            else:
-                lam = max(lam * 10.0, 1e-6)
-                if lam > 1e12:
-                    message = "damping diverged: no descent direction"
-                    break
-        resid = r / sw if sw is not None else r
-        Jm = J / sw[:, None] if sw is not None else J
-        singular = self._rank_deficiency(lu, lambda: Jm)[0]
-        if singular:
-            converged, message = False, singular
-        margin = margin_of(c)
-        if margin <= 0:
-            message += _CUSP_MESSAGE
-        return SolveResult(c, converged, resid, it, message, margin, Jm)
-
-    def _rank_deficiency(self, lu, jacobian: Callable[[], np.ndarray]):
-        """c is unique only where J has full rank.  The last LU's pivots (J at the previous
-        iterate, a step of at most ~sqrt(xtol) away) settle that cheaply when they are all
-        well away from zero; otherwise the SVD of ``jacobian()`` (J at c) decides.  Returns
-        (message or None, J if it was formed else None)."""
-        pivots = None if lu is None else np.abs(lu.diagonal())
-        if pivots is not None and _min(pivots) > 1e-8 * _max(pivots):
-            return None, None
-        J = jacobian()
-        sv = np.linalg.svd(J, compute_uv=False)
-        rank = int(np.sum(sv > sv[0] * 1e-10)) if sv[0] > 0 else 0
-        return (self._singular_message(J, rank) if rank < self.m else None), J
-
-    def _result1(self, ch, r, lu, it, status) -> SolveResult:
-        """SolveResult of the fast Gauss-Newton path: rank from the LU pivots (SVD when they
-        are small), the no-cusp margin, J at c formed on first use."""
-        c = ch[:-1]
-        converged = status != "max_iter"
-        message = _STATUS[status]
-        singular, J = self._rank_deficiency(lu, lambda: self._eval1(c)[1])
-        if singular:
-            converged, message = False, singular
-        margin = float(_min(np.dot(self._Mzh, ch)))
-        if margin <= 0:
-            message += _CUSP_MESSAGE
-        lazy_J = J if J is not None else (lambda: self._eval1(c)[1])
-        return SolveResult(c, converged, r, it, message, margin, lazy_J)
+        return estimation.solve(
+            self, measured, c0, weights=weights, sigma=sigma, alpha=alpha,
+            max_residual=max_residual, xtol=xtol, ftol=ftol, max_iter=max_iter,
+        )  # fmt: skip
 
     def solve_batch(
         self,
         measured: np.ndarray,
         c0: np.ndarray | None = None,
         *,
+        weights=None,
+        sigma=None,
+        alpha: float = 1e-6,
+        max_residual: float | None = None,
         xtol: float = 1e-11,
         ftol: float = 1e-14,
         max_iter: int = 60,
     ) -> BatchSolveResult:
-        """Eq. 16 for B measurement vectors at once: measured (B, n) -> c (B, m).
+        """Eq. 16 for B readings at once: measured (B, n) -> c (B, m), c0 (m,) or (B, m).
 
-        The same Gauss-Newton / Levenberg-Marquardt iteration as :meth:`solve`, every problem
-        with its own damping and convergence flag, all advanced by batched numpy calls (the
-        per-call overhead that bounds a single solve is paid once per iteration for the batch).
+        The same iteration and the same checks as :meth:`solve`, each problem with its own
+        damping and status, all advanced by batched numpy calls (the per-call overhead that
+        bounds a single solve is paid once per iteration for the batch).
         """
-        Y = np.atleast_2d(self._check_measured(measured))
-        B, m = Y.shape[0], self.m
-        C = np.zeros((B, m)) if c0 is None else np.array(np.broadcast_to(c0, (B, m)), float)
-        if not np.all(np.isfinite(C)):
-            raise ValueError("c0: the warm start must be finite")
-        F, J = self._measure_and_jacobian(C)
-        R = F - Y
-        cost = np.einsum("bi,bi->b", R, R)
-        lam = np.zeros(B)
-        active = np.ones(B, dtype=bool)
-        conv = np.zeros(B, dtype=bool)
-        iters = np.zeros(B, dtype=int)
-        eye = np.eye(m)
-        for _ in range(max_iter):
-            done = active & (cost <= ftol * ftol)
-            conv |= done
-            active &= ~done
-            idx = np.flatnonzero(active)
-            if idx.size == 0:
-                break
-            Ja, Ra, la = J[idx], R[idx], lam[idx]
-            H = np.swapaxes(Ja, -1, -2) @ Ja
-            H = H + (la[:, None, None] * (H * eye + 1e-12 * eye))
-            g = np.einsum("bij,bi->bj", Ja, Ra)
-            try:
-                dc = -np.linalg.solve(H, g[..., None])[..., 0]
-            except np.linalg.LinAlgError:
-                dc = -np.einsum("bij,bj->bi", np.linalg.pinv(H), g)
-            Cn = C[idx] + dc
-            Fn, Jn = self._measure_and_jacobian(Cn)
-            Rn = Fn - Y[idx]
-            cn = np.einsum("bi,bi->b", Rn, Rn)
-            small = np.einsum("bi,bi->b", dc, dc) <= xtol * xtol * (
-                1.0 + np.einsum("bi,bi->b", C[idx], C[idx])
-            )
-            ok = (cn <= cost[idx]) | small
-            acc = idx[ok]
-            C[acc], J[acc], R[acc], cost[acc] = Cn[ok], Jn[ok], Rn[ok], cn[ok]
-            lam[acc] = np.where(lam[acc] > 1e-9, lam[acc] / 10.0, 0.0)
-            rej = idx[~ok]
-            lam[rej] = np.maximum(lam[rej] * 10.0, 1e-6)
-            iters[idx] += 1
-            fin = idx[ok & small]
-            conv[fin] = True
-            active[fin] = False
-            active[lam > 1e12] = False
-        sv = np.linalg.svd(J, compute_uv=False)
-        full_rank = sv[:, -1] > sv[:, 0] * 1e-10
-        margin = self.cusp_margin(C)
-        return BatchSolveResult(
-            c=C,
-            converged=conv & full_rank,
-            residual=R,
-            iterations=iters,
-            cusp_margin=margin,
-            noise_amplification=np.where(sv[:, 0] > 0, sv[:, -1] ** 2 / sv[:, 0], 0.0),
-        )
+        return estimation.solve_batch(
+            self, measured, c0, weights=weights, sigma=sigma, alpha=alpha,
+            max_residual=max_residual, xtol=xtol, ftol=ftol, max_iter=max_iter,
+        )  # fmt: skip
+
+    def solve_constant(self, measured: np.ndarray) -> np.ndarray:
+        """Closed-form solve for a constant J_lc (eq. 38, 44, 48), batched: (..., n) -> (..., m).
+
+        One matrix product with the stored pseudo-inverse; least squares when n > m.  No
+        checks on the answer (use :meth:`solve` or :meth:`solve_batch` for those).
+        """
+        return estimation.solve_constant(self, measured)
 
     # ------------------------------------------------------------------ uncertainty
-    def _noise_cov(self, sigma) -> np.ndarray:
-        n = self.n_channels
-        s = np.asarray(sigma, dtype=float)
-        if s.ndim == 0:
-            S = np.eye(n) * float(s) ** 2
-        elif s.shape == (n,):
-            S = np.diag(s**2)
-        elif s.shape == (n, n):
-            S = s
-        else:
-            raise ValueError(f"sigma: expected a scalar, ({n},) or ({n}, {n}), got {s.shape}")
-        if not np.all(np.isfinite(S)):
-            raise ValueError("sigma: must be finite")
-        return S
-
     def coefficient_covariance(self, c: np.ndarray, sigma, weights=None) -> np.ndarray:
         """Covariance of the estimate of c implied by encoder noise: (m, m), 1/m^2.
 
@@ -773,7 +424,7 @@ class SensingModel:
         Jacobian at c; sigma is a scalar std (m), per-channel stds, or a covariance.
         """
         J = self.measurement_jacobian(c)
-        S = self._noise_cov(sigma)
+        S = estimation.noise_covariance(self.n_channels, sigma)
         if weights is None:
             Jp = np.linalg.pinv(J)
         else:
@@ -793,8 +444,3 @@ class SensingModel:
         T, J = self.frames_and_jacobian(c, np.atleast_1d(s))
         G = T[..., :3, :3] @ J[..., 3:, :]  # dp = R v
         return G @ Sc @ np.swapaxes(G, -1, -2)
-
-
-def _aleph(A: np.ndarray) -> float:
-    sv = np.linalg.svd(A, compute_uv=False)
-    return float(sv[-1] ** 2 / sv[0]) if sv[0] > 0 else 0.0

@@ -11,7 +11,9 @@ from collections.abc import Sequence
 import numpy as np
 
 from .basis import ChebyshevBasis, ConstantCurvatureBasis, ModalBasis
-from .model import SensingModel, differential_pair, line_channel
+from .channels import ChannelLayout
+from .conditioning import AdmissibleWorkspace
+from .model import SensingModel
 from .paths import ConstantPitch, Helical, String
 
 # Section VI: 293 mm rod, 10 disks (evenly spaced, disk 10 is the end disk), radius 37.5 mm.
@@ -65,6 +67,23 @@ def helical_segment(
     else:
         orders = (2, 2, 0)
     return SensingModel(ChebyshevBasis(length=L, orders=orders), lines, **kwargs)
+
+
+def helical_workspace(model: SensingModel) -> AdmissibleWorkspace:
+    """Section VI admissible set: <= 10 deg bend and <= 7.5 deg twist per subsegment."""
+    ds = HELICAL_LENGTH / HELICAL_DISKS
+    return AdmissibleWorkspace(
+        model,
+        disks=ds * np.arange(1, HELICAL_DISKS + 1),
+        subsegment_bend=np.deg2rad(10.0),
+        subsegment_twist=np.deg2rad(7.5),
+    )
+
+
+def sample_helical(model: SensingModel, n: int, seed: int = 0) -> np.ndarray:
+    """n admissible c (n, 8) for the Section VI segment (box: a 10 deg subsegment is u ~ 6 1/m)."""
+    ws = helical_workspace(model)
+    return ws.sample(n, np.random.default_rng(seed), box=np.array([6, 6, 6, 6, 6, 6, 4.5, 4.5]))
 
 
 def planar_segment(
@@ -130,15 +149,18 @@ def bellows_segment(
             )
     Rk = BELLOWS_KINEMATIC_RADIUS
     tendon_angles = BELLOWS_TENDON_ANGLES
-    first = len(lines)
     for k, a in tendon_angles.items():
         lines.append(
             String(ConstantPitch.polar(Rk, np.deg2rad(a)), L, name=f"tendon{k}", role="tendon")
         )
-    idx = {k: first + j for j, k in enumerate(tendon_angles)}
-    chans = [line_channel(i, lines[i].name) for i in range(first)]
-    chans.append(differential_pair([idx[5], idx[6]], [idx[9], idx[10]], name="capstan1"))
-    chans.append(differential_pair([idx[11], idx[12]], [idx[7], idx[8]], name="capstan2"))
+    layout = ChannelLayout.build(
+        [(ln.name, ln.role) for ln in lines],
+        capstans=[
+            ("capstan1", ("tendon5", "tendon6"), ("tendon9", "tendon10")),
+            ("capstan2", ("tendon11", "tendon12"), ("tendon7", "tendon8")),
+        ],
+    )
+    chans = layout.sensing_channels([ln.name for ln in lines])
     if basis is None:
         basis = (
             ChebyshevBasis(length=L, orders=(3, 3, 0))

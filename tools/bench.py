@@ -10,8 +10,12 @@ from collections.abc import Callable
 import numpy as np
 from scipy.optimize import least_squares
 
-from sensing import AdmissibleWorkspace
-from sensing.paper import HELICAL_DISKS, HELICAL_LENGTH, bellows_segment, helical_segment
+from sensing.paper import (
+    HELICAL_LENGTH,
+    bellows_segment,
+    helical_segment,
+    sample_helical,
+)
 
 from .output import emit, format_table
 
@@ -43,23 +47,6 @@ def paired_rates(
         b.append(median_rate(base, 1, min_time))
     a, b = np.array(a), np.array(b)
     return float(np.median(a)), float(np.median(b)), float(np.median(a / b))
-
-
-def helical_workspace(model) -> AdmissibleWorkspace:
-    """Section VI admissible set: <= 10 deg bend and <= 7.5 deg twist per subsegment."""
-    ds = HELICAL_LENGTH / HELICAL_DISKS
-    return AdmissibleWorkspace(
-        model,
-        disks=ds * np.arange(1, HELICAL_DISKS + 1),
-        subsegment_bend=np.deg2rad(10.0),
-        subsegment_twist=np.deg2rad(7.5),
-    )
-
-
-def sample_helical(model, n: int, seed: int = 0) -> np.ndarray:
-    """n admissible c for the Section VI segment (box: a 10 deg subsegment is u ~ 6 1/m)."""
-    ws = helical_workspace(model)
-    return ws.sample(n, np.random.default_rng(seed), box=np.array([6, 6, 6, 6, 6, 6, 4.5, 4.5]))
 
 
 def bench_sensing(repeats: int = 7, quick: bool = False) -> dict:

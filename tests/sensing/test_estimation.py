@@ -11,8 +11,7 @@ from sensing import (
     SensingModel,
     String,
 )
-from sensing.paper import bellows_segment, helical_segment, planar_segment
-from tools.bench import sample_helical
+from sensing.paper import bellows_segment, helical_segment, planar_segment, sample_helical
 
 
 @pytest.fixture(scope="module")
@@ -248,8 +247,8 @@ def test_fast_path_hands_over_when_a_step_overshoots(helical, shapes):
     take over and still converge (and the iteration count includes both phases)."""
     c = shapes[0]
     y = helical.measure(c)
-    status = helical._gauss_newton1(y + helical._offset, -3.0 * c, 1e-11, 1e-14, 60)[-1]
-    assert status == "fallback"  # the case this test is about does happen
+    status = helical.gauss_newton.run(y + helical._offset, -3.0 * c, 1e-11, 1e-14, 60)[-1]
+    assert status is None  # the hand-over: the case this test is about does happen
     r = helical.solve(y, c0=-3.0 * c)
     assert r.converged
     assert np.allclose(r.c, c, atol=1e-9)

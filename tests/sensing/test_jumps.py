@@ -115,7 +115,7 @@ def test_jacobians_match_central_differences(rng):
 def test_round_trip_on_the_soft_helical_preset():
     """The preset's estimator (jump at disk 7) recovers 100 admissible shapes to 1e-9."""
     from models.presets import preset
-    from tools.bench import sample_helical
+    from sensing.paper import sample_helical
 
     model = preset("soft_helical").sensing_model()
     assert np.allclose(model.basis.jumps, [SB], rtol=1e-12)

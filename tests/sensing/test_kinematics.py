@@ -16,8 +16,7 @@ from sensing import (
     line_channel,
 )
 from sensing.lie import hat6, inv_se3, vee6
-from sensing.paper import helical_segment
-from tools.bench import sample_helical
+from sensing.paper import helical_segment, sample_helical
 
 from .fd import fd_body_jacobian, fd_length_jacobian
 
