@@ -560,29 +560,9 @@ class VirtualRobot:
         return {ln: float(self.data.ten_length[i]) for ln, i in self._tendon.items()}
 
     def true_channels(self) -> np.ndarray:
-        """The channels without encoder effects: string lengths, tendon lengths or the true
-        differential loop displacement (eq. 45)."""
-        spec = self.spec
-        L = self.line_lengths()
-        out = [L[ln.name] for ln in spec.lines if ln.role == "string"]
-        if spec.actuation.mode == "tension":
-            out += [L[ln.name] for ln in spec.lines if ln.role == "tendon"]
-        else:
-            loops = {lp.name: lp for lp in spec.actuation.loops}
-            for cap in spec.actuation.capstans:
-
-                def dl(lp):
-                    return (
-                        L[loops[lp].up]
-                        + L[loops[lp].down]
-                        - self._line0[loops[lp].up]
-                        - self._line0[loops[lp].down]
-                    )
-
-                out.append(
-                    0.5 * (sum(dl(lp) for lp in cap.haul) - sum(dl(lp) for lp in cap.payout))
-                )
-        return np.array(out)
+        """The channels without encoder effects, in ``spec.channel_layout()`` order: string
+        lengths, tendon lengths or the true differential loop displacement (eq. 45)."""
+        return self.spec.channel_layout().values(self.line_lengths(), home=self._line0)
 
     def read(self, noise: bool = True) -> Reading:
         """Encoder readings.  Strings (and tension-mode tendons) are measured at the encoder:
@@ -590,18 +570,18 @@ class VirtualRobot:
         the motor-encoder angle (quantised to motor_counts per turn): what the controller
         knows, not the loops' true length change."""
         spec, enc = self.spec, self.spec.encoder
-        y = self.true_channels()
-        n_str = sum(ln.role == "string" for ln in spec.lines)
-        meas = y.copy()
-        lin = slice(0, len(y)) if spec.actuation.mode == "tension" else slice(0, n_str)
-        if spec.actuation.mode == "capstan":
-            for k, cap in enumerate(spec.actuation.capstans):
-                a = self.capstan_angles[k]
-                if enc.motor_counts:
-                    step = 2 * math.pi / enc.motor_counts
-                    a = step * np.round(a / step)
-                # the capstan hauls the loop halves; channel = half the differential (eq. 45)
-                meas[n_str + k] = -float(cap.displacement(a)) * len(cap.haul)
+        layout = spec.channel_layout()
+        meas = layout.values(self.line_lengths(), home=self._line0)
+        lin = layout.indices("string", "tendon")  # lengths measured at an encoder
+        caps = {cap.name: (k, cap) for k, cap in enumerate(spec.actuation.capstans)}
+        for i in layout.indices("capstan"):
+            k, cap = caps[layout.channels[i].name]
+            a = self.capstan_angles[k]
+            if enc.motor_counts:
+                step = 2 * math.pi / enc.motor_counts
+                a = step * np.round(a / step)
+            # the capstan hauls the loop halves; channel = half the differential (eq. 45)
+            meas[i] = -float(cap.displacement(a)) * len(cap.haul)
         if noise:
             if enc.resolution:
                 meas[lin] = enc.resolution * np.round(meas[lin] / enc.resolution)

@@ -18,13 +18,12 @@ import numpy as np
 import tomli_w
 
 from sensing import (
+    ChannelLayout,
     ConstantPitch,
     Helical,
     ModalBasis,
     SensingModel,
     String,
-    differential_pair,
-    line_channel,
     make_basis,
 )
 
@@ -486,27 +485,24 @@ class RobotSpec(_Spec):
             for ln in self.lines
         ]
 
+    def channel_layout(self, use_strings: bool = True) -> ChannelLayout:
+        """The channels this robot reports (``sensing.ChannelLayout``, which owns their order):
+        every string, then each tendon (tension mode) or each capstan, measuring the columns
+        of the loops it hauls minus those it pays out (eq. 45)."""
+        caps = None
+        if self.actuation.mode == "capstan":
+            loops = {lp.name: lp for lp in self.actuation.loops}
+
+            def columns(names):
+                return tuple(c for lp in names for c in (loops[lp].up, loops[lp].down))
+
+            caps = [(c.name, columns(c.haul), columns(c.payout)) for c in self.actuation.capstans]
+        return ChannelLayout.build([(ln.name, ln.role) for ln in self.lines], caps, use_strings)
+
     def channels(self, use_strings: bool = True):
-        """Measurement channels: every string, then each tendon (tension mode) or each capstan
-        (differential pair of its loops, eq. 45).  Returns sensing Channels."""
-        idx = {ln.name: i for i, ln in enumerate(self.lines)}
-        chans = []
-        if use_strings:
-            chans += [
-                line_channel(i, ln.name) for i, ln in enumerate(self.lines) if ln.role == "string"
-            ]
-        act = self.actuation
-        if act.mode == "tension":
-            chans += [
-                line_channel(i, ln.name) for i, ln in enumerate(self.lines) if ln.role == "tendon"
-            ]
-        else:
-            loops = {lp.name: lp for lp in act.loops}
-            for cap in act.capstans:
-                plus = [idx[c] for lp in cap.haul for c in (loops[lp].up, loops[lp].down)]
-                minus = [idx[c] for lp in cap.payout for c in (loops[lp].up, loops[lp].down)]
-                chans.append(differential_pair(plus, minus, name=cap.name))
-        return chans
+        """The layout's channels as sensing Channels over ``sensing_lines()`` (an alias of
+        ``channel_layout(use_strings).sensing_channels``)."""
+        return self.channel_layout(use_strings).sensing_channels([ln.name for ln in self.lines])
 
     def sensing_model(self, use_strings: bool = True, basis=None, **kwargs) -> SensingModel:
         """The estimator's model of this robot (continuous routing, the spec's modal basis)."""

@@ -426,6 +426,8 @@ def _residual_limit(model: SensingModel, max_residual: float | None) -> float:
 def noise_covariance(n: int, sigma) -> np.ndarray:
     """Channel noise covariance (n, n) m^2 from a scalar std, per-channel stds (n,) or (n, n)."""
     s = np.asarray(sigma, dtype=float)
+    if s.ndim <= 1 and not np.all(s > 0):
+        raise ValueError(f"sigma: noise stds must be finite and > 0 m, got {sigma!r}")
     if s.ndim == 0:
         S = np.eye(n) * float(s) ** 2
     elif s.shape == (n,):
@@ -543,6 +545,8 @@ def solve(
     sw = None if weights is None else _sqrt_weights(model, weights)
     if sigma is None:
         sigma = model.noise
+    else:
+        sigma = noise_covariance(model.n_channels, sigma)  # refused by name before solving
     closed = model.closed_form
     if closed is not None and sw is None:
         c = closed.pinv @ (y - closed.y0)
@@ -659,6 +663,8 @@ def solve_batch(
     sw = _sqrt_weights(model, weights)
     if sigma is None:
         sigma = model.noise
+    else:
+        sigma = noise_covariance(model.n_channels, sigma)
     closed = model.closed_form
     if closed is not None and sw is None:
         C = (Y - closed.y0) @ closed.pinv.T

@@ -37,7 +37,7 @@ METRICS = ("p_e(L)", "p_e(s_k)", "theta_e(L)", "theta_e(s_k)")
 class Estimator:
     name: str
     model: SensingModel
-    channels: slice  # which measured channels it uses
+    channels: slice | np.ndarray  # which measured channels it uses
     c: np.ndarray | None = None  # warm start
 
 
@@ -115,7 +115,8 @@ def _estimators(sc: Scenario) -> tuple[list[Estimator], SensingModel, int]:
     if sc.baseline_orders is not None:
         basis = make_basis(sc.baseline_kind, spec.length, sc.baseline_orders)
         base = spec.sensing_model(use_strings=False, basis=basis)
-        ests.append(Estimator("actuation only", base, slice(n_str, None)))
+        act = spec.channel_layout().indices("tendon", "capstan")
+        ests.append(Estimator("actuation only", base, act))
     return ests, full, n_str
 
 
