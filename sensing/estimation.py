@@ -531,7 +531,18 @@ def solve(
     ftol: float = 1e-14,
     max_iter: int = 60,
 ) -> SolveResult:
-    """:meth:`SensingModel.solve`: see there."""
+    """Solve measure(c) = measured (eq. 16) for c: Gauss-Newton / Levenberg-Marquardt.
+
+    measured: (n,) channel values (m); c0: warm start (m,), default straight; weights:
+    per-channel weights (e.g. 1 / sigma^2), least squares when n > m; sigma: channel noise
+    std (m; scalar, (n,) or an (n, n) covariance; default ``model.noise``) for the
+    chi-square consistency test at significance ``alpha`` where n > m; max_residual: the
+    largest residual norm (m) a converged solution may leave (default: 1e-8 L for a square
+    system, 1e-2 L otherwise).  Converged when the iteration stopped on ``ftol`` (weighted
+    residual norm, m) or ``xtol`` (step relative to c) and J has full rank, the solution
+    has no cusp (eq. 14), the residual is within max_residual and passes the test;
+    ``status`` and ``message`` say which check failed.  See ``sensing.estimation``.
+    """
     y = measured
     m = model.m
     if not (  # the common case in one test; anything else gets the full checks
@@ -563,7 +574,8 @@ def solve(
             raise ValueError(f"c0: the warm start must have shape ({m},), got {c.shape}")
         if not math.isfinite(np.dot(c, c)):
             raise ValueError("c0: the warm start must be finite")
-    y = y + model._offset  # compare raw channel sums, saving a subtraction per evaluation
+    if model._relative:  # compare raw channel sums, saving a subtraction per evaluation
+        y = y + model._offset
     gn = model.gauss_newton
     it0 = 0
     if gn is not None and sw is None and model._nshape[0] == m:
@@ -644,7 +656,12 @@ def solve_batch(
     ftol: float = 1e-14,
     max_iter: int = 60,
 ) -> BatchSolveResult:
-    """:meth:`SensingModel.solve_batch`: see there."""
+    """Eq. 16 for B readings at once: measured (B, n) -> c (B, m), c0 (m,) or (B, m).
+
+    The same iteration and the same checks as :meth:`solve`, each problem with its own
+    damping and status, all advanced by batched numpy calls (the per-call overhead that
+    bounds a single solve is paid once per iteration for the batch).
+    """
     Y = np.atleast_2d(check_measured(model, measured, batch=True))
     if Y.ndim != 2:
         raise ValueError(f"measured: expected shape (B, {model.n_channels}), got {Y.shape}")
