@@ -603,6 +603,17 @@ def solve(
     )  # fmt: skip
 
 
+def _cusp_margin(model: SensingModel, C: np.ndarray) -> np.ndarray:
+    """The cusp margin (eq. 14) of solutions C (..., m), NaN where C overflowed (the model
+    refuses non-finite c; here it is an outcome to report, NON_FINITE, not an input error)."""
+    finite = np.isfinite(C).all(axis=-1)
+    if finite.all():
+        return np.asarray(model.cusp_margin(C), dtype=float)
+    out = np.full(C.shape[:-1], math.nan)
+    out[finite] = model.cusp_margin(C[finite])
+    return out
+
+
 def _result(
     model, c, r, iterations, status, J, ch, full_rank, sigma, weights, alpha, max_residual
 ) -> SolveResult:
@@ -611,7 +622,7 @@ def _result(
     if ch is not None:
         margin = float(_min(np.dot(model.gauss_newton.Mzh, ch)))  # BorderedGaussNewton.margin
     else:
-        margin = float(model.cusp_margin(c))
+        margin = float(_cusp_margin(model, c))
     rnorm = math.sqrt(np.dot(r, r))
     limit = model.residual_limit if max_residual is None else _residual_limit(model, max_residual)
     redundancy = model.redundancy
@@ -696,7 +707,7 @@ def solve_batch(
         )
     sv = np.linalg.svd(J, compute_uv=False)
     rank = jacobian_rank(J, sv)
-    margin = np.asarray(model.cusp_margin(C), dtype=float)
+    margin = _cusp_margin(model, C)
     with np.errstate(invalid="ignore", over="ignore"):
         rnorm = np.sqrt(np.einsum("bi,bi->b", R, R))
     limit = _residual_limit(model, max_residual)

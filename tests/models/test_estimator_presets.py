@@ -6,7 +6,10 @@ import pytest
 from models import PRESETS, preset
 from sensing import SolveStatus
 
-pytestmark = pytest.mark.filterwarnings("ignore:overflow:RuntimeWarning")
+pytestmark = [
+    pytest.mark.filterwarnings("ignore:overflow:RuntimeWarning"),
+    pytest.mark.filterwarnings("ignore:invalid value:RuntimeWarning"),
+]
 
 
 def test_planar_zero_lengths_are_not_converged():

@@ -16,7 +16,10 @@ from sensing import ChebyshevBasis, SensingModel, SolveStatus
 from sensing.estimation import STATUS_MESSAGE, consistency
 from sensing.paper import bellows_segment, helical_segment, planar_segment, sample_helical
 
-pytestmark = pytest.mark.filterwarnings("ignore:overflow:RuntimeWarning")
+pytestmark = [
+    pytest.mark.filterwarnings("ignore:overflow:RuntimeWarning"),
+    pytest.mark.filterwarnings("ignore:invalid value:RuntimeWarning"),
+]
 
 
 @pytest.fixture(scope="module")
@@ -42,6 +45,7 @@ def impossible_readings(model) -> dict[str, np.ndarray]:
     return {
         "zeros": np.zeros(n),
         "1e300": np.full(n, 1e300),
+        "-1e308": np.full(n, -1e308),
         "negative": -y0 - 0.1,
         "x0.3": 0.3 * y0,
         "x3": 3.0 * y0,
