@@ -560,10 +560,12 @@ def solve(
         sigma = noise_covariance(model.n_channels, sigma)  # refused by name before solving
     closed = model.closed_form
     if closed is not None and sw is None:
-        c = closed.pinv @ (y - closed.y0)
+        ch = np.empty(m + 1)  # c^ = [c; 1]: the bordered form gives the cusp margin
+        ch[:m] = c = closed.pinv @ (y - closed.y0)
+        ch[m] = 1.0
         r = closed.J @ c + closed.y0 - y
         return _result(
-            model, c, r, 1, SolveStatus.CLOSED_FORM, closed.J, None, closed.rank == m,
+            model, ch[:m], r, 1, SolveStatus.CLOSED_FORM, closed.J, ch, closed.rank == m,
             sigma, weights, alpha, max_residual,
         )  # fmt: skip
     if c0 is None:
@@ -635,7 +637,7 @@ def _result(
         chi2, pvalue = float(chi2), float(pvalue)
     verdict = _verdict(status, full_rank, margin, rnorm, limit, pvalue, alpha)
     if verdict is status:
-        message = STATUS_MESSAGE[status]
+        message = status.message
     else:
         rank = model.m if full_rank else jacobian_rank(J() if callable(J) else J)
         message = _message(model, verdict, rank, margin, rnorm, limit, chi2, pvalue)
