@@ -485,10 +485,23 @@ def check_measured(model: SensingModel, measured, batch: bool) -> np.ndarray:
 def _sqrt_weights(model: SensingModel, weights) -> np.ndarray | None:
     if weights is None:
         return None
-    w = np.broadcast_to(np.asarray(weights, dtype=float), (model.n_channels,))
+    w = np.asarray(weights, dtype=float)
+    if w.shape not in ((), (model.n_channels,)):
+        raise ValueError(
+            f"weights: expected a scalar or ({model.n_channels},) channel weights, got {w.shape}"
+        )
+    w = np.broadcast_to(w, (model.n_channels,))
     if not np.all(np.isfinite(w)) or np.any(w <= 0):
         raise ValueError("weights: every channel weight must be finite and > 0")
     return np.sqrt(w)
+
+
+def _check_controls(xtol: float, ftol: float, max_iter: int) -> None:
+    if not (isinstance(max_iter, int | np.integer) and max_iter >= 1):
+        raise ValueError(f"max_iter: must be an integer >= 1, got {max_iter!r}")
+    for name, v in (("xtol", xtol), ("ftol", ftol)):
+        if not (isinstance(v, float | int | np.floating) and 0 <= v < math.inf):
+            raise ValueError(f"{name}: must be a finite tolerance >= 0, got {v!r}")
 
 
 def _check_alpha(alpha: float) -> None:
@@ -553,6 +566,8 @@ def solve(
         and math.isfinite(np.dot(y, y))
     ):
         y = check_measured(model, measured, batch=False)
+    if not (type(max_iter) is int and max_iter >= 1 and xtol >= 0.0 and ftol >= 0.0):
+        _check_controls(xtol, ftol, max_iter)
     sw = None if weights is None else _sqrt_weights(model, weights)
     if sigma is None:
         sigma = model.noise
@@ -675,6 +690,7 @@ def solve_batch(
     damping and status, all advanced by batched numpy calls (the per-call overhead that
     bounds a single solve is paid once per iteration for the batch).
     """
+    _check_controls(xtol, ftol, max_iter)
     Y = np.atleast_2d(check_measured(model, measured, batch=True))
     if Y.ndim != 2:
         raise ValueError(f"measured: expected shape (B, {model.n_channels}), got {Y.shape}")

@@ -213,6 +213,16 @@ def test_estimator_errors_name_the_argument(models):
         h.solve(y, sigma=-1.0)
     with pytest.raises(ValueError, match="max_residual"):
         h.solve(y, max_residual=0.0)
+    with pytest.raises(ValueError, match=r"weights: expected a scalar or \(8,\)"):
+        h.solve(y, weights=[1.0] * 7)
+    with pytest.raises(ValueError, match="max_iter"):
+        h.solve(y, max_iter=0)
+    with pytest.raises(ValueError, match="max_iter"):
+        h.solve_batch(y[None], max_iter=2.5)
+    with pytest.raises(ValueError, match="xtol"):
+        h.solve(y, xtol=-1.0)
+    with pytest.raises(ValueError, match="ftol"):
+        h.solve_batch(y[None], ftol=np.nan)
     with pytest.raises(ValueError, match="noise"):
         SensingModel(h.basis, h.lines, noise=np.nan)
     bad = np.zeros(8)
