@@ -265,6 +265,8 @@ class BorderedGaussNewton:
             ch, r, cost, lu = c_new, r_new, cost_new, lu_k
             if small:
                 return ch, r, lu, it, SolveStatus.XTOL
+            if cost <= ftol2:  # test before forming a J that would not be used (~6 %, warm)
+                return ch, r, lu, min(it + 1, max_iter), SolveStatus.FTOL
             J = dot(v.T, (ag / n).T)[:m].T
         return ch, r, lu, max_iter, SolveStatus.MAX_ITER
 
