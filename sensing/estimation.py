@@ -4,10 +4,10 @@ to trust the answer (eq. 14, 23 and a chi-square consistency test).
 One Levenberg-Marquardt iteration (:func:`levenberg_marquardt`, Gauss-Newton while the
 damping is zero) serves :meth:`SensingModel.solve` and :meth:`SensingModel.solve_batch`; it is
 written over a batch and a single solve is a batch of one.  Two faster routes sit in front of
-it for single solves and hand over to it when they cannot finish:
+it for unweighted solves:
 
 - :class:`ClosedForm`: a constant J_lc (planar, torsion-stiff constant pitch: eq. 38, 44, 48)
-  is solved by one product with a stored pseudo-inverse;
+  is solved by one product with a stored pseudo-inverse (single and batched);
 - :class:`BorderedGaussNewton`: square, unweighted, continuous-routing systems run undamped
   Gauss-Newton on the bordered quadratic form of each quadrature node, and hand over to the
   damped iteration at the first step that does not lower the residual.
