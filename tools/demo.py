@@ -1,8 +1,10 @@
 """``stringsense demo``: the default job, Section VI's ``soft-helical-loads`` scenario on the
-``soft_helical`` preset, with its rerun recording (``out/soft-helical-loads.rrd``).
+``soft_helical`` preset, both routings, with rerun recordings in the run folder.
 
-It is ``stringsense scenario soft-helical-loads --save out/soft-helical-loads.rrd``; see
-:mod:`tools.scenario_cmd` for the tables it prints.
+By default it runs every 8th of the 480 configurations (60 per routing: all 8 bend
+directions and all 12 tip wrenches), so a newcomer waits well under a minute; ``--full``
+runs all 480.  It is ``stringsense scenario soft-helical-loads --every 8 --save --out
+out/demo``; see :mod:`tools.scenario_cmd` for the tables it prints.
 """
 
 from __future__ import annotations
@@ -12,18 +14,16 @@ from pathlib import Path
 
 from . import scenario_cmd
 
+DEFAULT_EVERY = 8
+
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "--full", action="store_true", help="all 480 configurations (default: every 8th)"
+    )
     p.add_argument("--limit", type=int, default=None, help="only the first N configurations")
-    p.add_argument(
-        "--out",
-        type=Path,
-        default=Path("out") / "soft-helical-loads",
-        help="results path without suffix",
-    )
-    p.add_argument(
-        "--save", type=Path, default=Path("out") / "soft-helical-loads.rrd", help="rerun recording"
-    )
+    p.add_argument("--out", type=Path, default=Path("out") / "demo", help="run folder")
+    p.add_argument("--no-save", action="store_true", help="no rerun recordings")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.add_argument("--json", action="store_true", help="print one JSON document instead")
 
@@ -36,9 +36,10 @@ def run(args: argparse.Namespace) -> int:
         strings=None,
         noise=None,
         no_noise=False,
+        every=1 if args.full else DEFAULT_EVERY,
         limit=args.limit,
         seed=0,
-        save=args.save,
+        save=None if args.no_save else scenario_cmd.IN_RUN_FOLDER,
         out=args.out,
         plot=False,
         quiet=args.quiet,

@@ -20,17 +20,15 @@ def _save(fig, path: Path) -> Path:
     return atomic_write(path, buf.getvalue())
 
 
-def normalized_errors(res, name: str, char_length: float) -> np.ndarray:
-    """e_n of eq. 50 at (end disk, disk k): (n, 2) in sqrt(m)."""
-    E = res.errors(name)
-    pe = E[:, [0, 1]] / 1e3
-    th = np.radians(E[:, [2, 3]])
-    return np.sqrt(pe + char_length * th)
+def normalized_errors(res, key: str, char_length: float) -> np.ndarray:
+    """e_n of eq. 50 at (end disk, disk k): (n, 2) in sqrt(m), from the SI errors."""
+    E = res.errors_of(key)
+    return np.sqrt(E[:, [0, 1]] + char_length * E[:, [2, 3]])
 
 
-def histograms(res, out: Path, char_length: float | None = None) -> list[Path]:
+def histograms(res, path: Path, char_length: float | None = None) -> Path:
     """Histograms of the normalised error at the end disk and disk k, one series per
-    estimator: ``<out>_hist.png``."""
+    estimator (not the error budget), written to ``path`` (PNG)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -38,7 +36,9 @@ def histograms(res, out: Path, char_length: float | None = None) -> list[Path]:
 
     c_l = char_length if char_length is not None else 0.03
     fig, axes = plt.subplots(1, 2, figsize=(10, 3.6))
-    data = {name: normalized_errors(res, name, c_l) for name in res.estimators}
+    data = {
+        e.label: normalized_errors(res, e.key, c_l) for e in res.estimators if e.role != "budget"
+    }
     for j, ax in enumerate(axes):
         edges = np.histogram_bin_edges(np.concatenate([e[:, j] for e in data.values()]), 40)
         for name, en in data.items():
@@ -50,13 +50,14 @@ def histograms(res, out: Path, char_length: float | None = None) -> list[Path]:
         ax.set_xlabel(r"normalised error $e_n$ (eq. 50), $\sqrt{m}$")
         ax.set_ylabel("configurations")
     axes[0].legend(fontsize=8)
-    fig.suptitle(f"{res.scenario} on {res.spec}")
-    path = _save(fig, Path(str(out) + "_hist.png"))
+    routing = res.meta.get("routing")
+    fig.suptitle(f"{res.scenario} on {res.robot}" + (f", {routing} routing" if routing else ""))
+    path = _save(fig, Path(path))
     plt.close(fig)
-    return [path]
+    return path
 
 
-def strings_sweep(means: dict[int, float], out: Path) -> Path:
+def strings_sweep(means: dict[int, float], path: Path) -> Path:
     """Mean tip error (% of L) against the number of strings, beside the paper's Fig. 7."""
     import matplotlib
 
@@ -71,6 +72,6 @@ def strings_sweep(means: dict[int, float], out: Path) -> Path:
     ax.set_ylabel("mean tip error, % of L")
     ax.set_xticks(p)
     ax.legend()
-    path = _save(fig, Path(str(out) + "_strings.png"))
+    path = _save(fig, Path(path))
     plt.close(fig)
     return path

@@ -1,10 +1,11 @@
 """Run a scenario: settle every configuration on the virtual robot, read its encoders, estimate
-the shape from the readings alone, and compare with the simulated disks (paper Tables IV, VI).
+the shape from the readings alone, and compare with the simulated disks (paper Tables IV, VI;
+errors eq. 37 and 49).
 
-Estimators (each warm-started from its previous estimate):
-- ``strings``: the paper's model (strings + actuation, continuous routing, the spec's basis);
-- ``strings, hole-to-hole``: the same channels with the discrete-routing length model;
-- ``actuation only``: the baseline the paper compares against (tendons or capstans only).
+What is estimated is a list of :class:`tools.estimators.EstimatorSpec` (by default the
+paper's model, its hole-to-hole twin, optionally a second basis and the actuation-only
+baseline, and the error budget).  Results are SI arrays indexed by (configuration, estimator,
+metric): metres and radians, turned into mm and degrees only by the table printers here.
 
 Error budget (continuous model, the strings' channels): from the exact continuous-routing
 lengths on the simulated shape (modal truncation alone), from the true hole-to-hole lengths
@@ -15,111 +16,127 @@ and, for capstans, the tendon stretch the motor encoder cannot see).
 from __future__ import annotations
 
 import csv
+import hashlib
 import io
-import sys
 import time
+from collections.abc import Sequence
 from dataclasses import dataclass, field
-from pathlib import Path
 
 import numpy as np
+from tqdm import tqdm
 
-from models.fileio import atomic_write
 from models.robot import SettleError, VirtualRobot
-from sensing import SensingModel, angle_error, make_basis, position_error
+from sensing import SensingModel, angle_error, position_error
 
-from .output import format_table, to_json
+from .estimators import EstimatorSpec, check_keys, scenario_estimators
+from .output import format_table
 from .scenarios import Scenario, Step
 
+# per configuration and estimator: position error at the end disk and at disk k (m), angle
+# error at the end disk and at disk k (rad); eq. 37 and eq. 49
 METRICS = ("p_e(L)", "p_e(s_k)", "theta_e(L)", "theta_e(s_k)")
-
-
-@dataclass
-class Estimator:
-    name: str
-    model: SensingModel
-    channels: slice  # which measured channels it uses
-    c: np.ndarray | None = None  # warm start
+SI_UNITS = ("m", "m", "rad", "rad")
+DISPLAY = (("mm", 1e3), ("mm", 1e3), ("deg", 180 / np.pi), ("deg", 180 / np.pi))
 
 
 @dataclass
 class RunResult:
+    """A scenario run.  ``errors[k, e, j]``: configuration k (of the settled ones), estimator
+    e (``estimators[e]``), metric j (:data:`METRICS`, SI); ``converged[k, e]``;
+    ``measured[k]``: the channels read (m).  ``solve_s`` (s, per settled configuration, the
+    primary estimator) is a timing and is kept out of the result files."""
+
     scenario: str
-    spec: str
+    robot: str
     length: float
     intermediate_disk: int
-    estimators: list[str]
-    budget: list[str]
-    rows: list[dict] = field(default_factory=list)
+    estimators: tuple[EstimatorSpec, ...]
+    channel_names: tuple[str, ...]
+    index: np.ndarray  # (k,) configuration index in the scenario's step list
+    labels: list[str]
+    groups: list[str]
+    errors: np.ndarray  # (k, E, 4) m, m, rad, rad
+    converged: np.ndarray  # (k, E) bool
+    measured: np.ndarray  # (k, n) m
     skipped: list[dict] = field(default_factory=list)
-    solve_ms: list[float] = field(default_factory=list)
+    solve_s: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    meta: dict = field(default_factory=dict)  # routing, noise, seed, ...: what produced it
 
-    def errors(self, name: str) -> np.ndarray:
-        """(k, 4) p_e(L) mm, p_e(s_k) mm, theta_e(L) deg, theta_e(s_k) deg for one estimator."""
-        return np.array([r["errors"][name] for r in self.rows]).reshape(-1, 4)
+    @property
+    def keys(self) -> list[str]:
+        return [e.key for e in self.estimators]
+
+    def col(self, key: str) -> int:
+        return self.keys.index(key)
+
+    def errors_of(self, key: str) -> np.ndarray:
+        """(k, 4) SI errors of one estimator."""
+        return self.errors[:, self.col(key)]
 
     def summary(self) -> dict:
+        """key -> metric -> {"mean", "max"} in SI, and "p_e(L)/L" as a fraction of L."""
         out = {}
-        for name in self.estimators + self.budget:
-            E = self.errors(name)
-            if E.size == 0:
-                continue
-            out[name] = {
-                m: {"mean": float(E[:, j].mean()), "max": float(E[:, j].max())}
+        if len(self.index) == 0:
+            return out
+        mean, mx = self.errors.mean(axis=0), self.errors.max(axis=0)
+        for e, key in enumerate(self.keys):
+            out[key] = {
+                m: {"mean": float(mean[e, j]), "max": float(mx[e, j])}
                 for j, m in enumerate(METRICS)
             }
-            out[name]["p_e(L) %L"] = {
-                "mean": float(E[:, 0].mean() / 10 / self.length),
-                "max": float(E[:, 0].max() / 10 / self.length),
+            out[key]["p_e(L)/L"] = {
+                "mean": float(mean[e, 0] / self.length),
+                "max": float(mx[e, 0] / self.length),
             }
         return out
 
     def to_doc(self) -> dict:
+        """The result document (SI; no timings, so a re-run is bit-identical)."""
         return {
             "scenario": self.scenario,
-            "robot": self.spec,
+            "robot": self.robot,
             "length_m": self.length,
             "intermediate_disk": self.intermediate_disk,
-            "configurations": len(self.rows) + len(self.skipped),
-            "settled": len(self.rows),
+            **self.meta,
+            "configurations": len(self.index) + len(self.skipped),
+            "settled": len(self.index),
             "skipped": self.skipped,
-            "units": {"p_e": "mm", "theta_e": "deg"},
-            "estimation_ms_mean": float(np.mean(self.solve_ms)) if self.solve_ms else None,
+            "units": {"p_e": "m", "theta_e": "rad", "p_e(L)/L": "1"},
+            "estimators": [e.to_dict() for e in self.estimators],
             "not_converged": {
-                n: int(sum(not r["converged"][n] for r in self.rows)) for n in self.estimators
+                k: int((~self.converged[:, e]).sum()) for e, k in enumerate(self.keys)
             },
             "errors": self.summary(),
         }
 
+    def timings(self) -> dict:
+        ms = 1e3 * self.solve_s
+        return {
+            "primary_estimate_ms_mean": float(ms.mean()) if ms.size else None,
+            "primary_estimate_ms_median": float(np.median(ms)) if ms.size else None,
+        }
 
-def _strings_estimators(model: SensingModel, disks, suffix: str = "") -> list[Estimator]:
-    """The strings estimate with ``model`` and with its hole-to-hole twin (discrete routing
-    through the holes at ``disks``)."""
-    h2h = SensingModel(
-        model.basis, model.lines, channels=model.channels, routing="discrete", holes=disks
-    )
-    return [
-        Estimator(f"strings{suffix}", model, slice(None)),
-        Estimator(f"strings, hole-to-hole{suffix}", h2h, slice(None)),
-    ]
-
-
-def _estimators(sc: Scenario) -> tuple[list[Estimator], SensingModel, int]:
-    spec = sc.spec
-    n_str = sum(ln.role == "string" for ln in spec.lines)
-    full = spec.sensing_model()
-    ests = _strings_estimators(full, spec.disks)
-    if sc.compare_basis is not None:
-        label, bspec = sc.compare_basis
-        other = spec.sensing_model(basis=bspec.make(spec.length))
-        ests += _strings_estimators(other, spec.disks, f", {label}")
-    if sc.baseline_orders is not None:
-        basis = make_basis(sc.baseline_kind, spec.length, sc.baseline_orders)
-        base = spec.sensing_model(use_strings=False, basis=basis)
-        ests.append(Estimator("actuation only", base, slice(n_str, None)))
-    return ests, full, n_str
+    def to_csv(self) -> str:
+        """One row per settled configuration: errors (SI, shortest round-trip repr) and the
+        convergence flags of every estimator."""
+        buf = io.StringIO()
+        w = csv.writer(buf, lineterminator="\n")
+        w.writerow(
+            ["index", "label", "group"]
+            + [f"{k}|{m} [{u}]" for k in self.keys for m, u in zip(METRICS, SI_UNITS, strict=True)]
+            + [f"{k}|converged" for k in self.keys]
+        )
+        for i in range(len(self.index)):
+            w.writerow(
+                [int(self.index[i]), self.labels[i], self.groups[i]]
+                + [repr(float(x)) for x in self.errors[i].ravel()]
+                + [int(x) for x in self.converged[i]]
+            )
+        return buf.getvalue()
 
 
-def _apply_step(robot: VirtualRobot, step: Step) -> None:
+def apply_step(robot: VirtualRobot, step: Step) -> None:
+    """Set the step's commands and loads on ``robot`` (loads replace the previous ones)."""
     spec = robot.spec
     robot.clear_loads()
     n = len(spec.disks)
@@ -137,37 +154,53 @@ def _apply_step(robot: VirtualRobot, step: Step) -> None:
         robot.hang_weight(step.weight, disk=n)
 
 
-def _errors(model: SensingModel, c: np.ndarray, truth: np.ndarray, s: np.ndarray) -> list[float]:
+_apply_step = apply_step  # the old private name
+
+
+def _errors(model: SensingModel, c: np.ndarray, truth: np.ndarray, s: np.ndarray) -> np.ndarray:
+    """(4,) SI errors at (end disk, disk k) of the estimate ``c`` against ``truth`` (2, 4, 4)
+    given at ``s`` = (s_k, L)."""
     T = model.frames(c, s)
-    pe = 1e3 * position_error(truth[:, :3, 3], T[:, :3, 3])
-    th = np.degrees(angle_error(truth[:, :3, :3], T[:, :3, :3]))
-    return [float(pe[1]), float(pe[0]), float(th[1]), float(th[0])]
+    pe = position_error(truth[:, :3, 3], T[:, :3, 3])
+    th = angle_error(truth[:, :3, :3], T[:, :3, :3])
+    return np.array([pe[1], pe[0], th[1], th[0]], dtype=float)
 
 
-class Progress:
-    """A one-line progress bar on stderr (a line per 10 % when not a terminal)."""
+@dataclass
+class _Live:
+    """An estimator during a run: its model, the reading indices it uses, its warm start."""
 
-    def __init__(self, total: int, label: str, enabled: bool = True):
-        self.total, self.label, self.enabled = total, label, enabled
-        self.tty = sys.stderr.isatty()
-        self.t0 = time.perf_counter()
-        self._last = -1
+    spec: EstimatorSpec
+    model: SensingModel
+    select: np.ndarray | None  # indices into the reading's channels (None: data != reading)
+    c: np.ndarray | None = None
 
-    def update(self, i: int, skipped: int) -> None:
-        if not self.enabled:
-            return
-        frac = (i + 1) / self.total
-        decile = int(frac * 10)
-        if not self.tty and decile == self._last and i + 1 < self.total:
-            return
-        self._last = decile
-        bar = "#" * int(30 * frac)
-        el = time.perf_counter() - self.t0
-        msg = f"{self.label} [{bar:<30}] {i + 1}/{self.total} skipped {skipped} {el:.0f} s"
-        sys.stderr.write(("\r" if self.tty else "") + msg + ("" if self.tty else "\n"))
-        if self.tty and i + 1 == self.total:
-            sys.stderr.write("\n")
-        sys.stderr.flush()
+    # the recorder reads these two
+    @property
+    def name(self) -> str:
+        return self.spec.key
+
+
+def _build(spec, ests: Sequence[EstimatorSpec], names: Sequence[str]) -> list[_Live]:
+    """Models for every estimator; continuous models are shared by basis and channel choice
+    so that a hole-to-hole twin is derived from (and keeps the settings of) its original."""
+    cache: dict = {}
+    live = []
+    for e in ests:
+        key = (e.channels, e.basis)
+        if key not in cache:
+            cache[key] = EstimatorSpec("base", "", channels=e.channels, basis=e.basis).build(spec)
+        model = e.build(spec, base=cache[key])
+        select = None
+        if e.data == "reading":
+            # channels chosen by name, so no estimator depends on the reading's ordering
+            chans = [ch.name for ch in model.channels]
+            missing = [c for c in chans if c not in names]
+            if missing:
+                raise ValueError(f"estimator {e.key}: channels {missing} are not read")
+            select = np.array([list(names).index(c) for c in chans], dtype=int)
+        live.append(_Live(e, model, select))
+    return live
 
 
 def run_scenario(
@@ -177,10 +210,14 @@ def run_scenario(
     noise_std: float | None = None,
     seed: int = 0,
     limit: int | None = None,
+    every: int = 1,
     progress: bool = True,
     recorder=None,
+    estimators: Sequence[EstimatorSpec] | None = None,
+    meta: dict | None = None,
 ) -> RunResult:
-    """Run every step of ``sc`` (or the first ``limit``) and collect the errors."""
+    """Run every ``every``-th step of ``sc`` (the first ``limit`` of those) and collect the
+    errors of every estimator (default :func:`tools.estimators.scenario_estimators`)."""
     spec = sc.spec
     if noise_std is not None:
         if not noise_std >= 0:
@@ -188,125 +225,171 @@ def run_scenario(
         spec = spec.replace(
             encoder=spec.encoder.__class__(**{**spec.encoder.to_dict(), "noise": float(noise_std)})
         )
+    if not (isinstance(every, int) and every >= 1):
+        raise ValueError(f"every: must be an integer >= 1, got {every!r}")
+    ests = list(estimators if estimators is not None else scenario_estimators(sc))
+    check_keys(ests)
     robot = VirtualRobot(spec, seed=seed)
-    ests, full, _ = _estimators(sc)
+    names = tuple(robot.read(noise=False).names)
+    live = _build(spec, ests, names)
+    primary = next(x for x in live if x.spec.role == "primary")
+    exact = {e.spec.data for e in live} - {"reading"}
     k = sc.intermediate_disk
     s = np.array([spec.disks[k - 1], spec.length])
     idx = [k - 1, len(spec.disks) - 1]
-    budget = ["truncation only", "+ hole-to-hole strings"]
-    res = RunResult(sc.name, spec.name, spec.length, k, [e.name for e in ests], budget)
-    steps = sc.steps[:limit] if limit else sc.steps
-    bar = Progress(len(steps), sc.name, progress)
-    warm_budget = [None, None]
+    order = list(range(len(sc.steps)))[::every]
+    if limit:
+        order = order[:limit]
+    rows_i, labels, groups, errs, conv, meas, solve_s = [], [], [], [], [], [], []
+    skipped: list[dict] = []
     if recorder is not None:
-        recorder.static(robot, ests[0].model)
-    for i, step in enumerate(steps):
-        _apply_step(robot, step)
+        recorder.static(robot, primary.model)
+    # tqdm: stderr, a plain line per update when stderr is not a terminal
+    bar = tqdm(order, desc=sc.name, unit="config", disable=not progress, leave=True)
+    for i in bar:
+        step = sc.steps[i]
+        apply_step(robot, step)
         try:
             robot.settle()
         except SettleError as exc:
-            res.skipped.append({"index": i, "label": step.label, "reason": str(exc)})
-            bar.update(i, len(res.skipped))
+            skipped.append({"index": i, "label": step.label, "reason": str(exc)})
+            bar.set_postfix(skipped=len(skipped))
             continue
         truth = robot.disk_poses()[idx]
         reading = robot.read(noise=noise)
         y = reading.channels
-        row = {
-            "index": i,
-            "label": step.label,
-            "group": step.group,
-            "errors": {},
-            "converged": {},
-            "measured": y.tolist(),
-        }
+        data = {}
+        if "exact continuous" in exact:
+            cont = robot.continuous_lengths()
+            data["exact continuous"] = primary.model.channels_from_lengths(
+                np.array([cont[ln.name] for ln in primary.model.lines])
+            )
+        if "exact hole-to-hole" in exact:
+            data["exact hole-to-hole"] = robot.true_channels()
+        E = np.empty((len(live), 4))
+        C = np.empty(len(live), dtype=bool)
         estimates = {}
-        for e in ests:
+        for j, x in enumerate(live):
+            yy = y[x.select] if x.select is not None else data[x.spec.data]
             t0 = time.perf_counter()
-            r = e.model.solve(y[e.channels], c0=e.c)
-            if e.name == "strings":
-                res.solve_ms.append(1e3 * (time.perf_counter() - t0))
-            if r.converged:
-                e.c = r.c
-            row["errors"][e.name] = _errors(e.model, r.c, truth, s)
-            row["converged"][e.name] = bool(r.converged)
-            estimates[e.name] = r
-        cont = robot.continuous_lengths()
-        y_cont = full.channels_from_lengths(np.array([cont[ln.name] for ln in full.lines]))
-        for j, (name, yy) in enumerate(zip(budget, (y_cont, robot.true_channels()), strict=True)):
-            r = full.solve(yy, c0=warm_budget[j])
-            warm_budget[j] = r.c if r.converged else None
-            row["errors"][name] = _errors(full, r.c, truth, s)
-            row["converged"][name] = bool(r.converged)
-        res.rows.append(row)
+            r = x.model.solve(yy, c0=x.c)
+            if x is primary:
+                solve_s.append(time.perf_counter() - t0)
+            x.c = r.c if r.converged else (x.c if x.spec.data == "reading" else None)
+            E[j] = _errors(x.model, r.c, truth, s)
+            C[j] = bool(r.converged)
+            estimates[x.spec.key] = r
+        rows_i.append(i)
+        labels.append(step.label)
+        groups.append(step.group)
+        errs.append(E)
+        conv.append(C)
+        meas.append(y)
         if recorder is not None:
-            recorder.log(i, step, robot, ests, estimates, y, row, reading.names)
-        bar.update(i, len(res.skipped))
-    return res
+            recorder.log(i, step, robot, live, estimates, y, E, reading.names)
+        bar.set_postfix(skipped=len(skipped), refresh=False)
+    bar.close()
+    ne = len(live)
+    return RunResult(
+        scenario=sc.name,
+        robot=spec.name,
+        length=spec.length,
+        intermediate_disk=k,
+        estimators=tuple(ests),
+        channel_names=names,
+        index=np.array(rows_i, dtype=int),
+        labels=labels,
+        groups=groups,
+        errors=np.array(errs, dtype=float).reshape(-1, ne, 4),
+        converged=np.array(conv, dtype=bool).reshape(-1, ne),
+        measured=np.array(meas, dtype=float).reshape(len(rows_i), len(names)),
+        skipped=skipped,
+        solve_s=np.array(solve_s),
+        meta=dict(meta or {}),
+    )
+
+
+# ----------------------------------------------------------------------------- printing
+def _cell(stats: dict, j: int) -> str:
+    f = DISPLAY[j][1]
+    m = METRICS[j]
+    return f"{f * stats[m]['mean']:.3g} ({f * stats[m]['max']:.3g})"
+
+
+def _metric_label(j: int, k: int) -> str:
+    return METRICS[j].replace("s_k", f"s_{k}") + " " + DISPLAY[j][0]
+
+
+def _title(res: RunResult) -> str:
+    routing = res.meta.get("routing")
+    on = f"{res.robot}, {routing} routing" if routing else res.robot
+    return f"{res.scenario} on {on}"
 
 
 def error_table(res: RunResult) -> str:
-    """The paper's Table IV / VI: mean (max) per metric and estimator."""
+    """The paper's Table IV / VI: mean (max) per metric and estimator, mm and degrees."""
     summ = res.summary()
+    ests = [e for e in res.estimators if e.role != "budget" and e.key in summ]
     k = res.intermediate_disk
-    names = [n for n in res.estimators if n in summ]
-    rows = []
-    for m in METRICS:
-        label = m.replace("s_k", f"s_{k}") + (" mm" if m.startswith("p") else " deg")
-        rows.append(
-            [label] + [f"{summ[n][m]['mean']:.3g} ({summ[n][m]['max']:.3g})" for n in names]
-        )
+    rows = [[_metric_label(j, k)] + [_cell(summ[e.key], j) for e in ests] for j in range(4)]
     rows.append(
         ["p_e(L) % of L"]
-        + [f"{summ[n]['p_e(L) %L']['mean']:.3g} ({summ[n]['p_e(L) %L']['max']:.3g})" for n in names]
+        + [
+            f"{100 * summ[e.key]['p_e(L)/L']['mean']:.3g} "
+            f"({100 * summ[e.key]['p_e(L)/L']['max']:.3g})"
+            for e in ests
+        ]
     )
     return format_table(
-        ["mean (max)", *names],
+        ["mean (max)", *[e.label for e in ests]],
         rows,
-        title=f"{res.scenario} on {res.spec}: {len(res.rows)} configurations, "
-        f"{len(res.skipped)} skipped",
+        title=f"{_title(res)}: {len(res.index)} configurations, {len(res.skipped)} skipped",
     )
+
+
+def _budget_order(res: RunResult) -> list[tuple[EstimatorSpec, str]]:
+    """The budget rows: exact continuous, exact hole-to-hole, then the readings with the
+    continuous and the discrete length model, all in the spec's basis with every channel."""
+    label = {
+        ("exact continuous", "continuous"): "modal truncation (exact continuous-routing lengths)",
+        ("exact hole-to-hole", "continuous"): "+ straight hole-to-hole string segments (MuJoCo)",
+        ("reading", "continuous"): "+ encoder quantisation and noise (what the robot reports)",
+        ("reading", "discrete"): "same readings, hole-to-hole length model",
+    }
+    out = []
+    for key in label:
+        for e in res.estimators:
+            if e.basis is None and e.channels == "all" and (e.data, e.length_model) == key:
+                out.append((e, label[key]))
+                break
+    return out
 
 
 def budget_table(res: RunResult) -> str:
     summ = res.summary()
-    order = [
-        ("truncation only", "modal truncation (exact continuous-routing lengths)"),
-        ("+ hole-to-hole strings", "+ straight hole-to-hole string segments (MuJoCo)"),
-        ("strings", "+ encoder quantisation and noise (what the robot reports)"),
-        ("strings, hole-to-hole", "same readings, hole-to-hole length model"),
-    ]
-    rows = []
-    for key, label in order:
-        if key in summ:
-            rows.append(
-                [label]
-                + [
-                    f"{summ[key][m]['mean']:.3g} ({summ[key][m]['max']:.3g})"
-                    for m in ("p_e(L)", "theta_e(L)")
-                ]
-            )
-    return format_table(["error budget, end disk", "p_e(L) mm", "theta_e(L) deg"], rows)
-
-
-def write_outputs(res: RunResult, out: Path) -> list[Path]:
-    """``<out>.json`` (summary) and ``<out>.csv`` (one row per configuration), atomically."""
-    out = Path(out)
-    doc = res.to_doc()
-    buf = io.StringIO()
-    w = csv.writer(buf)
-    names = res.estimators + res.budget
-    w.writerow(
-        ["index", "label", "group"]
-        + [f"{n}|{m}" for n in names for m in METRICS]
-        + [f"{n}|converged" for n in names]
+    rows = [[lab] + [_cell(summ[e.key], j) for j in (0, 2)] for e, lab in _budget_order(res)]
+    return format_table(
+        [f"error budget, end disk ({_title(res)})", "p_e(L) mm", "theta_e(L) deg"], rows
     )
-    for r in res.rows:
-        w.writerow(
-            [r["index"], r["label"], r["group"]]
-            + [f"{x:.6g}" for n in names for x in r["errors"][n]]
-            + [int(r["converged"][n]) for n in names]
-        )
+
+
+def write_outputs(res: RunResult, out, stem: str = "results") -> list:
+    """``<stem>.csv`` and ``<stem>.json`` into the run directory ``out`` (a
+    :class:`tools.output.RunDir` or a plain folder for tests); the JSON carries the CSV's
+    sha256 so a reader can tell a pair from different runs apart."""
+    from .output import RunDir, to_json
+
+    text = res.to_csv()
+    doc = res.to_doc()
+    doc["csv"] = {"file": f"{stem}.csv", "sha256": hashlib.sha256(text.encode()).hexdigest()}
+    if isinstance(out, RunDir):
+        return [out.write(f"{stem}.csv", text), out.write(f"{stem}.json", to_json(doc))]
+    from pathlib import Path
+
+    from models.fileio import atomic_write
+
+    out = Path(out)
     return [
-        atomic_write(out.with_suffix(".json"), to_json(doc)),
-        atomic_write(out.with_suffix(".csv"), buf.getvalue()),
+        atomic_write(out / f"{stem}.csv", text),
+        atomic_write(out / f"{stem}.json", to_json(doc)),
     ]

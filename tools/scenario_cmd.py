@@ -1,16 +1,24 @@
-"""``stringsense scenario NAME``: run a scenario, print the paper's error table and budget,
-write results (JSON + CSV) and optionally a rerun recording, all written whole or not at all."""
+"""``stringsense scenario NAME``: run a scenario, print the paper's error table and budget, and
+publish the results as one run folder (``out/<scenario>/``: ``manifest.json``, per routing a
+JSON summary and a CSV with one row per configuration, optionally rerun recordings and
+figures), written whole or not at all (:class:`tools.output.RunDir`)."""
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
+import json
+import time
 from pathlib import Path
 
 from models.presets import PRESETS, preset
 
-from .output import emit, format_table
-from .runner import budget_table, error_table, run_scenario, write_outputs
+from .estimators import scenario_estimators, slug
+from .output import RunDir, code_version, emit, format_table, machine, sha256_file, sha256_text
+from .runner import RunResult, budget_table, error_table, run_scenario, write_outputs
 from .scenarios import SCENARIOS, get_scenario
+
+IN_RUN_FOLDER = "<run folder>"
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -28,14 +36,22 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         "--noise", type=float, default=None, help="encoder noise std, m; None keeps the preset's"
     )
     p.add_argument("--no-noise", action="store_true", help="read the encoders without noise")
+    p.add_argument("--every", type=int, default=1, help="run every N-th configuration only")
     p.add_argument("--limit", type=int, default=None, help="only the first N configurations")
     p.add_argument("--seed", type=int, default=0, help="encoder noise seed")
-    p.add_argument("--save", type=Path, default=None, help="write a rerun recording (.rrd)")
+    p.add_argument(
+        "--save",
+        nargs="?",
+        const=IN_RUN_FOLDER,
+        default=None,
+        metavar="PATH.rrd",
+        help="write rerun recordings: into the run folder, or to PATH.rrd (one per routing)",
+    )
     p.add_argument(
         "--out",
         type=Path,
         default=None,
-        help="results path without suffix (default out/<scenario>)",
+        help="run folder (default out/<scenario>, with the routing or string count if given)",
     )
     p.add_argument("--plot", action="store_true", help="also write error histograms (PNG)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
@@ -48,131 +64,260 @@ ROUTINGS = {
 }
 
 
-def routing_table(docs: list[dict], routings) -> str:
-    """Paper Tables IV / VI: one column per routing (and its hole-to-hole model), then the
-    actuation-only baseline; mean (max), mm and degrees."""
-    k = docs[0]["intermediate_disk"]
+def routing_table(results: list[RunResult]) -> str:
+    """Paper Tables IV / VI: per routing the paper's model, its hole-to-hole twin and the
+    comparison basis (continuous model), then the actuation-only baseline; mean (max), mm and
+    degrees.  Columns are chosen by the estimators' fields, not their labels."""
+    k = results[0].intermediate_disk
     cols = []
-    for d, r in zip(docs, routings, strict=True):
-        cols += [
-            (f"{r} routing", d["errors"]["strings"]),
-            (f"{r}, hole-to-hole model", d["errors"]["strings, hole-to-hole"]),
-        ]
-        cols += [  # the comparison basis with the paper's continuous model
-            (f"{r}, {n.removeprefix('strings, ')}", e)
-            for n, e in d["errors"].items()
-            if n.startswith("strings, ") and "hole-to-hole" not in n
-        ]
-    if "actuation only" in docs[0]["errors"]:
-        cols.append(("w/o passive strings", docs[0]["errors"]["actuation only"]))
+    for res in results:
+        r = res.meta.get("routing") or res.meta.get("variant")
+        summ = res.summary()
+        for e in res.estimators:
+            if e.data != "reading" or e.channels != "all":
+                continue
+            if e.basis is not None and e.length_model != "continuous":
+                continue
+            label = f"{r} routing" if e.role == "primary" else f"{r}, {e.label}"
+            cols.append((label, summ[e.key]))
+    base = [e for e in results[0].estimators if e.channels == "actuation"]
+    if base:
+        cols.append(("w/o passive strings", results[0].summary()[base[0].key]))
     rows = []
     for m in ("p_e(L)", "p_e(s_k)", "theta_e(L)", "theta_e(s_k)"):
+        f = 1e3 if m.startswith("p") else 180 / 3.141592653589793
         rows.append(
             [m.replace("s_k", f"s_{k}")]
-            + [f"{e[m]['mean']:.3g} ({e[m]['max']:.3g})" for _, e in cols]
+            + [f"{f * e[m]['mean']:.3g} ({f * e[m]['max']:.3g})" for _, e in cols]
         )
+    names = ", ".join(str(res.meta.get("routing")) for res in results)
     return format_table(
         ["mean (max)", *[c for c, _ in cols]],
         rows,
-        title="the paper's table: errors in mm and deg, per routing",
+        title=f"the paper's table: errors in mm and deg, per routing ({names})",
     )
 
 
-def _run_one(sc, args, out: Path, save: Path | None):
-    recorder = None
-    if save is not None:
-        from .recording import Recorder
-
-        recorder = Recorder(save, sc.name)
-    try:
-        res = run_scenario(
-            sc,
-            noise=not args.no_noise,
-            noise_std=args.noise,
-            seed=args.seed,
-            limit=args.limit,
-            progress=not args.quiet and not args.json,
-            recorder=recorder,
-        )
-    except BaseException:
-        if recorder is not None:
-            recorder.close(keep=False)
-        raise
-    files = write_outputs(res, out)
-    if recorder is not None:
-        files.append(recorder.close())
-    if args.plot:
-        from .figures import histograms
-
-        files += histograms(res, out, sc.spec.char_length)
-    return res, files
-
-
-def run(args: argparse.Namespace) -> int:
+def _variants(args) -> tuple[list[tuple[str, object, str | None]], bool]:
+    """[(file stem, scenario, routing label)] and whether it is the Fig. 7 strings sweep."""
     kwargs = {}
     if args.routing is not None:
         kwargs["routing"] = args.routing
     if args.strings is not None:
         kwargs["strings"] = args.strings
-    if args.limit is not None and args.limit < 1:
-        raise ValueError(f"--limit: must be >= 1, got {args.limit}")
-    if args.save is not None and args.save.suffix != ".rrd":
-        raise ValueError(f"--save: a rerun recording ends in .rrd, got {args.save}")
     sweep = args.name == "planar-wrenches" and args.strings is None
     routings = ROUTINGS.get(args.name) if args.routing is None else None
     if sweep:  # Fig. 7: the same wrenches with 1, 2, 3 and 4 strings
-        scenarios = [get_scenario(args.name, strings=p) for p in (1, 2, 3, 4)]
+        out = [(f"p{p}", get_scenario(args.name, strings=p), None) for p in (1, 2, 3, 4)]
     elif routings:  # the paper's tables compare both optimised routings
-        scenarios = [get_scenario(args.name, routing=r) for r in routings]
+        out = [(slug(r), get_scenario(args.name, routing=r), r) for r in routings]
     else:
         try:
-            scenarios = [get_scenario(args.name, **kwargs)]
+            sc = get_scenario(args.name, **kwargs)
         except TypeError:
             raise ValueError(f"{args.name}: does not take {sorted(kwargs)}") from None
+        stem = slug(args.routing) if args.routing else (f"p{args.strings}" if args.strings else "")
+        out = [(stem or "results", sc, args.routing)]
     if args.preset is not None:
         spec = preset(args.preset)
-        sc = scenarios[0]
-        if spec.actuation.mode != sc.spec.actuation.mode or len(spec.lines) != len(sc.spec.lines):
-            raise ValueError(f"--preset: {args.preset} is not actuated like {sc.spec.name}")
-        sc.spec = spec
-    base = args.out or Path("out") / scenarios[0].name
-    docs, texts, files = [], [], []
-    for k, sc in enumerate(scenarios):
-        suffix = (
-            f"_p{k + 1}" if sweep else (f"_{routings[k].replace(' ', '_')}" if routings else "")
-        )
-        save = None
-        if args.save is not None:
-            save = args.save.with_name(args.save.stem + suffix + ".rrd")
-        res, f = _run_one(sc, args, Path(str(base) + suffix), save)
-        files += f
-        doc = res.to_doc()
-        docs.append(doc)
-        texts += [
-            error_table(res),
-            budget_table(res),
-            f"estimation {doc['estimation_ms_mean']:.3f} ms per configuration; "
-            f"skipped {[s['index'] for s in res.skipped]}",
-        ]
-    out_doc = docs[0] if len(docs) == 1 else {"runs": docs}
-    if routings:
-        texts.append(routing_table(docs, routings))
-    if sweep:
-        from .figures import FIG7, strings_sweep
+        for _, sc, _ in out:
+            if spec.actuation.mode != sc.spec.actuation.mode or len(spec.lines) != len(
+                sc.spec.lines
+            ):
+                raise ValueError(f"--preset: {args.preset} is not actuated like {sc.spec.name}")
+            sc.spec = spec
+    return out, sweep
 
-        means = {k + 1: d["errors"]["strings"]["p_e(L) %L"]["mean"] for k, d in enumerate(docs)}
-        rows = [(p, means[p], FIG7[p]) for p in sorted(means)]
-        texts.append(
-            format_table(
-                ["strings p", "mean tip error % of L", "paper Fig. 7"],
-                rows,
-                title="tip error against the number of strings",
-            )
-        )
-        out_doc["fig7"] = {str(p): {"testbed": means[p], "paper": FIG7[p]} for p in means}
-        if args.plot:
-            files.append(strings_sweep(means, base))
-    out_doc["files"] = [str(f) for f in files]
-    texts.append("wrote " + ", ".join(out_doc["files"]))
+
+def default_out(args) -> Path:
+    """out/<scenario>, plus the routing or string count when one was chosen, so runs of
+    different routings never share a folder."""
+    p = Path(args.name)
+    name = p.stem if p.suffix == ".toml" else args.name
+    if args.routing is not None:
+        name += "_" + slug(args.routing)
+    if args.strings is not None:
+        name += f"_p{args.strings}"
+    if args.preset is not None:
+        name += f"_{args.preset}"
+    return Path("out") / name
+
+
+def provenance(sc, routing: str | None, args, version: str) -> dict:
+    """What produced a result: routing, noise, seed, robot (and its files' hashes), the
+    configuration selection and the code version."""
+    spec = sc.spec
+    noise_std = spec.encoder.noise if args.noise is None else float(args.noise)
+    robot = {"name": spec.name, "spec_sha256": sha256_text(spec.to_toml())}
+    if args.preset is not None:
+        robot["preset"] = args.preset
+    for key in ("robot_file", "scenario_file"):
+        if key in sc.source:
+            f = Path(sc.source[key])
+            robot_key = "file" if key == "robot_file" else None
+            entry = {"path": str(f.resolve()), "sha256": sha256_file(f)}
+            if robot_key:
+                robot["file"] = entry
+            else:
+                robot["scenario_file"] = entry
+    return {
+        "routing": routing,
+        "noise": {
+            "enabled": not args.no_noise,
+            "std_m": noise_std if not args.no_noise else 0.0,
+            "quantisation_m": spec.encoder.resolution,
+            "seed": args.seed,
+        },
+        "robot_source": robot,
+        "selection": {"every": args.every, "limit": args.limit},
+        "code_version": version,
+    }
+
+
+def _run_id(variants, args, version: str) -> str:
+    """A content id of the run's inputs: re-running the same inputs on the same code gives the
+    same id (and bit-identical result files); any other input gives another."""
+    doc = {
+        "name": args.name,
+        "version": version,
+        "noise": [args.noise, args.no_noise, args.seed],
+        "selection": [args.every, args.limit],
+        "variants": [
+            {
+                "stem": stem,
+                "routing": routing,
+                "spec": sc.spec.to_toml(),
+                "steps": [dataclasses.asdict(s) for s in sc.steps],
+                "estimators": [e.to_dict() for e in scenario_estimators(sc)],
+                "intermediate_disk": sc.intermediate_disk,
+            }
+            for stem, sc, routing in variants
+        ],
+    }
+    return sha256_text(json.dumps(doc, sort_keys=True, default=str))[:16]
+
+
+def run(args: argparse.Namespace) -> int:
+    if args.limit is not None and args.limit < 1:
+        raise ValueError(f"--limit: must be >= 1, got {args.limit}")
+    if args.every < 1:
+        raise ValueError(f"--every: must be >= 1, got {args.every}")
+    save = args.save
+    if save not in (None, IN_RUN_FOLDER) and Path(save).suffix != ".rrd":
+        raise ValueError(f"--save: a rerun recording ends in .rrd, got {save}")
+    variants, sweep = _variants(args)
+    target = args.out or default_out(args)
+    version = code_version()
+    run_id = _run_id(variants, args, version)
+    t_start = time.time()
+    results: list[RunResult] = []
+    texts: list[str] = []
+    outside = []  # recordings written beside the run folder, published after it
+    recorders = []
+    timings: dict = {"run_id": run_id, "machine": machine(), "variants": {}, "recordings": {}}
+    with RunDir(target) as rd:
+        try:
+            for stem, sc, routing in variants:
+                recorder = None
+                if save is not None:
+                    from .recording import Recorder
+
+                    if save == IN_RUN_FOLDER:
+                        path = rd.file(f"{stem}.rrd", volatile=True)
+                    else:
+                        s = Path(save)
+                        path = s if len(variants) == 1 else s.with_name(f"{s.stem}_{stem}.rrd")
+                    recorder = Recorder(path, f"{sc.name} ({routing or stem})")
+                    recorders.append(recorder)
+                    if save != IN_RUN_FOLDER:
+                        outside.append(recorder)
+                meta = {"run_id": run_id, "variant": stem}
+                meta.update(provenance(sc, routing, args, version))
+                res = run_scenario(
+                    sc,
+                    noise=not args.no_noise,
+                    noise_std=args.noise,
+                    seed=args.seed,
+                    limit=args.limit,
+                    every=args.every,
+                    progress=not args.quiet,
+                    recorder=recorder,
+                    meta=meta,
+                )
+                results.append(res)
+                write_outputs(res, rd, stem)
+                if recorder is not None and save == IN_RUN_FOLDER:
+                    recorder.close()
+                if args.plot:
+                    from .figures import histograms
+
+                    histograms(res, rd.file(f"{stem}_hist.png"), sc.spec.char_length)
+                timings["variants"][stem] = res.timings()
+                t = res.timings()["primary_estimate_ms_mean"]
+                texts += [
+                    error_table(res),
+                    budget_table(res),
+                    (f"estimation {t:.3f} ms per configuration; " if t is not None else "")
+                    + f"skipped {[s['index'] for s in res.skipped]}",
+                ]
+            extra: dict = {}
+            if len(results) > 1 and not sweep:
+                texts.append(routing_table(results))
+            if sweep:
+                from .figures import FIG7, strings_sweep
+
+                means = {
+                    int(r.meta["variant"][1:]): 100 * r.summary()["strings"]["p_e(L)/L"]["mean"]
+                    for r in results
+                }
+                rows = [(p, means[p], FIG7[p]) for p in sorted(means)]
+                texts.append(
+                    format_table(
+                        ["strings p", "mean tip error % of L", "paper Fig. 7"],
+                        rows,
+                        title="tip error against the number of strings",
+                    )
+                )
+                extra["fig7"] = {
+                    str(p): {"testbed_pct": means[p], "paper_pct": FIG7[p]} for p in means
+                }
+                rd.write("fig7.json", json.dumps(extra["fig7"], indent=2) + "\n")
+                if args.plot:
+                    strings_sweep(means, rd.file("fig7_strings.png"))
+            timings["wall_s"] = time.time() - t_start
+            timings["started_utc"] = time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime(t_start))
+            # recordings are not reproducible byte for byte (rerun stamps its rows with the
+            # wall clock), so their hashes live here, beside the timings
+            for name in sorted(n for n in rd.files if n.endswith(".rrd")):
+                timings["recordings"][name] = sha256_file(rd.path / name)
+            rd.write("timings.json", json.dumps(timings, indent=2) + "\n", volatile=True)
+            manifest = {
+                "format": "stringsense.run/1",
+                "run_id": run_id,
+                "scenario": args.name,
+                "code_version": version,
+                "variants": [
+                    {"stem": stem, "routing": routing, "scenario": sc.name}
+                    for stem, sc, routing in variants
+                ],
+            }
+            rd.commit(manifest)
+        except BaseException:
+            for rec in recorders:
+                rec.close(keep=False)
+            raise
+    files = [str(rd.published(n)) for n in sorted(rd.files)] + [str(target / RunDir.MANIFEST)]
+    for rec in outside:
+        p = rec.close()
+        if p is not None:
+            files.append(str(p))
+    docs = [r.to_doc() for r in results]
+    out_doc = docs[0] if len(docs) == 1 else {"runs": docs}
+    out_doc = {**out_doc, **extra}
+    out_doc["run_id"] = run_id
+    out_doc["run_dir"] = str(target)
+    out_doc["timings"] = timings
+    out_doc["files"] = files
+    texts.append(f"wrote {target}/ (run {run_id}): " + ", ".join(Path(f).name for f in files))
     emit(out_doc, "\n\n".join(texts), args.json)
     return 0

@@ -52,6 +52,8 @@ class Scenario:
     variants: list[Scenario] = field(default_factory=list)  # e.g. the other routing
     # a second basis for the strings estimate, reported beside the spec's (label, basis)
     compare_basis: tuple[str, BasisSpec] | None = None
+    # where it came from: {"scenario_file": path, "robot_file": path} for a user scenario
+    source: dict = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         n = len(self.spec.disks)
@@ -314,9 +316,11 @@ def load_scenario_file(path: Path) -> Scenario:
         raise ValueError(f"{path}: unknown key(s) {unknown}; allowed: {sorted(allowed)}")
     if ("preset" in data) == ("robot" in data):
         raise ValueError(f"{path}: give exactly one of preset = ... or robot = ...")
+    source = {"scenario_file": str(path)}
     if "preset" in data:
         spec = preset(data["preset"])
     else:
+        source["robot_file"] = str(Path(path).parent / data["robot"])
         spec = RobotSpec.load(Path(path).parent / data["robot"])
     steps = []
     for i, st in enumerate(data.get("steps", [])):
@@ -352,4 +356,5 @@ def load_scenario_file(path: Path) -> Scenario:
         baseline_orders=tuple(orders) if orders else None,
         baseline_kind=data.get("baseline_kind", "chebyshev"),
         compare_basis=compare,
+        source=source,
     )

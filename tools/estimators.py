@@ -1,0 +1,149 @@
+"""Estimator specs: what the scenario runner estimates, and from which data.
+
+An :class:`EstimatorSpec` names one estimate of the shape: which measured channels it uses
+(strings and actuation, or actuation only), which basis (the spec's or another), which
+length model (the paper's continuous routing, eq. 12, or the hole-to-hole polyline), and which
+data it is fed (the encoder readings, or the exact lengths of the error budget).  Logic keys
+on these fields; ``label`` is display text only and ``key`` the stable identifier in files,
+JSON documents and recording entity paths.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from models.spec import BasisSpec, RobotSpec
+from sensing import SensingModel
+
+CHANNELS = ("all", "actuation")
+LENGTH_MODELS = ("continuous", "discrete")
+DATA = ("reading", "exact continuous", "exact hole-to-hole")
+ROLES = ("primary", "estimate", "baseline", "budget")
+
+
+@dataclass(frozen=True)
+class EstimatorSpec:
+    """One estimate per configuration (paper eq. 16), warm-started from its previous one.
+
+    key: identifier (letters, digits, ``_``); label: display text; channels: "all" (strings
+    then actuation) or "actuation" (tendons or capstans only: the paper's baseline);
+    length_model: "continuous" (eq. 12) or "discrete" (straight segments hole to hole);
+    basis: None for the spec's own basis; data: "reading" (what the encoders report) or the
+    error budget's "exact continuous" / "exact hole-to-hole" lengths on the simulated shape;
+    role: "primary" (the paper's model: timed, drawn with its disks and uncertainty),
+    "estimate", "baseline" or "budget".
+    """
+
+    key: str
+    label: str
+    channels: str = "all"
+    length_model: str = "continuous"
+    basis: BasisSpec | None = None
+    data: str = "reading"
+    role: str = "estimate"
+
+    def __post_init__(self) -> None:
+        if not self.key or not all(ch.isalnum() or ch == "_" for ch in self.key):
+            raise ValueError(f"key: letters, digits and '_' only, got {self.key!r}")
+        for name, allowed in (
+            ("channels", CHANNELS),
+            ("length_model", LENGTH_MODELS),
+            ("data", DATA),
+            ("role", ROLES),
+        ):
+            if getattr(self, name) not in allowed:
+                raise ValueError(f"{name}: one of {allowed}, got {getattr(self, name)!r}")
+        if self.data != "reading" and self.channels != "all":
+            raise ValueError("data: the error budget's exact lengths need channels = 'all'")
+
+    def to_dict(self) -> dict:
+        d = dataclasses.asdict(self)
+        d["basis"] = None if self.basis is None else self.basis.to_dict()
+        return d
+
+    def build(self, spec: RobotSpec, base: SensingModel | None = None) -> SensingModel:
+        """The SensingModel of this estimator on ``spec``.  The hole-to-hole twin is made from
+        the continuous model by replacing only the routing, so it keeps its quadrature,
+        Magnus order and steps; ``base`` is a continuous model to derive it from."""
+        if base is None:
+            basis = None if self.basis is None else self.basis.make(spec.length)
+            base = spec.sensing_model(use_strings=self.channels == "all", basis=basis)
+        if self.length_model == "discrete":
+            return dataclasses.replace(base, routing="discrete", holes=tuple(spec.disks))
+        return base
+
+
+def slug(text: str) -> str:
+    """An identifier from display text: "eq. 52 basis" -> "eq_52_basis"."""
+    out = "".join(ch if ch.isalnum() else "_" for ch in text.replace("+", "plus"))
+    return "_".join(p for p in out.split("_") if p).lower()
+
+
+def paper_estimators(
+    compare_basis: tuple[str, BasisSpec] | None = None,
+    baseline: BasisSpec | None = None,
+) -> list[EstimatorSpec]:
+    """The runner's default list: the paper's model and its hole-to-hole twin, the same pair
+    in a second basis when given, the actuation-only baseline when given, and the error
+    budget (the paper's model fed exact continuous-routing and exact hole-to-hole lengths)."""
+    ests = [
+        EstimatorSpec("strings", "strings", role="primary"),
+        EstimatorSpec("strings_hole_to_hole", "hole-to-hole model", length_model="discrete"),
+    ]
+    if compare_basis is not None:
+        label, b = compare_basis
+        tag = slug(label)
+        ests += [
+            EstimatorSpec(f"strings_{tag}", label, basis=b),
+            EstimatorSpec(
+                f"strings_hole_to_hole_{tag}",
+                f"hole-to-hole model, {label}",
+                length_model="discrete",
+                basis=b,
+            ),
+        ]
+    if baseline is not None:
+        ests.append(
+            EstimatorSpec(
+                "actuation_only",
+                "actuation only",
+                channels="actuation",
+                basis=baseline,
+                role="baseline",
+            )
+        )
+    ests += [
+        EstimatorSpec(
+            "truncation_only",
+            "modal truncation (exact continuous-routing lengths)",
+            data="exact continuous",
+            role="budget",
+        ),
+        EstimatorSpec(
+            "plus_hole_to_hole_strings",
+            "+ straight hole-to-hole string segments (MuJoCo)",
+            data="exact hole-to-hole",
+            role="budget",
+        ),
+    ]
+    return ests
+
+
+def scenario_estimators(sc) -> list[EstimatorSpec]:
+    """The default estimator list of a :class:`tools.scenarios.Scenario` (its optional
+    comparison basis and actuation-only baseline orders)."""
+    baseline = None
+    if sc.baseline_orders is not None:
+        baseline = BasisSpec(sc.baseline_kind, tuple(sc.baseline_orders))
+    return paper_estimators(sc.compare_basis, baseline)
+
+
+def check_keys(ests: Sequence[EstimatorSpec]) -> None:
+    keys = [e.key for e in ests]
+    dup = sorted({k for k in keys if keys.count(k) > 1})
+    if dup:
+        raise ValueError(f"estimators: duplicate key(s) {dup}")
+    if sum(e.role == "primary" for e in ests) != 1:
+        raise ValueError("estimators: exactly one must have role 'primary'")
