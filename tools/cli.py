@@ -4,16 +4,36 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import os
+import signal
 import sys
+import threading
 from importlib.metadata import PackageNotFoundError, version
+
+# headless offscreen rendering (``stringsense render``); MuJoCo picks its GL backend when it is
+# first imported, which the subcommand modules below do, so this has to come first
+os.environ.setdefault("MUJOCO_GL", "egl")
 
 # name -> (module under tools, one-line help).  A module gives add_arguments(p) and run(args).
 COMMANDS: dict[str, tuple[str, str]] = {
     "demo": ("tools.demo", "run the default job on the default preset and print its table"),
     "scenario": ("tools.scenario_cmd", "run a shape-sensing scenario and print the paper's tables"),
     "bench": ("tools.bench", "run a benchmark suite and print medians beside their baselines"),
-    "export-models": ("tools.export_models", "write the presets' MuJoCo folders (models/<preset>)"),
+    "export-models": (
+        "tools.export_models",
+        "write the presets' (or a TOML robot's) MuJoCo folders (models/<preset>)",
+    ),
+    "render": ("tools.render", "render a preset or a TOML robot to a PNG (headless, offscreen)"),
 }
+
+
+class Terminated(BaseException):
+    """SIGTERM, raised in the main thread so that every ``with`` and ``finally`` block runs
+    (temporary run folders and recordings are removed) before the process exits."""
+
+
+def _on_sigterm(signum, frame):
+    raise Terminated()
 
 
 def _version() -> str:
@@ -43,12 +63,26 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
+    """Run one subcommand: its exit code; 2 for a bad input or a failed run (the message
+    names the argument), 143 after SIGTERM (partial outputs removed)."""
     args = build_parser().parse_args(argv)
+    old = None
+    if threading.current_thread() is threading.main_thread():
+        old = signal.signal(signal.SIGTERM, _on_sigterm)
     try:
         return int(importlib.import_module(args._module).run(args) or 0)
     except (ValueError, RuntimeError) as exc:
         print(f"stringsense {args.command}: error: {exc}", file=sys.stderr)
         return 2
+    except Terminated:
+        print(
+            f"stringsense {args.command}: terminated (SIGTERM); nothing was published",
+            file=sys.stderr,
+        )
+        return 128 + signal.SIGTERM
+    finally:
+        if old is not None:
+            signal.signal(signal.SIGTERM, old)
 
 
 if __name__ == "__main__":  # pragma: no cover

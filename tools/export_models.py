@@ -1,29 +1,62 @@
-"""``stringsense export-models``: write (or check) the menagerie-style preset folders."""
+"""``stringsense export-models``: write (or check) the menagerie-style preset folders, or the
+folder of a user's TOML robot (``--robot FILE``)."""
 
 from __future__ import annotations
 
 import argparse
 from pathlib import Path
 
-from models.export import MODELS_DIR, export, stale
+from models.export import MODELS_DIR, export, export_robot, stale, stale_robot
 from models.presets import PRESETS
 
 from .output import emit
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--out", type=Path, default=MODELS_DIR, help="folder to write the presets to")
+    p.add_argument(
+        "--out",
+        type=Path,
+        default=None,
+        help=f"folder to write to (default {MODELS_DIR} for presets, the TOML's folder for "
+        "--robot)",
+    )
     p.add_argument("--preset", action="append", choices=sorted(PRESETS), help="only these presets")
+    p.add_argument(
+        "--robot",
+        type=Path,
+        action="append",
+        default=None,
+        help="a RobotSpec TOML file: writes <out>/<name>/{robot.toml, robot.xml, scene.xml, "
+        "README.md}",
+    )
     p.add_argument("--check", action="store_true", help="only report stale files; exit 1 if any")
     p.add_argument("--json", action="store_true", help="print one JSON document instead")
 
 
 def run(args: argparse.Namespace) -> int:
+    if args.robot and args.preset:
+        raise ValueError("--robot and --preset: give one or the other")
+    for r in args.robot or []:
+        if r.suffix != ".toml" or not r.exists():
+            raise ValueError(f"--robot: a RobotSpec .toml file that exists, got {r}")
+    if args.robot:
+
+        def out_of(r: Path) -> Path:
+            return args.out if args.out is not None else r.parent
+
+        if args.check:
+            bad = [p for r in args.robot for p in stale_robot(r, out_of(r))]
+        else:
+            written = [p for r in args.robot for p in export_robot(r, out_of(r))]
+    else:
+        out = args.out if args.out is not None else MODELS_DIR
+        if args.check:
+            bad = stale(out, args.preset)
+        else:
+            written = export(out, args.preset)
     if args.check:
-        bad = stale(args.out, args.preset)
         text = "up to date" if not bad else "stale: " + ", ".join(bad)
         emit({"stale": bad}, text, args.json)
         return 1 if bad else 0
-    written = export(args.out, args.preset)
     emit({"written": [str(p) for p in written]}, "\n".join(str(p) for p in written), args.json)
     return 0
