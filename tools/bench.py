@@ -1,11 +1,21 @@
 """``stringsense bench SUITE``: throughputs as medians, each next to a baseline run in the
-same process (these machines are shared and noisy, so no absolute timing is asserted)."""
+same process (these machines are shared and noisy, so no test asserts a timing).
+
+The framework: a suite is a function ``(repeats, quick) -> dict`` whose document lists its
+:class:`Goal` s under ``"goals"``, and optionally a text function for its tables.  Register
+one with a single line, ``SUITES["envs"] = Suite(bench_envs, envs_text)`` (or the
+:func:`suite` decorator).  :func:`run` prints the machine (nproc, CPU model, load before and
+after), the suite's tables, then every goal with PASS or FAIL, ratios to an in-run baseline
+first; it exits 1 when a goal is missed (``--no-fail`` only reports).
+"""
 
 from __future__ import annotations
 
 import argparse
+import operator
 import time
 from collections.abc import Callable
+from dataclasses import asdict, dataclass
 
 import numpy as np
 from scipy.optimize import least_squares
@@ -13,7 +23,77 @@ from scipy.optimize import least_squares
 from sensing import AdmissibleWorkspace
 from sensing.paper import HELICAL_DISKS, HELICAL_LENGTH, bellows_segment, helical_segment
 
-from .output import emit, format_table
+from .output import emit, format_table, machine
+
+# the kinds of goal, in the order they are printed: ratios to a baseline run in the same
+# process come first because they carry over between machines; absolute rates do not
+GOAL_KINDS = ("ratio", "accuracy", "absolute")
+_OPS = {">=": operator.ge, "<=": operator.le, ">": operator.gt, "<": operator.lt}
+
+
+@dataclass(frozen=True)
+class Goal:
+    """One goal: ``value op target`` (e.g. 21.3 >= 20 for a ratio to scipy).
+
+    kind: "ratio" (to an in-run baseline), "accuracy" (an error bound), or "absolute" (a rate
+    or time on this machine: see the machine line printed beside it)."""
+
+    name: str
+    value: float
+    target: float
+    op: str = ">="
+    unit: str = ""
+    kind: str = "ratio"
+
+    def __post_init__(self) -> None:
+        if self.op not in _OPS:
+            raise ValueError(f"goal {self.name}: op must be one of {sorted(_OPS)}, got {self.op}")
+        if self.kind not in GOAL_KINDS:
+            raise ValueError(f"goal {self.name}: kind must be one of {GOAL_KINDS}")
+
+    @property
+    def passed(self) -> bool:
+        v = float(self.value)
+        return bool(np.isfinite(v) and _OPS[self.op](v, float(self.target)))
+
+    def to_dict(self) -> dict:
+        return {**asdict(self), "passed": self.passed}
+
+
+@dataclass(frozen=True)
+class Suite:
+    """A benchmark suite: ``fn(repeats=, quick=) -> dict`` with ``"goals"``: [Goal], and an
+    optional ``text(doc) -> str`` for its own tables."""
+
+    fn: Callable[..., dict]
+    text: Callable[[dict], str] | None = None
+
+
+def goals_table(goals: list[Goal]) -> str:
+    order = sorted(goals, key=lambda g: GOAL_KINDS.index(g.kind))
+    rows = [
+        (
+            g.name,
+            "PASS" if g.passed else "FAIL",
+            g.kind,
+            f"{g.value:.4g} {g.unit}".strip(),
+            f"{g.op} {g.target:.4g} {g.unit}".strip(),
+        )
+        for g in order
+    ]
+    n_fail = sum(not g.passed for g in goals)
+    return format_table(
+        ["goal", "result", "kind", "measured", "target"],
+        rows,
+        title=f"goals: {len(goals) - n_fail} of {len(goals)} met",
+    )
+
+
+def machine_line(before: dict, after: dict) -> str:
+    return (
+        f"machine: {before['nproc']} cores, {before['cpu']}; load (1, 5, 15 min) "
+        f"{before['load_1_5_15']} before, {after['load_1_5_15']} after"
+    )
 
 
 def median_rate(fn: Callable[[], int], repeats: int, min_time: float = 0.05) -> float:
@@ -166,6 +246,44 @@ def bench_sensing(repeats: int = 7, quick: bool = False) -> dict:
             "constant_batched_vs_per_call": rows["constant_batched"] / rows["constant_per_call"],
         },
         "constant_roundtrip_max_abs_error": const_err,
+        "goals": [
+            Goal(
+                "warm single solve vs scipy least_squares (FD), paired",
+                paired["warm"],
+                20,
+                unit="x",
+            ),
+            Goal(
+                "cold single solve vs scipy least_squares (FD), paired",
+                paired["cold"],
+                20,
+                unit="x",
+            ),
+            Goal(
+                "constant-J_lc round trip, max |c - c_true|",
+                const_err,
+                1e-9,
+                "<",
+                "1/m",
+                "accuracy",
+            ),
+            Goal("8-mode solve, warm start", rows["solve_warm"], 2000, unit="/s", kind="absolute"),
+            Goal("8-mode solve, cold start", rows["solve_cold"], 500, unit="/s", kind="absolute"),
+            Goal(
+                "forward kinematics, 100 frames",
+                rows["fk_100_frames"],
+                5000,
+                unit="/s",
+                kind="absolute",
+            ),
+            Goal(
+                "constant-J_lc solve, batched",
+                rows["constant_batched"],
+                1e7,
+                unit="shapes/s",
+                kind="absolute",
+            ),
+        ],
     }
 
 
@@ -214,20 +332,20 @@ def _sensing_text(doc: dict) -> str:
             "constant_batched_vs_per_call",
         ),
     ]
-    rows = [(name, r[k], goal, bname, r[bk], q[rk]) for name, k, goal, bname, bk, rk in spec]
+    rows = [(name, q[rk], bname, r[k], r[bk], goal) for name, k, goal, bname, bk, rk in spec]
     rows.insert(
         4,
         (
             "forward kinematics, 100 frames",
-            r["fk_100_frames"],
-            ">= 5000",
-            "paper MATLAB",
-            45.0,
             q["fk_vs_paper_45Hz"],
+            "paper MATLAB",
+            r["fk_100_frames"],
+            45.0,
+            ">= 5000",
         ),
     )
     return format_table(
-        ["benchmark", "median /s", "goal", "baseline", "baseline /s", "ratio"],
+        ["benchmark", "ratio", "baseline", "median /s", "baseline /s", "goal /s"],
         rows,
         title=f"bench sensing (median of {doc['repeats']} runs; single solves and scipy run "
         "alternately, ratio = median of the paired ratios; goal >= 20x)",
@@ -360,7 +478,7 @@ def bench_runner(repeats: int = 7, quick: bool = False) -> dict:
     sc = soft_helical_loads()
     res = run_scenario(sc, limit=60 if quick else 240, progress=False)
     model = sc.spec.sensing_model()
-    Y = np.array([r["measured"] for r in res.rows])
+    Y = res.measured
     C = np.empty((len(Y), model.m))
 
     def ours():
@@ -388,10 +506,14 @@ def bench_runner(repeats: int = 7, quick: bool = False) -> dict:
         "suite": "runner",
         "repeats": repeats,
         "configurations": len(Y),
-        "in_run_ms_median": float(np.median(res.solve_ms)),
+        "in_run_ms_median": 1e3 * float(np.median(res.solve_s)),
         "estimation_ms_per_configuration": 1e3 / rate,
         "scipy_fd_ms_per_configuration": 1e3 / base,
         "speedup": rate / base,
+        "goals": [
+            Goal("estimation step vs scipy least_squares (FD)", rate / base, 1.0, ">", "x"),
+            Goal("estimation step per configuration", 1e3 / rate, 1.0, "<", "ms", "absolute"),
+        ],
     }
 
 
@@ -399,32 +521,68 @@ def _runner_text(doc: dict) -> str:
     return format_table(
         ["estimation step, soft-helical-loads", "value"],
         [
+            ("speed-up over scipy least_squares FD", doc["speedup"]),
             ("configurations", doc["configurations"]),
             ("ms per configuration (median of runs)", doc["estimation_ms_per_configuration"]),
             ("ms per solve inside the run (median)", doc["in_run_ms_median"]),
             ("scipy least_squares FD, ms per configuration", doc["scipy_fd_ms_per_configuration"]),
-            ("speed-up", doc["speedup"]),
         ],
         title=f"bench runner (median of {doc['repeats']} runs; goal < 1 ms)",
     )
 
 
-SUITES: dict[str, tuple[Callable[..., dict], Callable[[dict], str]]] = {
-    "sensing": (bench_sensing, _sensing_text),
-    "models": (bench_models, _models_text),
-    "runner": (bench_runner, _runner_text),
+# suite name -> Suite; one line registers another (``SUITES["envs"] = Suite(fn, text)``)
+SUITES: dict[str, Suite] = {
+    "sensing": Suite(bench_sensing, _sensing_text),
+    "models": Suite(bench_models, _models_text),
+    "runner": Suite(bench_runner, _runner_text),
 }
 
 
+def suite(name: str, text: Callable[[dict], str] | None = None):
+    """Decorator form: ``@suite("envs")`` above ``def bench_envs(repeats, quick) -> dict``."""
+
+    def register(fn: Callable[..., dict]) -> Callable[..., dict]:
+        SUITES[name] = Suite(fn, text)
+        return fn
+
+    return register
+
+
 def add_arguments(p: argparse.ArgumentParser) -> None:
-    p.add_argument("suite", choices=sorted(SUITES), help="which benchmark suite to run")
+    p.add_argument("suite", help="which benchmark suite to run: " + ", ".join(sorted(SUITES)))
     p.add_argument("--repeats", type=int, default=7, help="timed repeats; the median is reported")
     p.add_argument("--quick", action="store_true", help="smaller problem sizes (for tests)")
+    p.add_argument("--no-fail", action="store_true", help="exit 0 even when a goal is missed")
     p.add_argument("--json", action="store_true", help="print one JSON document instead")
 
 
+def run_suite(name: str, repeats: int = 7, quick: bool = False) -> tuple[dict, list[Goal]]:
+    """Run one registered suite; its document gains "machine", "goals" (as dicts) and
+    "passed"."""
+    if name not in SUITES:
+        raise ValueError(f"suite: unknown {name!r}; valid: {sorted(SUITES)}")
+    if not (isinstance(repeats, int) and repeats >= 1):
+        raise ValueError(f"--repeats: must be an integer >= 1, got {repeats!r}")
+    before = machine()
+    doc = dict(SUITES[name].fn(repeats=repeats, quick=quick))
+    after = machine()
+    goals = [g if isinstance(g, Goal) else Goal(**g) for g in doc.get("goals", [])]
+    if not goals:
+        raise RuntimeError(f"bench {name}: the suite states no goals")
+    doc["goals"] = [g.to_dict() for g in goals]
+    doc["passed"] = all(g.passed for g in goals)
+    doc["machine"] = {"before": before, "after": after}
+    return doc, goals
+
+
 def run(args: argparse.Namespace) -> int:
-    fn, text = SUITES[args.suite]
-    doc = fn(repeats=args.repeats, quick=args.quick)
-    emit(doc, text(doc), args.json)
-    return 0
+    doc, goals = run_suite(args.suite, args.repeats, args.quick)
+    m = doc["machine"]
+    parts = [machine_line(m["before"], m["after"])]
+    text = SUITES[args.suite].text
+    if text is not None:
+        parts.append(text(doc))
+    parts.append(goals_table(goals))
+    emit(doc, "\n\n".join(parts), args.json)
+    return 0 if doc["passed"] or args.no_fail else 1

@@ -40,24 +40,27 @@ def test_every_subcommand_help_shows_defaults(name, capsys):
 
 def test_demo_json_is_one_document(capsys, tmp_path):
     out = tmp_path / "demo"
-    rrd = tmp_path / "demo.rrd"
-    assert main(["demo", "--limit", "40", "--json", "--out", str(out), "--save", str(rrd)]) == 0
+    assert main(["demo", "--limit", "12", "--json", "--out", str(out)]) == 0
     both = json.loads(capsys.readouterr().out)
     assert len(both["runs"]) == 2  # the end-disk and the fourth-disk routing
     doc = both["runs"][0]
     full = doc["errors"]["strings"]
-    base = doc["errors"]["actuation only"]
-    assert doc["settled"] == 40 and doc["skipped"] == []
+    base = doc["errors"]["actuation_only"]
+    assert doc["settled"] == 12 and doc["skipped"] == []
+    assert doc["selection"] == {"every": 8, "limit": 12}  # the demo's spread subset
     # the strings make the estimate far better than the tendons alone (paper Table VI)
     assert full["p_e(L)"]["max"] * 2 < base["p_e(L)"]["max"]
     assert doc["not_converged"]["strings"] == 0
-    assert (tmp_path / "demo_end_disk.rrd").exists()
-    assert (tmp_path / "demo_fourth_disk.json").exists()
+    assert [r["routing"] for r in both["runs"]] == ["end disk", "fourth disk"]
+    assert (out / "end_disk.rrd").exists() and (out / "fourth_disk.json").exists()
 
 
 def test_bench_sensing_quick_json(capsys):
-    assert main(["bench", "sensing", "--quick", "--repeats", "1", "--json"]) == 0
+    # --no-fail: on a loaded machine a quick run may miss a rate goal; this checks the document
+    assert main(["bench", "sensing", "--quick", "--repeats", "1", "--json", "--no-fail"]) == 0
     doc = json.loads(capsys.readouterr().out)
+    assert {g["kind"] for g in doc["goals"]} == {"ratio", "accuracy", "absolute"}
+    assert doc["machine"]["before"]["nproc"] >= 1
     assert set(doc["rates_per_s"]) >= {"solve_warm", "solve_cold", "fk_100_frames"}
     assert all(v > 0 for v in doc["rates_per_s"].values())
     assert doc["constant_roundtrip_max_abs_error"] < 1e-9

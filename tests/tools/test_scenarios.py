@@ -50,19 +50,29 @@ def test_unknown_scenario_lists_valid_names():
 
 def test_runner_tables_outputs_and_budget(tmp_path):
     sc = soft_helical_loads()
-    res = run_scenario(sc, limit=20, progress=False)
-    assert len(res.rows) == 20 and not res.skipped
+    res = run_scenario(sc, limit=20, progress=False, meta={"routing": "end disk"})
+    assert res.errors.shape == (20, len(res.estimators), 4) and not res.skipped
     s = res.summary()
     # strings beat the actuation-only baseline; the budget grows from truncation to readings
-    assert s["strings"]["p_e(L)"]["max"] < s["actuation only"]["p_e(L)"]["max"]
-    assert s["truncation only"]["p_e(L)"]["mean"] <= s["+ hole-to-hole strings"]["p_e(L)"]["mean"]
-    assert "p_e(s_4) mm" in error_table(res) and "modal truncation" in budget_table(res)
+    assert s["strings"]["p_e(L)"]["max"] < s["actuation_only"]["p_e(L)"]["max"]
+    assert (
+        s["truncation_only"]["p_e(L)"]["mean"] <= s["plus_hole_to_hole_strings"]["p_e(L)"]["mean"]
+    )
+    # SI inside, mm and degrees only in the printed tables
+    pe = res.errors_of("strings")[:, 0]
+    assert 1e-5 < pe.mean() < 1e-2  # metres
+    table = error_table(res)
+    assert "p_e(s_4) mm" in table and f"{1e3 * pe.mean():.3g} ({1e3 * pe.max():.3g})" in table
+    assert "end disk routing" in table.splitlines()[0]  # the table says which routing
+    assert "modal truncation" in budget_table(res)
     files = write_outputs(res, tmp_path / "run")
-    doc = json.loads(files[0].read_text())
-    assert doc["settled"] == 20 and doc["errors"]["strings"]["p_e(L)"]["mean"] > 0
-    lines = files[1].read_text().splitlines()
+    doc = json.loads(files[1].read_text())
+    assert doc["settled"] == 20
+    assert doc["errors"]["strings"]["p_e(L)"]["mean"] == pytest.approx(pe.mean(), rel=1e-12)
+    assert doc["units"]["p_e"] == "m" and doc["csv"]["sha256"]
+    lines = files[0].read_text().splitlines()
     assert len(lines) == 21 and lines[0].startswith("index,label,group")
-    assert not list(tmp_path.glob(".*.tmp"))
+    assert not list(tmp_path.rglob(".*.tmp"))
     # written atomically, yet with the permissions a plain open() gives (not mkstemp's 0600)
     assert all(f.stat().st_mode & 0o777 == default_mode() for f in files)
 
@@ -84,7 +94,7 @@ def test_unsettled_configuration_is_reported_and_skipped(monkeypatch):
     monkeypatch.setattr(VirtualRobot, "settle", settle)
     res = run_scenario(sc, progress=False)
     assert [s["index"] for s in res.skipped] == [1]
-    assert "settle" in res.skipped[0]["reason"] and len(res.rows) == 2
+    assert "settle" in res.skipped[0]["reason"] and list(res.index) == [0, 2]
 
 
 def test_recording_has_the_entities_and_counts(tmp_path):
@@ -110,11 +120,15 @@ def test_recording_has_the_entities_and_counts(tmp_path):
     )
     assert path.exists() and not list(tmp_path.glob(".*.tmp"))
     assert path.stat().st_mode & 0o777 == default_mode()
-    rows, static = {}, {}
+    rows, static, chunks = {}, {}, {}
     for ch in RrdReader(str(path)).store().stream().to_chunks():
         p = str(ch.entity_path)
         d = static if ch.is_static else rows
         d[p] = d.get(p, 0) + ch.num_rows
+        if not ch.is_static:
+            chunks[p] = chunks.get(p, 0) + 1
+    # logged as columns: one chunk per entity for the 6 configurations, not one per row
+    assert max(chunks.values()) == 1, max(chunks.items(), key=lambda kv: kv[1])
     for ent in (
         "/world/true/disks/disk1",
         "/world/true/disks/disk10",
@@ -125,6 +139,7 @@ def test_recording_has_the_entities_and_counts(tmp_path):
         "/world/estimate/actuation_only/backbone",
         "/world/estimate/strings_hole_to_hole/backbone",
         "/world/estimate/strings_eq_52_basis/backbone",
+        "/world/estimate/strings_hole_to_hole_eq_52_basis/backbone",
         "/world/estimate/uncertainty",
         "/world/loads",
         "/errors/position/strings/end_disk",
@@ -185,7 +200,7 @@ def test_planar_sweep_falls_with_strings(tmp_path, capsys):
         == 0
     )
     doc = json.loads(capsys.readouterr().out)
-    means = [doc["fig7"][str(p)]["testbed"] for p in (1, 2, 3, 4)]
+    means = [doc["fig7"][str(p)]["testbed_pct"] for p in (1, 2, 3, 4)]
     assert means[0] > 5 * means[1] > 0 and means[1] > means[2] > means[3]
 
 
@@ -200,7 +215,8 @@ def test_user_scenario_file(tmp_path, capsys):
     assert main(["scenario", str(f), "--quiet", "--json", "--out", str(tmp_path / "o")]) == 0
     doc = json.loads(capsys.readouterr().out)
     assert doc["settled"] == 3 and doc["intermediate_disk"] == 5
-    assert "strings, eq. 52 basis" not in doc["errors"]
+    assert "strings_eq_52_basis" not in doc["errors"]
+    assert doc["robot_source"]["scenario_file"]["sha256"]
     # a second basis for the strings estimate, reported beside the spec's
     f.write_text(
         f.read_text().replace(
@@ -209,7 +225,7 @@ def test_user_scenario_file(tmp_path, capsys):
     )
     assert main(["scenario", str(f), "--quiet", "--json", "--out", str(tmp_path / "o")]) == 0
     doc = json.loads(capsys.readouterr().out)
-    assert {"strings, plain", "strings, hole-to-hole, plain"} <= set(doc["errors"])
+    assert {"strings_plain", "strings_hole_to_hole_plain"} <= set(doc["errors"])
     f.write_text('preset = "soft_helical"\n[compare_basis]\norders = [3, 3, 2]\njumps = [0.5]\n')
     assert main(["scenario", str(f)]) == 2
     assert "compare_basis.jumps" in capsys.readouterr().err
@@ -227,13 +243,14 @@ def test_soft_helical_accuracy_on_a_spread_subset():
     sc = soft_helical_loads()
     sub = dataclasses.replace(sc, steps=sc.steps[::8])
     res = run_scenario(sub, progress=False)
-    assert len(res.rows) == 60 and not res.skipped
+    assert len(res.index) == 60 and not res.skipped
     s = res.summary()
-    h2h = s["strings, hole-to-hole"]
-    assert h2h["p_e(L)"]["mean"] < 1.29 and h2h["p_e(L)"]["max"] < 3.39
-    assert h2h["theta_e(L)"]["mean"] < 1.17 and h2h["theta_e(L)"]["max"] < 3.04
-    paper_basis = s["strings, hole-to-hole, eq. 52 basis"]
+    h2h = s["strings_hole_to_hole"]
+    deg = np.pi / 180
+    assert h2h["p_e(L)"]["mean"] < 1.29e-3 and h2h["p_e(L)"]["max"] < 3.39e-3
+    assert h2h["theta_e(L)"]["mean"] < 1.17 * deg and h2h["theta_e(L)"]["max"] < 3.04 * deg
+    paper_basis = s["strings_hole_to_hole_eq_52_basis"]
     assert h2h["p_e(L)"]["mean"] < 0.5 * paper_basis["p_e(L)"]["mean"]
-    assert s["actuation only"]["p_e(L)"]["max"] > 4 * s["strings"]["p_e(L)"]["max"]
+    assert s["actuation_only"]["p_e(L)"]["max"] > 4 * s["strings"]["p_e(L)"]["max"]
     # the budget: with exact continuous lengths the jump basis leaves well under a millimetre
-    assert s["truncation only"]["p_e(L)"]["mean"] < 0.5
+    assert s["truncation_only"]["p_e(L)"]["mean"] < 0.5e-3
