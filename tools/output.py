@@ -275,7 +275,11 @@ class RunDir:
             old = (self.target.parent / os.readlink(self.target)).resolve()
         link = self.target.parent / f".{self.target.name}.link-{os.getpid()}-{secrets.token_hex(4)}"
         os.symlink(self.path.name, link)
-        os.replace(link, self.target)
+        try:
+            os.replace(link, self.target)
+        except BaseException:
+            link.unlink(missing_ok=True)
+            raise
         self.committed = True
         _ACTIVE.discard(self.path.absolute())
         if old is not None and old != self.path.resolve():
