@@ -6,7 +6,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.stringsense-installed
 UV := $(shell command -v uv 2>/dev/null)
 
-.PHONY: demo test lint bench venv clean
+.PHONY: demo demo-full test lint bench venv clean
 
 $(STAMP): pyproject.toml
 ifneq ($(UV),)
@@ -21,8 +21,12 @@ endif
 
 venv: $(STAMP)
 
+# every 8th of the 480 configurations per routing (all directions and wrenches); demo-full: all
 demo: $(STAMP)
 	$(BIN)/stringsense demo
+
+demo-full: $(STAMP)
+	$(BIN)/stringsense demo --full
 
 test: $(STAMP)
 	$(BIN)/python -m pytest -q
@@ -31,6 +35,7 @@ lint: $(STAMP)
 	$(BIN)/ruff check .
 	$(BIN)/ruff format --check .
 
+# exits 1 when a goal is missed; `stringsense bench SUITE --no-fail` only reports
 bench: $(STAMP)
 	$(BIN)/stringsense bench sensing
 
