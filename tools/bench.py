@@ -97,7 +97,11 @@ def machine_line(before: dict, after: dict) -> str:
 
 
 def median_rate(fn: Callable[[], int], repeats: int, min_time: float = 0.05) -> float:
-    """Median over ``repeats`` runs of items per second; ``fn`` returns the items it did."""
+    """Median over ``repeats`` runs of items per second; ``fn`` returns the items it did.
+
+    Not ``timeit``: its repeat() gives seconds per fixed loop count, while the suites need
+    items per second of calls that do different amounts of work (a batch, a single solve)
+    and alternate with their baseline inside each repeat (:func:`paired_rates`)."""
     rates = []
     fn()  # warm caches
     for _ in range(repeats):
@@ -421,6 +425,46 @@ def bench_models(repeats: int = 7, quick: bool = False) -> dict:
             "mj_step_per_s": median_rate(steps100, repeats),
             "mj_forward_per_s": median_rate(forwards100, repeats),
         }
+    goals = [
+        Goal(
+            f"SoRoSim {o['rod']} N={o['elements']}: tip error mean below the published rod's",
+            o["tip_mean_pct"],
+            o["published_mean_pct"],
+            "<",
+            "% L",
+            "accuracy",
+        )
+        for o in doc["sorosim"]
+    ]
+    goals += [
+        Goal(
+            f"SoRoSim {o['rod']} N={o['elements']}: cases that failed to settle",
+            len(o["failed"]),
+            0,
+            "<=",
+            kind="accuracy",
+        )
+        for o in doc["sorosim"]
+    ]
+    st = doc["settle"]
+    goals += [
+        Goal(
+            "settle() vs damped mj_step relaxation, same case",
+            st["speedup_vs_relaxation"],
+            1,
+            ">",
+            "x",
+        ),
+        Goal(
+            "settle(), 50-link steel rod, median",
+            st["median_ms_50_links"],
+            10,
+            "<=",
+            "ms",
+            "absolute",
+        ),
+    ]
+    doc["goals"] = goals
     return doc
 
 
@@ -476,7 +520,7 @@ def bench_runner(repeats: int = 7, quick: bool = False) -> dict:
     from .scenarios import soft_helical_loads
 
     sc = soft_helical_loads()
-    res = run_scenario(sc, limit=60 if quick else 240, progress=False)
+    res = run_scenario(sc, limit=20 if quick else 240, progress=False)
     model = sc.spec.sensing_model()
     Y = res.measured
     C = np.empty((len(Y), model.m))

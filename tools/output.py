@@ -47,7 +47,10 @@ def to_json(doc: Any) -> str:
 
 
 def format_table(headers: Sequence[str], rows: Sequence[Sequence[Any]], title: str = "") -> str:
-    """A plain aligned text table."""
+    """A plain aligned text table.
+
+    Hand-written (20 lines) rather than rich or tabulate: the tables must stay plain ASCII
+    that pastes into the README and diffs cleanly in a log, and neither is a dependency."""
     cells = [[str(h) for h in headers]] + [[_fmt(v) for v in r] for r in rows]
     widths = [max(len(r[i]) for r in cells) for i in range(len(headers))]
     lines = []

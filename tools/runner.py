@@ -18,6 +18,7 @@ from __future__ import annotations
 import csv
 import hashlib
 import io
+import sys
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field
@@ -244,8 +245,17 @@ def run_scenario(
     skipped: list[dict] = []
     if recorder is not None:
         recorder.static(robot, primary.model)
-    # tqdm: stderr, a plain line per update when stderr is not a terminal
-    bar = tqdm(order, desc=sc.name, unit="config", disable=not progress, leave=True)
+    # tqdm on stderr (also with --json, whose document goes to stdout); into a log file or a
+    # pipe it writes an update at most every 5 s instead of 10 a second
+    tty = sys.stderr.isatty()
+    bar = tqdm(
+        order,
+        desc=sc.name,
+        unit="config",
+        disable=not progress,
+        mininterval=0.1 if tty else 5.0,
+        file=sys.stderr,
+    )
     for i in bar:
         step = sc.steps[i]
         apply_step(robot, step)

@@ -136,3 +136,10 @@ def test_mujoco_warnings_do_not_leave_a_log_in_the_working_tree():
     assert log.is_absolute() and "Nan" in log.read_text()
     assert (Path.cwd() / "MUJOCO_LOG.TXT").exists() == before
     assert not (ROOT / "MUJOCO_LOG.TXT").exists()
+
+
+def test_bench_runner_quick_states_its_goals(capsys):
+    assert main(["bench", "runner", "--quick", "--repeats", "1", "--json", "--no-fail"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["configurations"] == 20 and doc["in_run_ms_median"] > 0
+    assert [g["kind"] for g in doc["goals"]] == ["ratio", "absolute"]
