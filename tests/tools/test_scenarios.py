@@ -254,3 +254,36 @@ def test_soft_helical_accuracy_on_a_spread_subset():
     assert s["actuation_only"]["p_e(L)"]["max"] > 4 * s["strings"]["p_e(L)"]["max"]
     # the budget: with exact continuous lengths the jump basis leaves well under a millimetre
     assert s["truncation_only"]["p_e(L)"]["mean"] < 0.5e-3
+
+
+def test_estimators_are_specs_and_labels_are_only_text():
+    """Logic keys on the spec's fields: a misleading label changes nothing, channels are
+    picked by name, and the hole-to-hole twin keeps the original's quadrature."""
+    from models.spec import BasisSpec
+    from tools.estimators import EstimatorSpec
+
+    sc = soft_helical_loads()
+    sub = dataclasses.replace(sc, steps=sc.steps[:3])
+    ref = run_scenario(sub, progress=False)
+    ests = [
+        EstimatorSpec("a", "actuation only", role="primary"),
+        EstimatorSpec("b", "strings", length_model="discrete"),
+        EstimatorSpec(
+            "c", "strings", channels="actuation", basis=BasisSpec("chebyshev", (2, 2, 0))
+        ),
+    ]
+    res = run_scenario(sub, progress=False, estimators=ests)
+    assert res.errors.shape == (3, 3, 4)
+    np.testing.assert_array_equal(res.errors_of("a"), ref.errors_of("strings"))
+    np.testing.assert_array_equal(res.errors_of("b"), ref.errors_of("strings_hole_to_hole"))
+    np.testing.assert_array_equal(res.errors_of("c"), ref.errors_of("actuation_only"))
+    assert "actuation only" in error_table(res).splitlines()[1]  # the label is only a header
+    spec = sc.spec
+    fine = spec.sensing_model(nodes=6, magnus_order=6)
+    twin = EstimatorSpec("t", "t", length_model="discrete").build(spec, base=fine)
+    assert (twin.routing, twin.nodes, twin.magnus_order) == ("discrete", 6, 6)
+    assert list(twin.holes) == list(spec.disks)
+    with pytest.raises(ValueError, match="length_model"):
+        EstimatorSpec("x", "x", length_model="polyline")
+    with pytest.raises(ValueError, match="primary"):
+        run_scenario(sub, progress=False, estimators=ests[1:])
