@@ -214,14 +214,24 @@ class RunDir:
         self.target = Path(target)
         if self.target.name in ("", ".", ".."):
             raise ValueError(f"--out: needs a folder name, got {str(target)!r}")
-        if self.target.exists() and not self.target.is_symlink():
+        if (self.target.exists() or self.target.is_symlink()) and self._ours() is None:
             raise ValueError(
                 f"--out: {self.target} exists and is not a run folder made by stringsense "
-                "(a symlink to .<name>.d-*); choose another --out or remove it"
+                "(a symlink to .<name>.d-* beside it); choose another --out or remove it"
             )
         self.files: dict[str, bool] = {}  # name -> hashed (result) or volatile
         self.path: Path | None = None
         self.committed = False
+
+    def _ours(self) -> Path | None:
+        """The folder the target links to, if it is one of ours (``.<name>.d-*`` beside it);
+        only such a folder is ever removed when a new run replaces it."""
+        if not self.target.is_symlink():
+            return None
+        link = os.readlink(self.target)
+        if "/" in link or not link.startswith(f".{self.target.name}.d-"):
+            return None
+        return (self.target.parent / link).resolve()
 
     def __enter__(self) -> RunDir:
         self.target.parent.mkdir(parents=True, exist_ok=True)
@@ -273,9 +283,7 @@ class RunDir:
                 os.fsync(fd)
             finally:
                 os.close(fd)
-        old = None
-        if self.target.is_symlink():
-            old = (self.target.parent / os.readlink(self.target)).resolve()
+        old = self._ours()
         link = self.target.parent / f".{self.target.name}.link-{os.getpid()}-{secrets.token_hex(4)}"
         os.symlink(self.path.name, link)
         try:

@@ -151,15 +151,10 @@ def provenance(sc, routing: str | None, args, version: str) -> dict:
     robot = {"name": spec.name, "spec_sha256": sha256_text(spec.to_toml())}
     if args.preset is not None:
         robot["preset"] = args.preset
-    for key in ("robot_file", "scenario_file"):
+    for key, field in (("robot_file", "file"), ("scenario_file", "scenario_file")):
         if key in sc.source:
             f = Path(sc.source[key])
-            robot_key = "file" if key == "robot_file" else None
-            entry = {"path": str(f.resolve()), "sha256": sha256_file(f)}
-            if robot_key:
-                robot["file"] = entry
-            else:
-                robot["scenario_file"] = entry
+            robot[field] = {"path": str(f.resolve()), "sha256": sha256_file(f)}
     return {
         "routing": routing,
         "noise": {

@@ -169,3 +169,23 @@ def test_stale_cleanup_spares_a_live_writer(tmp_path):
     assert live.exists() and not dead.exists()
     with pytest.raises(ValueError, match="--out"):
         RunDir(live)  # an existing real folder is never replaced
+    precious = tmp_path / "precious"
+    precious.mkdir()
+    (tmp_path / "mine").symlink_to(precious)
+    with pytest.raises(ValueError, match="--out"):
+        RunDir(tmp_path / "mine")  # nor a symlink to a folder that is not a run of ours
+    assert precious.exists()
+
+
+def test_a_users_robot_file_is_named_and_hashed(tmp_path, capsys):
+    robot = tmp_path / "r.toml"
+    robot.write_text((Path(__file__).resolve().parents[2] / "models/planar/robot.toml").read_text())
+    sc = tmp_path / "s.toml"
+    sc.write_text('robot = "r.toml"\n[[steps]]\ntensions = [5]\n')
+    capsys.readouterr()
+    assert main(["scenario", str(sc), "--quiet", "--json", "--out", str(tmp_path / "o")]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    src = doc["robot_source"]
+    assert src["file"]["sha256"] == sha256_file(robot)
+    assert src["file"]["path"] == str(robot.resolve())
+    assert src["scenario_file"]["sha256"] == sha256_file(sc)
