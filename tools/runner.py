@@ -67,6 +67,11 @@ class RunResult:
     def keys(self) -> list[str]:
         return [e.key for e in self.estimators]
 
+    @property
+    def primary(self) -> str:
+        """The key of the primary estimator (the paper's model)."""
+        return next(e.key for e in self.estimators if e.role == "primary")
+
     def col(self, key: str) -> int:
         return self.keys.index(key)
 

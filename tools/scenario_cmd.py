@@ -262,7 +262,7 @@ def run(args: argparse.Namespace) -> int:
                 from .figures import FIG7, strings_sweep
 
                 means = {
-                    int(r.meta["variant"][1:]): 100 * r.summary()["strings"]["p_e(L)/L"]["mean"]
+                    int(r.meta["variant"][1:]): 100 * r.summary()[r.primary]["p_e(L)/L"]["mean"]
                     for r in results
                 }
                 rows = [(p, means[p], FIG7[p]) for p in sorted(means)]
