@@ -112,14 +112,16 @@ def test_render_a_users_robot_headless(tmp_path):
     # not blank: the robot covers part of the picture and the background the rest
     robot = np.abs(img - img[0, 0]).sum(axis=2) > 30
     assert 0.005 < robot.mean() < 0.9, robot.mean()
-    bad = subprocess.run(
-        [exe, "render", str(f), "--out", str(tmp_path / "x.jpg")],
-        capture_output=True,
-        text=True,
-        timeout=300,
-        env=env,
-    )
-    assert bad.returncode == 2 and "--out" in bad.stderr
+
+
+def test_render_refuses_bad_arguments_by_name(tmp_path, capsys):
+    f = _robot_toml(tmp_path)
+    assert main(["render", str(f), "--out", str(tmp_path / "x.jpg")]) == 2
+    assert "--out" in capsys.readouterr().err
+    assert main(["render", str(tmp_path / "none.toml")]) == 2
+    assert "does not exist" in capsys.readouterr().err
+    assert main(["render", "nosuchpreset"]) == 2
+    assert "preset" in capsys.readouterr().err
 
 
 def test_mujoco_warnings_do_not_leave_a_log_in_the_working_tree():
