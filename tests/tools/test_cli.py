@@ -95,3 +95,13 @@ def test_readme_examples_run(tmp_path, monkeypatch):
     assert ns["spec"].length == 0.25 and robot.settle().converged
     (tmp_path / "my_run.toml").write_text(toml[1])
     assert main(["scenario", "my_run.toml", "--quiet", "--json", "--out", "o"]) == 0
+
+
+def test_progress_goes_to_stderr_also_with_json(capsys, tmp_path):
+    args = ["scenario", "soft-helical-loads", "--routing", "end disk", "--limit", "2"]
+    assert main([*args, "--json", "--out", str(tmp_path / "a")]) == 0
+    cap = capsys.readouterr()
+    assert json.loads(cap.out)["settled"] == 2  # stdout: the JSON document alone
+    assert "2/2" in cap.err and "config" in cap.err  # stderr: tqdm's bar
+    assert main([*args, "--json", "--quiet", "--out", str(tmp_path / "b")]) == 0
+    assert capsys.readouterr().err == ""
