@@ -23,6 +23,8 @@ from scipy.spatial.transform import Rotation
 
 from models.fileio import default_mode
 
+from .estimators import slug  # entity-path-safe names: "tendon 1" -> "tendon_1"
+
 TRUE_RGB = [70, 130, 220]
 EST_RGB = [240, 140, 30]
 BASE_RGB = [150, 150, 150]
@@ -30,12 +32,6 @@ BASE_RGB = [150, 150, 150]
 OTHER_RGB = [[60, 180, 90], [170, 90, 200], [220, 90, 140], [120, 200, 220]]
 STRING_RGB = [250, 170, 40]
 TENDON_RGB = [40, 40, 40]
-
-
-def slug(name: str) -> str:
-    """An entity-path-safe name: "strings, hole-to-hole" -> "strings_hole_to_hole"."""
-    out = "".join(ch if ch.isalnum() else "_" for ch in name.replace("+", "plus"))
-    return "_".join(p for p in out.split("_") if p)
 
 
 def clean_stale_temps(path: Path) -> list[Path]:
