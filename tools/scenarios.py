@@ -141,6 +141,8 @@ class Scenario:
     variants: list[Scenario] = field(default_factory=list)  # e.g. the other routing
     # a second basis for the strings estimate, reported beside the spec's (label, basis)
     compare_basis: tuple[str, BasisSpec] | None = None
+    # where it came from: {"scenario_file": path, "robot_file": path} for a user scenario
+    source: dict = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         self.validate()
@@ -514,10 +516,12 @@ def _scenario_from_dict(data: dict, path: Path) -> Scenario:
     for key in ("name", "description", "preset", "robot"):
         if key in data:
             check_value(key, data[key], str)
+    source = {"scenario_file": str(path)}
     if "preset" in data:
         spec = preset(data["preset"])
     else:
         robot = path.parent / data["robot"]
+        source["robot_file"] = str(robot)
         if not robot.is_file():
             raise ValueError(f"robot: file {robot} does not exist (relative to the scenario file)")
         spec = RobotSpec.load(robot)
@@ -556,4 +560,5 @@ def _scenario_from_dict(data: dict, path: Path) -> Scenario:
         baseline_orders=orders,
         baseline_kind=kind,
         compare_basis=compare,
+        source=source,
     )

@@ -258,7 +258,12 @@ def _planar_run(tmp_path, seed, *extra) -> dict:
     )
     out = tmp_path / f"o{seed}{''.join(extra)}"
     assert main(["scenario", str(f), "--quiet", "--json", "--out", str(out), *extra]) == 0
-    return json.loads(out.with_suffix(".json").read_text()) | {"_out": out}
+    (doc,) = [
+        json.loads(f.read_text())
+        for f in out.glob("*.json")
+        if f.name not in ("manifest.json", "timings.json")
+    ]
+    return doc | {"_out": out}
 
 
 def test_scenario_uses_the_encoder_seed(tmp_path, capsys):
@@ -269,10 +274,10 @@ def test_scenario_uses_the_encoder_seed(tmp_path, capsys):
     capsys.readouterr()
     err = lambda doc: doc["errors"]["strings"]["p_e(L)"]["mean"]  # noqa: E731
     assert err(a) == err(b) and err(a) == err(d) and err(a) != err(c)
-    assert a["seed"] == 7 and a["noise_repeatable"] and d["seed"] == 7
+    assert a["noise"]["seed"] == 7 and a["noise"]["repeatable"] and d["noise"]["seed"] == 7
     r = _planar_run(tmp_path, None)
-    assert json.loads(capsys.readouterr().out)["seed"] is None  # printed and written alike
-    assert r["seed"] is None and r["noise_repeatable"] is False
+    capsys.readouterr()
+    assert r["noise"]["seed"] is None and r["noise"]["repeatable"] is False
     assert a["errors"] != r["errors"]  # fresh noise
     assert _planar_run(tmp_path, 7)["errors"] == a["errors"]
     f = tmp_path / "run.toml"
