@@ -2,11 +2,22 @@
 
 Backbone: ``elements`` rigid elements per subsegment.  Joints sit at the element mid-points
 (a ball joint, or for a torsionally stiff segment a universal joint of 2 hinges about the local
-x and y axes), each with the stiffness of the element it stands for: EI / h and GJ / h
-(N m/rad) for an element of length h, the bellows' or silicone's rigidity added.  The
+x and y axes, in alternating order: see below), each with the stiffness of the element it
+stands for: EI / h and GJ / h (N m/rad) for an element of length h, the bellows' or silicone's
+rigidity added.  The
 rigid bodies between joints therefore span [m_e, m_e+1] and contain the element boundaries,
 where the disks sit; this mid-point lumping is second-order accurate in h and puts every disk
 frame exactly at T(s_disk).
+
+Torsionally stiff chains.  Two hinges in sequence, Rx(a) Ry(b) = exp(a X + b Y + ab/2 [X, Y]
++ ...) (BCH), turn the element about its own z axis by about a b / 2: a diagonal bend twists a
+chain of identical universal joints that a torsion-stiff segment would not (-0.88 deg over a
+98 deg bend of the bellows at 8 elements), and the chain converges only at first order in h.
+Alternating the order, Rx Ry on even elements and Ry Rx on odd ones, flips the sign of that
+term from one element to the next, so the twist cancels pairwise and what is left is O(h^2),
+like the rest of the discretisation (table: ``python -m tests.models.joint_check``).  A ball
+joint with a stiff torsion spring would also remove it, at 3 instead of 2 dofs per element
+and a torsion spring ~175x the bending one on the bellows (explicit in the dynamics).
 
 Lines: one site per line per disk at r(s_disk) in the disk frame (x, y in the cross-section, z
 along the backbone), one spatial tendon through them.  Loops over idler pulleys are one tendon
@@ -56,7 +67,7 @@ class BuildInfo:
     loop_actuators: dict[str, str] = field(default_factory=dict)  # loop -> position servo
     base_joint: str | None = None
     base_actuator: str | None = None
-    joint_axes: str = "ball"  # "ball" or "xy" (universal joint)
+    joint_axes: str = "ball"  # "ball", "y" (planar) or "xy/yx" (alternating universal joints)
     torsion_delta: np.ndarray | None = None  # (N,) (GJ - EI) / h per ball joint, N m/rad
 
 
@@ -104,10 +115,12 @@ def build_mjspec(spec: RobotSpec, timestep: float = 1e-3) -> tuple[mujoco.MjSpec
     rr = rod.diameter / 2
     b = spec.element_boundaries()
     _h, mids, kb, kt = _element_joints(spec, b)
-    # torsionally stiff: a universal joint (hinges about x then y) per element, no twist;
-    # compliant: a ball joint, whose rotation-vector strain is exact for constant curvature
-    # and twist (three hinges in sequence are not, and cost first-order accuracy in h)
-    axes = {"stiff": "xy", "planar": "y", "compliant": "ball"}[spec.torsion]
+    # torsionally stiff: a universal joint per element, hinges about x then y on even
+    # elements and y then x on odd ones, so that the BCH twist ab/2 of each cancels pairwise
+    # (module docstring); compliant: a ball joint, whose rotation-vector strain is exact for
+    # constant curvature and twist (three hinges in sequence are not, and cost first-order
+    # accuracy in h)
+    axes = {"stiff": "xy/yx", "planar": "y", "compliant": "ball"}[spec.torsion]
     info = BuildInfo(b, mids, [], [], spec.disk_positions.copy(), joint_axes=axes)
     if axes == "ball":
         info.torsion_delta = kt - kb
@@ -153,7 +166,8 @@ def build_mjspec(spec: RobotSpec, timestep: float = 1e-3) -> tuple[mujoco.MjSpec
                 name=f"j{e}", type=BALL, stiffness=kb[e], damping=kb[e] * spec.damping_time
             )
         else:
-            for ax in axes:
+            order = axes.split("/")[e % 2] if "/" in axes else axes
+            for ax in order:
                 body.add_joint(
                     name=f"j{e}{ax}",
                     type=HINGE,
