@@ -75,7 +75,10 @@ def readme(name: str, spec: RobotSpec) -> str:
         return f"{_fmt(x.min())}..{_fmt(x.max())} {unit}"
 
     disks = ", ".join(_fmt(s) for s in spec.disks) or "none"
-    twist = "none (universal joints)" if spec.torsion != "compliant" else span(GJ / h, "N m/rad")
+    twist = {
+        "stiff": "none (universal joints, hinge order alternating xy, yx)",
+        "planar": "none (hinges about y)",
+    }.get(spec.torsion) or span(GJ / h, "N m/rad")
     rows = [
         ("segment length L", "paper", f"{_fmt(spec.length)} m"),
         ("disks", f"{n} at s_k = k L / {n}", f"{disks} m"),

@@ -91,7 +91,9 @@ def bellows(routing: str = "end disk") -> RobotSpec:
     Bellows: 63 N m/deg in torsion, ~1950x stiffer than in bending, so one bellow bends with
     63 / 1950 N m/deg = 1.851 N m/rad over L_s = L / 6; its rigidity is 1.851 * L_s = 0.0927
     N m^2, added to the 4 mm Nitinol rod's EI = 0.942 N m^2.  Torsion is neglected (the paper's
-    own assumption), so each element is a universal joint.  Two capstans (assumed radius 20 mm,
+    own assumption), so each element is a universal joint (hinges about x then y, y then x on
+    the next element: the orders alternate so that the chain does not twist under diagonal
+    bends, see ``models.build``).  Two capstans (assumed radius 20 mm,
     lead 2.5 mm) drive 4 loops over idler pulleys at the 65.2 mm kinematic radius; 4 string
     encoders (3.3 N constant-torque springs) in the end plate at 45, 135, 225, 315 deg.
     Disks: 75 mm radius, 8 mm, an effective 1100 kg/m^3 for hollowed aluminium with

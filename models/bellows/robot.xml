@@ -22,192 +22,192 @@
         <joint name="j0y" stiffness="165.279" damping="3.30558" axis="0 1 0"/>
         <geom name="rod0" size="0.002 0.00313177" pos="0 0 0.00313177" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
         <body name="link1" pos="0 0 0.00626354">
-          <joint name="j1x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
           <joint name="j1y" stiffness="165.279" damping="3.30558" axis="0 1 0"/>
+          <joint name="j1x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
           <geom name="rod1" size="0.002 0.00313177" pos="0 0 0.00313177" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
           <body name="link2" pos="0 0 0.00626354">
             <joint name="j2x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
             <joint name="j2y" stiffness="165.279" damping="3.30558" axis="0 1 0"/>
             <geom name="rod2" size="0.002 0.00313177" pos="0 0 0.00313177" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
             <body name="link3" pos="0 0 0.00626354">
-              <joint name="j3x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
               <joint name="j3y" stiffness="165.279" damping="3.30558" axis="0 1 0"/>
+              <joint name="j3x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
               <geom name="rod3" size="0.002 0.00313177" pos="0 0 0.00313177" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
               <body name="link4" pos="0 0 0.00626354">
                 <joint name="j4x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                 <joint name="j4y" stiffness="165.279" damping="3.30558" axis="0 1 0"/>
                 <geom name="rod4" size="0.002 0.00313177" pos="0 0 0.00313177" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
                 <body name="link5" pos="0 0 0.00626354">
-                  <joint name="j5x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                   <joint name="j5y" stiffness="165.279" damping="3.30558" axis="0 1 0"/>
+                  <joint name="j5x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                   <geom name="rod5" size="0.002 0.00313177" pos="0 0 0.00313177" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
                   <body name="link6" pos="0 0 0.00626354">
                     <joint name="j6x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                     <joint name="j6y" stiffness="165.279" damping="3.30558" axis="0 1 0"/>
                     <geom name="rod6" size="0.002 0.00313177" pos="0 0 0.00313177" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
                     <body name="link7" pos="0 0 0.00626354">
-                      <joint name="j7x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                       <joint name="j7y" stiffness="165.279" damping="3.30558" axis="0 1 0"/>
+                      <joint name="j7x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                       <geom name="rod7" size="0.002 0.00313177" pos="0 0 0.00313177" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
                       <body name="link8" pos="0 0 0.00626354">
                         <joint name="j8x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                         <joint name="j8y" stiffness="165.279" damping="3.30558" axis="0 1 0"/>
                         <geom name="rod8" size="0.002 0.00313177" pos="0 0 0.00313177" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
                         <body name="link9" pos="0 0 0.00626354">
-                          <joint name="j9x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                           <joint name="j9y" stiffness="165.279" damping="3.30558" axis="0 1 0"/>
+                          <joint name="j9x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                           <geom name="rod9" size="0.002 0.00313177" pos="0 0 0.00313177" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
                           <body name="link10" pos="0 0 0.00626354">
                             <joint name="j10x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                             <joint name="j10y" stiffness="165.279" damping="3.30558" axis="0 1 0"/>
                             <geom name="rod10" size="0.002 0.00313177" pos="0 0 0.00313177" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
                             <body name="link11" pos="0 0 0.00626354">
-                              <joint name="j11x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                               <joint name="j11y" stiffness="165.279" damping="3.30558" axis="0 1 0"/>
+                              <joint name="j11x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                               <geom name="rod11" size="0.002 0.00313177" pos="0 0 0.00313177" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
                               <body name="link12" pos="0 0 0.00626354">
                                 <joint name="j12x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                 <joint name="j12y" stiffness="165.279" damping="3.30558" axis="0 1 0"/>
                                 <geom name="rod12" size="0.002 0.00313177" pos="0 0 0.00313177" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
                                 <body name="link13" pos="0 0 0.00626354">
-                                  <joint name="j13x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                   <joint name="j13y" stiffness="165.279" damping="3.30558" axis="0 1 0"/>
+                                  <joint name="j13x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                   <geom name="rod13" size="0.002 0.00313177" pos="0 0 0.00313177" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
                                   <body name="link14" pos="0 0 0.00626354">
                                     <joint name="j14x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                     <joint name="j14y" stiffness="165.279" damping="3.30558" axis="0 1 0"/>
                                     <geom name="rod14" size="0.002 0.00313177" pos="0 0 0.00313177" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
                                     <body name="link15" pos="0 0 0.00626354">
-                                      <joint name="j15x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                       <joint name="j15y" stiffness="165.279" damping="3.30558" axis="0 1 0"/>
+                                      <joint name="j15x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                       <geom name="rod15" size="0.002 0.00313177" pos="0 0 0.00313177" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
                                       <body name="link16" pos="0 0 0.00626354">
                                         <joint name="j16x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                         <joint name="j16y" stiffness="165.279" damping="3.30558" axis="0 1 0"/>
                                         <geom name="rod16" size="0.002 0.00313177" pos="0 0 0.00313177" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
                                         <body name="link17" pos="0 0 0.00626354">
-                                          <joint name="j17x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                           <joint name="j17y" stiffness="165.279" damping="3.30558" axis="0 1 0"/>
+                                          <joint name="j17x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                           <geom name="rod17" size="0.002 0.00313177" pos="0 0 0.00313177" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
                                           <body name="link18" pos="0 0 0.00626354">
                                             <joint name="j18x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                             <joint name="j18y" stiffness="165.279" damping="3.30558" axis="0 1 0"/>
                                             <geom name="rod18" size="0.002 0.00313177" pos="0 0 0.00313177" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
                                             <body name="link19" pos="0 0 0.00626354">
-                                              <joint name="j19x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                               <joint name="j19y" stiffness="165.279" damping="3.30558" axis="0 1 0"/>
+                                              <joint name="j19x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                               <geom name="rod19" size="0.002 0.00313177" pos="0 0 0.00313177" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
                                               <body name="link20" pos="0 0 0.00626354">
                                                 <joint name="j20x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                                 <joint name="j20y" stiffness="165.279" damping="3.30558" axis="0 1 0"/>
                                                 <geom name="rod20" size="0.002 0.00313177" pos="0 0 0.00313177" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
                                                 <body name="link21" pos="0 0 0.00626354">
-                                                  <joint name="j21x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                                   <joint name="j21y" stiffness="165.279" damping="3.30558" axis="0 1 0"/>
+                                                  <joint name="j21x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                                   <geom name="rod21" size="0.002 0.00313177" pos="0 0 0.00313177" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
                                                   <body name="link22" pos="0 0 0.00626354">
                                                     <joint name="j22x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                                     <joint name="j22y" stiffness="165.279" damping="3.30558" axis="0 1 0"/>
                                                     <geom name="rod22" size="0.002 0.00313177" pos="0 0 0.00313177" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
                                                     <body name="link23" pos="0 0 0.00626354">
-                                                      <joint name="j23x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                                       <joint name="j23y" stiffness="165.279" damping="3.30558" axis="0 1 0"/>
+                                                      <joint name="j23x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                                       <geom name="rod23" size="0.002 0.00313177" pos="0 0 0.00313177" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
                                                       <body name="link24" pos="0 0 0.00626354">
                                                         <joint name="j24x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                                         <joint name="j24y" stiffness="165.279" damping="3.30558" axis="0 1 0"/>
                                                         <geom name="rod24" size="0.002 0.00313177" pos="0 0 0.00313177" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
                                                         <body name="link25" pos="0 0 0.00626354">
-                                                          <joint name="j25x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                                           <joint name="j25y" stiffness="165.279" damping="3.30558" axis="0 1 0"/>
+                                                          <joint name="j25x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                                           <geom name="rod25" size="0.002 0.00313177" pos="0 0 0.00313177" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
                                                           <body name="link26" pos="0 0 0.00626354">
                                                             <joint name="j26x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                                             <joint name="j26y" stiffness="165.279" damping="3.30558" axis="0 1 0"/>
                                                             <geom name="rod26" size="0.002 0.00313177" pos="0 0 0.00313177" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
                                                             <body name="link27" pos="0 0 0.00626354">
-                                                              <joint name="j27x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                                               <joint name="j27y" stiffness="165.279" damping="3.30558" axis="0 1 0"/>
+                                                              <joint name="j27x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                                               <geom name="rod27" size="0.002 0.00313177" pos="0 0 0.00313177" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
                                                               <body name="link28" pos="0 0 0.00626354">
                                                                 <joint name="j28x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                                                 <joint name="j28y" stiffness="165.279" damping="3.30558" axis="0 1 0"/>
                                                                 <geom name="rod28" size="0.002 0.00313177" pos="0 0 0.00313177" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
                                                                 <body name="link29" pos="0 0 0.00626354">
-                                                                  <joint name="j29x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                                                   <joint name="j29y" stiffness="165.279" damping="3.30558" axis="0 1 0"/>
+                                                                  <joint name="j29x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                                                   <geom name="rod29" size="0.002 0.00313177" pos="0 0 0.00313177" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
                                                                   <body name="link30" pos="0 0 0.00626354">
                                                                     <joint name="j30x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                                                     <joint name="j30y" stiffness="165.279" damping="3.30558" axis="0 1 0"/>
                                                                     <geom name="rod30" size="0.002 0.00313177" pos="0 0 0.00313177" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
                                                                     <body name="link31" pos="0 0 0.00626354">
-                                                                      <joint name="j31x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                                                       <joint name="j31y" stiffness="165.279" damping="3.30558" axis="0 1 0"/>
+                                                                      <joint name="j31x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                                                       <geom name="rod31" size="0.002 0.00313177" pos="0 0 0.00313177" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
                                                                       <body name="link32" pos="0 0 0.00626354">
                                                                         <joint name="j32x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                                                         <joint name="j32y" stiffness="165.279" damping="3.30558" axis="0 1 0"/>
                                                                         <geom name="rod32" size="0.002 0.00313177" pos="0 0 0.00313177" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
                                                                         <body name="link33" pos="0 0 0.00626354">
-                                                                          <joint name="j33x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                                                           <joint name="j33y" stiffness="165.279" damping="3.30558" axis="0 1 0"/>
+                                                                          <joint name="j33x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                                                           <geom name="rod33" size="0.002 0.00313177" pos="0 0 0.00313177" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
                                                                           <body name="link34" pos="0 0 0.00626354">
                                                                             <joint name="j34x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                                                             <joint name="j34y" stiffness="165.279" damping="3.30558" axis="0 1 0"/>
                                                                             <geom name="rod34" size="0.002 0.00313177" pos="0 0 0.00313177" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
                                                                             <body name="link35" pos="0 0 0.00626354">
-                                                                              <joint name="j35x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                                                               <joint name="j35y" stiffness="165.279" damping="3.30558" axis="0 1 0"/>
+                                                                              <joint name="j35x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                                                               <geom name="rod35" size="0.002 0.00313177" pos="0 0 0.00313177" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
                                                                               <body name="link36" pos="0 0 0.00626354">
                                                                                 <joint name="j36x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                                                                 <joint name="j36y" stiffness="165.279" damping="3.30558" axis="0 1 0"/>
                                                                                 <geom name="rod36" size="0.002 0.00313177" pos="0 0 0.00313177" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
                                                                                 <body name="link37" pos="0 0 0.00626354">
-                                                                                  <joint name="j37x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                                                                   <joint name="j37y" stiffness="165.279" damping="3.30558" axis="0 1 0"/>
+                                                                                  <joint name="j37x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                                                                   <geom name="rod37" size="0.002 0.00313177" pos="0 0 0.00313177" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
                                                                                   <body name="link38" pos="0 0 0.00626354">
                                                                                     <joint name="j38x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                                                                     <joint name="j38y" stiffness="165.279" damping="3.30558" axis="0 1 0"/>
                                                                                     <geom name="rod38" size="0.002 0.00313177" pos="0 0 0.00313177" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
                                                                                     <body name="link39" pos="0 0 0.00626354">
-                                                                                      <joint name="j39x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                                                                       <joint name="j39y" stiffness="165.279" damping="3.30558" axis="0 1 0"/>
+                                                                                      <joint name="j39x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                                                                       <geom name="rod39" size="0.002 0.00313177" pos="0 0 0.00313177" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
                                                                                       <body name="link40" pos="0 0 0.00626354">
                                                                                         <joint name="j40x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                                                                         <joint name="j40y" stiffness="165.279" damping="3.30558" axis="0 1 0"/>
                                                                                         <geom name="rod40" size="0.002 0.00313177" pos="0 0 0.00313177" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
                                                                                         <body name="link41" pos="0 0 0.00626354">
-                                                                                          <joint name="j41x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                                                                           <joint name="j41y" stiffness="165.279" damping="3.30558" axis="0 1 0"/>
+                                                                                          <joint name="j41x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                                                                           <geom name="rod41" size="0.002 0.00313177" pos="0 0 0.00313177" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
                                                                                           <body name="link42" pos="0 0 0.00626354">
                                                                                             <joint name="j42x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                                                                             <joint name="j42y" stiffness="165.279" damping="3.30558" axis="0 1 0"/>
                                                                                             <geom name="rod42" size="0.002 0.00313177" pos="0 0 0.00313177" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
                                                                                             <body name="link43" pos="0 0 0.00626354">
-                                                                                              <joint name="j43x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                                                                               <joint name="j43y" stiffness="165.279" damping="3.30558" axis="0 1 0"/>
+                                                                                              <joint name="j43x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                                                                               <geom name="rod43" size="0.002 0.00313177" pos="0 0 0.00313177" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
                                                                                               <body name="link44" pos="0 0 0.00626354">
                                                                                                 <joint name="j44x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                                                                                 <joint name="j44y" stiffness="165.279" damping="3.30558" axis="0 1 0"/>
                                                                                                 <geom name="rod44" size="0.002 0.00313177" pos="0 0 0.00313177" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
                                                                                                 <body name="link45" pos="0 0 0.00626354">
-                                                                                                  <joint name="j45x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                                                                                   <joint name="j45y" stiffness="165.279" damping="3.30558" axis="0 1 0"/>
+                                                                                                  <joint name="j45x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                                                                                   <geom name="rod45" size="0.002 0.00313177" pos="0 0 0.00313177" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
                                                                                                   <body name="link46" pos="0 0 0.00626354">
                                                                                                     <joint name="j46x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                                                                                     <joint name="j46y" stiffness="165.279" damping="3.30558" axis="0 1 0"/>
                                                                                                     <geom name="rod46" size="0.002 0.00313177" pos="0 0 0.00313177" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
                                                                                                     <body name="link47" pos="0 0 0.00626354">
-                                                                                                      <joint name="j47x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                                                                                       <joint name="j47y" stiffness="165.279" damping="3.30558" axis="0 1 0"/>
+                                                                                                      <joint name="j47x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                                                                                       <geom name="rod47" size="0.002 0.00156589" pos="0 0 0.00156589" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
                                                                                                       <body name="disk6" pos="0 0 0.00313177">
                                                                                                         <geom name="disk6_geom" size="0.075 0.004" type="cylinder" contype="2" conaffinity="0" rgba="0.3 0.45 0.7 0.9" density="1100"/>

@@ -45,25 +45,13 @@ class Line:
     tension: float
 
 
-def _skew(u: np.ndarray) -> np.ndarray:
-    """(..., 3) -> (..., 3, 3) with skew(u) v = u x v."""
-    z = np.zeros(u.shape[:-1])
-    return np.stack(
-        [
-            np.stack([z, -u[..., 2], u[..., 1]], -1),
-            np.stack([u[..., 2], z, -u[..., 0]], -1),
-            np.stack([-u[..., 1], u[..., 0], z], -1),
-        ],
-        -2,
-    )
-
-
 @dataclass
 class DiskRod:
     """The robot as numbers: ``disks`` (n,) arc positions (m, the last at ``length``),
     ``EI`` (N m^2), ``GJ`` (N m^2, None = torsionally stiff, u_z = 0), rod mass per length
     ``mu`` (kg/m), ``disk_mass`` (n,) kg with the centre of mass at the disk frame's origin,
-    ``gravity`` (3,) m/s^2 in the base frame; ``steps`` RK4 steps per interval."""
+    ``gravity`` (3,) m/s^2 in the base frame, ``tip_force`` (N) and ``tip_moment`` (N m) at
+    the end disk's centre in fixed base-frame directions; ``steps`` RK4 steps per interval."""
 
     length: float
     disks: np.ndarray
@@ -72,7 +60,9 @@ class DiskRod:
     mu: float = 0.0
     disk_mass: np.ndarray | None = None
     gravity: np.ndarray = field(default_factory=lambda: np.zeros(3))
-    steps: int = 32
+    tip_force: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    tip_moment: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    steps: int = 24
 
     def __post_init__(self) -> None:
         self.disks = np.asarray(self.disks, dtype=float)
@@ -88,31 +78,43 @@ class DiskRod:
 
     # ------------------------------------------------------------------ integration
     def _rhs(self, Y: np.ndarray) -> np.ndarray:
-        """d/ds~ of the state (..., 18)."""
-        R = Y[..., 3:12].reshape(*Y.shape[:-1], 3, 3)
-        n = Y[..., 12:15]
-        m = Y[..., 15:18]
-        u = np.einsum("...ji,...j->...i", R, m)  # R^T m = u L (moments in EI / L)
+        """d/ds~ of the state, components first: Y (18, ...).  Written out per component (a
+        cross product and R u^ by hand) because numpy's cross/stack overhead dominated."""
+        R = Y[3:12]  # R_ij at 3 i + j
+        n0, n1, n2 = Y[12], Y[13], Y[14]
+        m0, m1, m2 = Y[15], Y[16], Y[17]
+        # u L = R^T m (moments in EI / L)
+        u0 = R[0] * m0 + R[3] * m1 + R[6] * m2
+        u1 = R[1] * m0 + R[4] * m1 + R[7] * m2
         if self.GJ is None:
-            u[..., 2] = 0.0
+            u2 = np.zeros_like(u0)
         else:
-            u[..., 2] *= self.EI / self.GJ
-        dp = R[..., :, 2]
-        dR = R @ _skew(u)
-        dn = np.broadcast_to(-self._f, n.shape)
-        dm = -np.cross(dp, n)
-        return np.concatenate([dp, dR.reshape(*Y.shape[:-1], 9), dn, dm], axis=-1)
+            u2 = (R[2] * m0 + R[5] * m1 + R[8] * m2) * (self.EI / self.GJ)
+        out = np.empty_like(Y)
+        t0, t1, t2 = R[2], R[5], R[8]  # p' = R e3
+        out[0], out[1], out[2] = t0, t1, t2
+        for i in range(3):  # row i of R u^ : (R_i1 u2 - R_i2 u1, R_i2 u0 - R_i0 u2, ...)
+            r0, r1, r2 = R[3 * i], R[3 * i + 1], R[3 * i + 2]
+            out[3 + 3 * i] = r1 * u2 - r2 * u1
+            out[4 + 3 * i] = r2 * u0 - r0 * u2
+            out[5 + 3 * i] = r0 * u1 - r1 * u0
+        out[12:15] = -self._f.reshape((3,) + (1,) * (Y.ndim - 1))
+        out[15] = -(t1 * n2 - t2 * n1)  # m' = -p' x n
+        out[16] = -(t2 * n0 - t0 * n2)
+        out[17] = -(t0 * n1 - t1 * n0)
+        return out
 
     def _integrate(self, Y: np.ndarray) -> np.ndarray:
         """RK4 over every interval: Y (B, n, 18) at the interval starts -> ends."""
-        h = (self._dtau / self.steps)[None, :, None]
+        Y = np.ascontiguousarray(np.moveaxis(Y, -1, 0))  # (18, B, n)
+        h = self._dtau / self.steps  # (n,)
         for _ in range(self.steps):
             k1 = self._rhs(Y)
             k2 = self._rhs(Y + 0.5 * h * k1)
             k3 = self._rhs(Y + 0.5 * h * k2)
             k4 = self._rhs(Y + h * k3)
             Y = Y + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
-        return Y
+        return np.moveaxis(Y, 0, -1)
 
     # ------------------------------------------------------------------ matching
     def _loads(self, P: np.ndarray, R: np.ndarray, lines: list[Line], lam: float):
@@ -122,6 +124,8 @@ class DiskRod:
         F = np.zeros(P.shape)
         M = np.zeros(P.shape)
         F[:, 1:] += self.disk_mass[:, None] * self.gravity / self._F0
+        F[:, -1] += lam * np.asarray(self.tip_force, dtype=float) / self._F0
+        M[:, -1] += lam * np.asarray(self.tip_moment, dtype=float) / (self._F0 * L)
         for ln in lines:
             ks = np.array([k for k, _ in ln.holes])
             r = np.array([np.asarray(v, dtype=float) for _, v in ln.holes]) / L
@@ -170,8 +174,8 @@ class DiskRod:
 
     def solve(self, lines: list[Line], load_steps: int = 1, tol: float = 1e-13) -> np.ndarray:
         """Static equilibrium under ``lines``: the disk frames (n, 4, 4) in the base frame, m.
-        Load continuation in ``load_steps`` increments of the line tensions (gravity at full
-        weight throughout); raises RuntimeError if the matching conditions are not met."""
+        Load continuation in ``load_steps`` increments of the line tensions and the tip wrench
+        (gravity at full weight throughout); RuntimeError if the matching conditions fail."""
         n = len(self.disks)
         s = np.concatenate([[0.0], self.disks[:-1]]) / self.length
         Z = np.zeros((n, NU))

@@ -21,6 +21,7 @@ from scipy.spatial.transform import Rotation
 
 from models import VirtualRobot, preset
 from models.spec import ActuationSpec, RobotSpec
+from sensing.paper import BELLOWS_TENDON_ANGLES
 
 from .cosserat_ref import DiskRod, Line
 
@@ -78,22 +79,42 @@ def bellows_tension(elements: int = 8, gravity: bool = True) -> RobotSpec:
 
 
 def bellows_bends() -> list[dict[str, float]]:
-    """Tendon pulls in 8 directions (the pair of tendons nearest each), two magnitudes, and
-    the diagonal 45 deg bend (4 tendons) that turns the end disk by about 98 deg last."""
-    ang = {f"tendon{k}": a for k, a in zip(range(5, 13), (-10, 10, 80, 100, 170, 190, 260, 280))}
+    """Tendon pulls in 8 directions (the tendons within 60 deg of each, weighted by the cosine),
+    15 and 30 N, and last the diagonal bend of :func:`diagonal_98`."""
     cfgs = []
     for direction in range(0, 360, 45):
         for T in (15.0, 30.0):
-            w = {t: max(0.0, math.cos((a - direction) * DEG)) for t, a in ang.items()}
-            w = {t: v for t, v in w.items() if v > 0.5}
-            cfgs.append({t: T * v for t, v in w.items()})
+            w = {
+                f"tendon{k}": math.cos((a - direction) * DEG)
+                for k, a in BELLOWS_TENDON_ANGLES.items()
+            }
+            cfgs.append({t: T * v for t, v in w.items() if v > 0.5})
     cfgs.append(diagonal_98())
     return cfgs
 
 
 def diagonal_98() -> dict[str, float]:
-    """The diagonal bend of the table: tendons 5-8 (around 45 deg) at 29.85 N each, an end-disk bend of 98 deg."""
+    """The table's diagonal bend: tendons 5-8 (around 45 deg) at 29.85 N each, which bends the
+    end disk by 98 deg (with gravity, upright)."""
     return {f"tendon{k}": 29.85 for k in (5, 6, 7, 8)}
+
+
+def planar_bends() -> list[dict[str, float]]:
+    """The planar segment's one tendon at 5 to 60 N."""
+    return [{"tendon": T} for T in (5.0, 20.0, 40.0, 60.0)]
+
+
+def helical_bends() -> list[dict[str, float]]:
+    """soft_helical: 25 N on every tendon plus 150 or 300 N on one, and a diagonal pull."""
+    names = ["tendon1", "tendon2", "tendon3", "tendon4"]
+    cfgs = []
+    for extra in (150.0, 300.0):
+        for t in names:
+            cfg = dict.fromkeys(names, 25.0)
+            cfg[t] += extra
+            cfgs.append(cfg)
+    cfgs.append({"tendon1": 200.0, "tendon2": 200.0, "tendon3": 25.0, "tendon4": 25.0})
+    return cfgs
 
 
 def settle_chain(spec: RobotSpec, tensions: dict[str, float]) -> VirtualRobot:
@@ -191,6 +212,14 @@ def main() -> None:
     args = ap.parse_args()
     cfgs = bellows_bends()
     rows = table("bellows", bellows_tension, args.elements, cfgs, diag_index=len(cfgs) - 1)
+    if args.all:
+
+        def variant(name):
+            return lambda e: dataclasses.replace(preset(name), elements=e)
+
+        rows += table("planar", variant("planar"), [5, 10, 20], planar_bends())
+        hb = helical_bends()
+        rows += table("soft_helical", variant("soft_helical"), [5, 10], hb, len(hb) - 1)
     print_table(rows)
 
 
