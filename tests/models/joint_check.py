@@ -160,6 +160,38 @@ def end_errors(spec: RobotSpec, configs, ref_cache=None):
     return rows
 
 
+def capstan_errors(elements: int, angles_deg) -> list[dict]:
+    """The bellows preset itself (capstan loops, base joint upright): every capstan command is
+    settled in MuJoCo, and the reference gets the loop tensions MuJoCo's servos reached (each
+    loop pulls both its columns).  End-disk position error (% L) and summed twist (deg)."""
+    spec = dataclasses.replace(preset("bellows"), elements=elements)
+    rod = reference_rod(spec)
+    robot = VirtualRobot(spec)
+    rows = []
+    for a in angles_deg:
+        robot.actuate(capstan_angles=np.radians(a))
+        robot.settle()
+        d = robot.data
+        tensions = {}
+        for lp in spec.actuation.loops:
+            act = robot.model.actuator(f"servo:{lp.name}").id
+            T = -float(d.actuator_force[act])
+            tensions[lp.up] = tensions[lp.down] = T
+        Tref = rod.solve(reference_lines(spec, tensions))
+        T = robot.disk_poses()
+        rows.append(
+            dict(
+                pos_pct=np.linalg.norm(T[-1, :3, 3] - Tref[-1, :3, 3]) / spec.length * 100,
+                twist_deg=float(np.degrees(summed_twist(robot))),
+                bend_deg=float(np.degrees(np.arccos(np.clip(Tref[-1, 2, 2], -1, 1)))),
+            )
+        )
+    return rows
+
+
+CAPSTAN_ANGLES = [(a, b) for a in (-450, 0, 450) for b in (-450, 0, 450) if (a, b) != (0, 0)]
+
+
 def table(name: str, make, elements, configs, diag_index=None) -> list[dict]:
     cache: dict = {}
     out = []
@@ -209,9 +241,25 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--all", action="store_true", help="also planar and soft_helical")
     ap.add_argument("--elements", type=int, nargs="+", default=[4, 8, 16, 32])
+    ap.add_argument(
+        "--capstans", action="store_true", help="the bellows preset itself, capstan commands"
+    )
     args = ap.parse_args()
     cfgs = bellows_bends()
     rows = table("bellows", bellows_tension, args.elements, cfgs, diag_index=len(cfgs) - 1)
+    if args.capstans:
+        for e in args.elements:
+            t0 = time.perf_counter()
+            cr = capstan_errors(e, CAPSTAN_ANGLES)
+            pos = np.array([r["pos_pct"] for r in cr])
+            tw = max((r["twist_deg"] for r in cr), key=abs)
+            bend = max(r["bend_deg"] for r in cr)
+            print(
+                f"bellows preset (capstans) {e:>3} elements: end disk {pos.mean():.4f} "
+                f"({pos.max():.4f}) % L, largest summed twist {tw:.4f} deg, largest bend "
+                f"{bend:.1f} deg, {time.perf_counter() - t0:.1f} s"
+            )
+        return
     if args.all:
 
         def variant(name):
