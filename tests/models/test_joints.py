@@ -15,6 +15,7 @@ from models.build import build_model
 from .cosserat_ref import DiskRod, Line
 from .joint_check import (
     bellows_tension,
+    capstan_errors,
     diagonal_98,
     reference_lines,
     reference_rod,
@@ -156,3 +157,14 @@ def test_bellows_chain_has_no_spurious_twist(references, chains):
         end[e] = math.degrees(Rotation.from_matrix(rel).as_rotvec()[2])
     assert abs(tw[8]) < 0.01 and abs(end[8]) < 0.01, (tw, end)
     assert abs(tw[4]) > 3 * abs(tw[8]) and abs(end[4]) > 3 * abs(end[8]), (tw, end)
+
+
+def test_bellows_preset_with_capstans_converges_without_twist():
+    """The preset itself (capstan loops, base joint): a diagonal command of 450 deg on both
+    capstans bends the end disk 98 deg; against the reference under the loop tensions the
+    servos reach, the error falls >= 3.5x from 4 to 8 elements and the chain does not twist."""
+    rows = {e: capstan_errors(e, [(450.0, 450.0)])[0] for e in (4, 8)}
+    assert rows[8]["bend_deg"] == pytest.approx(98.0, abs=1.0)
+    assert rows[4]["pos_pct"] / rows[8]["pos_pct"] >= 3.5, rows
+    assert rows[8]["pos_pct"] < 0.1, rows
+    assert abs(rows[8]["twist_deg"]) < 0.01, rows
