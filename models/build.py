@@ -4,10 +4,9 @@ Backbone: ``elements`` rigid elements per subsegment.  Joints sit at the element
 (a ball joint, or for a torsionally stiff segment a universal joint of 2 hinges about the local
 x and y axes, in alternating order: see below), each with the stiffness of the element it
 stands for: EI / h and GJ / h (N m/rad) for an element of length h, the bellows' or silicone's
-rigidity added.  The
-rigid bodies between joints therefore span [m_e, m_e+1] and contain the element boundaries,
-where the disks sit; this mid-point lumping is second-order accurate in h and puts every disk
-frame exactly at T(s_disk).
+rigidity added.  The rigid bodies between joints therefore span [m_e, m_e+1] and contain the
+element boundaries, where the disks sit; this mid-point lumping is second-order accurate in h
+and puts every disk frame exactly at T(s_disk).
 
 Torsionally stiff chains.  Two hinges in sequence, Rx(a) Ry(b) = exp(a X + b Y + ab/2 [X, Y]
 + ...) (BCH), turn the element about its own z axis by about a b / 2: a diagonal bend twists a
@@ -15,9 +14,10 @@ chain of identical universal joints that a torsion-stiff segment would not (-0.8
 98 deg bend of the bellows at 8 elements), and the chain converges only at first order in h.
 Alternating the order, Rx Ry on even elements and Ry Rx on odd ones, flips the sign of that
 term from one element to the next, so the twist cancels pairwise and what is left is O(h^2),
-like the rest of the discretisation (table: ``python -m tests.models.joint_check``).  A ball
-joint with a stiff torsion spring would also remove it, at 3 instead of 2 dofs per element
-and a torsion spring ~175x the bending one on the bellows (explicit in the dynamics).
+like the rest of the discretisation (table: ``python -m tests.models.joint_check``).  Ball
+joints with the bellows' own torsion spring (GJ / h, ~175x the bending one) also remove it,
+but were measured at 3 instead of 2 dofs per element, a 10x slower settle, and dynamics that
+diverge on the first 1 ms step (the torsion spring is applied explicitly).
 
 Lines: one site per line per disk at r(s_disk) in the disk frame (x, y in the cross-section, z
 along the backbone), one spatial tendon through them.  Loops over idler pulleys are one tendon
