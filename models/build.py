@@ -17,7 +17,7 @@ term from one element to the next, so the twist cancels pairwise and what is lef
 like the rest of the discretisation (table: ``python -m tests.models.joint_check``).  Ball
 joints with the bellows' own torsion spring (GJ / h, ~175x the bending one) also remove it,
 but were measured at 3 instead of 2 dofs per element, a 10x slower settle, and dynamics that
-diverge on the first 1 ms step (the torsion spring is applied explicitly).
+diverge within 10 ms at the 1 ms step (the torsion spring is applied explicitly).
 
 Lines: one site per line per disk at r(s_disk) in the disk frame (x, y in the cross-section, z
 along the backbone), one spatial tendon through them.  Loops over idler pulleys are one tendon
