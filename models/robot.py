@@ -1,61 +1,48 @@
 """VirtualRobot: the MuJoCo segment as the estimator's "real robot".
 
-It takes actuation and loads, settles to static equilibrium (or steps dynamics), reports what
-the robot's sensors would (string encoders, tendon/capstan encoders, with the encoder model)
-and, separately, the ground truth (every disk's pose).
+Role: commands in, named read-outs out, the way dm_control's ``Physics`` subclasses are.  The
+commands (tendon tensions, string preloads, capstan servo targets, base angle, loads, gravity)
+are the robot's own state: they are written into ``mjData`` before every step and settle and
+re-applied after MuJoCo resets its data on a divergence, so what the robot reports
+(``capstan_angles``, :meth:`read`) is always what is applied.  Statics live in
+:mod:`models.statics`; this module only hands it the commands.
 
-Statics.  With zero velocity the static residual is ``qfrc_smooth`` after ``mj_forward``
-(passive springs, actuators, applied loads, minus gravity).  :meth:`settle` solves residual = 0
-by Newton's method with a finite-difference Jacobian, a backtracking line search and, when a
-full step fails, load continuation; it reports convergence and raises :class:`SettleError`
-(restoring the previous state) rather than return a shape it did not reach.
+Read-outs: the sensors (:meth:`read`: string encoders and tendon/capstan encoders with the
+encoder model; :meth:`true_channels`), line tensions, and separately the ground truth (every
+disk's pose, backbone points, element curvature, and the lines' lengths under the paper's
+continuous-routing assumption, eq. 12, evaluated by ``sensing``).
 """
 
 from __future__ import annotations
 
 import math
+import numbers
 from dataclasses import dataclass, field
 
 import mujoco
 import numpy as np
 from scipy.spatial.transform import Rotation
 
+from sensing.lie import inv_se3
+from sensing.paths import length_integrand
+
 from .build import build_model
 from .spec import RobotSpec
+from .statics import Load, SettleError, SettleResult, Statics, settle
 
-
-class SettleError(RuntimeError):
-    """settle() did not reach static equilibrium; ``result`` says how far it got."""
-
-    def __init__(self, message: str, result: SettleResult):
-        super().__init__(message)
-        self.result = result
+__all__ = [
+    "Load",
+    "Reading",
+    "SettleError",
+    "SettleResult",
+    "SimulationDiverged",
+    "VirtualRobot",
+]
 
 
 class SimulationDiverged(RuntimeError):
-    """MuJoCo reported a warning while stepping (it resets mjData silently)."""
-
-
-@dataclass
-class SettleResult:
-    converged: bool
-    residual: float  # max |qfrc_smooth| at the end, N m (or N)
-    iterations: int
-    load_steps: int
-    message: str = ""
-
-
-@dataclass
-class Load:
-    """A wrench on a body at a point: force (N) and moment (N m); ``frame`` "world" or "body"
-    (a follower load in the body's frame); ``point`` in the body frame (m)."""
-
-    body: int
-    force: np.ndarray
-    moment: np.ndarray
-    point: np.ndarray
-    frame: str = "world"
-    name: str = ""
+    """The dynamics diverged: MuJoCo warned, reset its data, or the state is not finite.  The
+    robot's commands are re-applied to MuJoCo's reset state before this is raised."""
 
 
 @dataclass
@@ -69,28 +56,39 @@ class Reading:
 
 
 class VirtualRobot:
-    """A RobotSpec in MuJoCo with named read-outs.
+    """A RobotSpec in MuJoCo: commands plus named read-outs.
 
-    ``actuate(tensions=..., capstan_angles=..., base_angle=...)``, ``apply_load(...)``,
-    ``settle()``, ``step(n)``, ``read()``, ``disk_poses()``.
+    Commands: ``actuate(tensions=..., capstan_angles=..., base_angle=...)``, ``apply_load``,
+    ``hang_weight``, ``clear_loads``, ``set_gravity``; then ``settle()`` (static equilibrium)
+    or ``step(n)`` (dynamics).  Read-outs: ``read()``, ``true_channels()``, ``channels``,
+    ``tensions()``, ``capstan_angles``, ``disk_poses()``, ``tip_pose()``, ``backbone_points``,
+    ``element_curvature()``, ``continuous_lengths()``, ``line_lengths()``.
     """
 
     def __init__(self, spec: RobotSpec, timestep: float = 1e-3, seed: int | None = None):
+        if isinstance(timestep, bool) or not isinstance(timestep, numbers.Real):
+            raise ValueError(f"timestep: must be a number of seconds > 0, got {timestep!r}")
+        if not (math.isfinite(timestep) and timestep > 0):
+            raise ValueError(f"timestep: must be finite and > 0 s, got {timestep!r}")
         self.spec = spec
-        self.model, self.info = build_model(spec, timestep)
+        self.model, self.info = build_model(spec, float(timestep))
         self.data = mujoco.MjData(self.model)
         m = self.model
         self._g0 = m.opt.gravity.copy()
         self._rng = np.random.default_rng(spec.encoder.seed if seed is None else seed)
         self.loads: list[Load] = []
-        self.max_joint_step = 0.1  # rad per Newton iteration (trust region)
-        self._smooth_eps = 0.0
-        self._bias = np.zeros(m.nv)
+        # (qpos, controls, loads, gravity) of the last equilibrium settle() reached
+        self._settled: tuple | None = None
         ball = np.flatnonzero(m.jnt_type == mujoco.mjtJoint.mjJNT_BALL)
         self._ball_q = (m.jnt_qposadr[ball][:, None] + np.arange(4)).astype(int)
         self._ball_d = (m.jnt_dofadr[ball][:, None] + np.arange(3)).astype(int)
         delta = self.info.torsion_delta
         self._tdelta = np.zeros(len(ball)) if delta is None else np.asarray(delta, dtype=float)
+        self.statics = Statics(
+            m,
+            extra_force=self.torsion_correction if self._ball_q.size else None,
+            extra_dofs=self._ball_d if self._ball_q.size else None,
+        )
         self._id = lambda kind, name: mujoco.mj_name2id(m, kind, name)
         self.disk_body = np.array(
             [self._id(mujoco.mjtObj.mjOBJ_BODY, n) for n in self.info.disk_names], dtype=int
@@ -110,19 +108,18 @@ class VirtualRobot:
         self._spring = {ln: act(a) for ln, a in self.info.spring_actuators.items()}
         self._servo = {lp: act(a) for lp, a in self.info.loop_actuators.items()}
         self._base_act = act(self.info.base_actuator) if self.info.base_actuator else None
-        self._servo_ids = np.array(list(self._servo.values()), dtype=int)
-        self._servo_ten = np.array([self._loop[lp] for lp in self._servo], dtype=int)
-        self._servo_kp = m.actuator_gainprm[self._servo_ids, 0].copy()
         self._channel_names = [ch.name for ch in spec.channels()]
-        self.capstan_angles = np.zeros(len(spec.actuation.capstans))
+        # the commands: one control per actuator, the robot's own state (see the module doc)
+        self._ctrl = np.zeros(m.nu)
+        self._capstan_angles = np.zeros(len(spec.actuation.capstans))
         self.base_angle = 0.0
         mujoco.mj_forward(m, self.data)
         self._loop0 = {lp: float(self.data.ten_length[i]) for lp, i in self._loop.items()}
         self._line0 = {ln: float(self.data.ten_length[i]) for ln, i in self._tendon.items()}
         for _ln, a in self._spring.items():
-            self.data.ctrl[a] = self.model.actuator_ctrlrange[a, 1]
+            self._ctrl[a] = self.model.actuator_ctrlrange[a, 1]
         self.actuate(
-            capstan_angles=self.capstan_angles,
+            capstan_angles=self._capstan_angles,
             base_angle=0.0 if self._base_act is not None else None,
         )
         self.bias = self._encoder_bias()
@@ -132,10 +129,48 @@ class VirtualRobot:
     def tendon_names(self) -> list[str]:
         return list(self._motor)
 
+    @property
+    def max_joint_step(self) -> float:
+        """Newton's trust region: no joint turns more than this per iteration (rad)."""
+        return self.statics.max_joint_step
+
+    @max_joint_step.setter
+    def max_joint_step(self, value: float) -> None:
+        if not (math.isfinite(value) and value > 0):
+            raise ValueError(f"max_joint_step: must be finite and > 0 rad, got {value!r}")
+        self.statics.max_joint_step = float(value)
+
+    @property
+    def capstan_angles(self) -> np.ndarray:
+        """The commanded capstan angles (rad), in ``spec.actuation.capstans`` order."""
+        return self._capstan_angles.copy()
+
+    @capstan_angles.setter
+    def capstan_angles(self, value) -> None:
+        self.actuate(capstan_angles=value)
+
+    @property
+    def ctrl(self) -> np.ndarray:
+        """The commanded control of every actuator (nu,), as written into ``data.ctrl``."""
+        return self._ctrl.copy()
+
+    @property
+    def gravity(self) -> np.ndarray:
+        """The commanded world gravity (3,) m/s^2."""
+        return self._g0.copy()
+
+    def _push_commands(self) -> None:
+        """Write the commands into mjData (after MuJoCo's reset zeroed them, and before every
+        step or settle)."""
+        self.data.ctrl[:] = self._ctrl
+        self.model.opt.gravity[:] = self._g0
+
     def actuate(self, tensions=None, capstan_angles=None, base_angle=None) -> None:
         """Set the commands.  tensions: {tendon: N} or a sequence in ``tendon_names`` order
-        (tension mode, >= 0); capstan_angles: rad per capstan (capstan mode); base_angle: rad."""
+        (tension mode, >= 0); capstan_angles: rad per capstan (capstan mode); base_angle: rad.
+        Everything is checked before anything is applied."""
         spec = self.spec
+        ctrl = self._ctrl.copy()
         if tensions is not None:
             if spec.actuation.mode != "tension":
                 raise ValueError("tensions: this robot is displacement-controlled (capstan mode)")
@@ -156,7 +191,8 @@ class VirtualRobot:
                     raise ValueError(
                         f"tensions[{name!r}]: must be in [0, {hi:g}] N (pull only), got {t}"
                     )
-                self.data.ctrl[self._motor[name]] = t
+                ctrl[self._motor[name]] = t
+        ang = None
         if capstan_angles is not None:
             caps = spec.actuation.capstans
             ang = np.asarray(capstan_angles, dtype=float).reshape(-1)
@@ -168,21 +204,25 @@ class VirtualRobot:
                         f"capstan_angles[{cap.name!r}]: must be in [-{cap.max_angle:g}, "
                         f"{cap.max_angle:g}] rad, got {a}"
                     )
-            self.capstan_angles = ang.copy()
             for cap, a in zip(caps, ang, strict=True):
                 d = float(cap.displacement(a))
                 pre = cap.pretension / cap.stiffness
                 for lp in cap.haul:
-                    self.data.ctrl[self._servo[lp]] = self._loop0[lp] - pre - d
+                    ctrl[self._servo[lp]] = self._loop0[lp] - pre - d
                 for lp in cap.payout:
-                    self.data.ctrl[self._servo[lp]] = self._loop0[lp] - pre + d
+                    ctrl[self._servo[lp]] = self._loop0[lp] - pre + d
         if base_angle is not None:
             if self._base_act is None:
                 raise ValueError("base_angle: this robot has no base joint (actuation.base_joint)")
             if not (math.isfinite(base_angle) and abs(base_angle) <= math.pi):
                 raise ValueError(f"base_angle: must be in [-pi, pi] rad, got {base_angle}")
+            ctrl[self._base_act] = base_angle
+        self._ctrl = ctrl
+        if ang is not None:
+            self._capstan_angles = ang.copy()
+        if base_angle is not None:
             self.base_angle = float(base_angle)
-            self.data.ctrl[self._base_act] = base_angle
+        self.data.ctrl[:] = ctrl
 
     def body_at(self, s: float) -> tuple[int, float]:
         """(body id, offset along its z axis) of the backbone point at arc length s (m)."""
@@ -253,9 +293,11 @@ class VirtualRobot:
         self.loads.clear()
 
     def reset(self) -> None:
-        """Straight, at rest (qpos0), loads kept, commands kept."""
-        self.data.qpos[:] = self.model.qpos0
-        self.data.qvel[:] = 0.0
+        """Straight, at rest (qpos0, time 0), loads kept, commands kept and re-applied: a
+        fresh robot with the same commands (also after MuJoCo reset its data on a
+        divergence)."""
+        mujoco.mj_resetData(self.model, self.data)
+        self._push_commands()
         mujoco.mj_forward(self.model, self.data)
 
     def set_gravity(self, g) -> None:
@@ -267,138 +309,42 @@ class VirtualRobot:
         self.model.opt.gravity[:] = g
 
     # ------------------------------------------------------------------ statics
-    def _apply(self, scale: float = 1.0) -> None:
-        """Map the loads onto qfrc_applied at the current kinematics."""
-        d = self.data
-        d.qfrc_applied[:] = 0.0
-        for ld in self.loads:
-            R = d.xmat[ld.body].reshape(3, 3)
-            p = d.xpos[ld.body] + R @ ld.point
-            f, mo = (R @ ld.force, R @ ld.moment) if ld.frame == "body" else (ld.force, ld.moment)
-            mujoco.mj_applyFT(self.model, d, scale * f, scale * mo, p, ld.body, d.qfrc_applied)
+    def settle(
+        self,
+        tol: float | None = None,
+        max_iter: int = 40,
+        max_load_steps: int = 64,
+        strict: bool = True,
+        method: str = "newton",
+    ) -> SettleResult:
+        """Drive the robot to a stable static equilibrium under the current commands and loads
+        (:func:`models.statics.settle`).
 
-    def _residual(self, q: np.ndarray, scale: float, correction: bool = True) -> np.ndarray:
-        """qfrc_smooth at zero velocity without the mass matrix: passive + actuator + applied
-        - bias (gravity), from the position-stage functions only.  mj_forward would also
-        factor the dense chain's mass matrix, 10x the cost of the rest, and Newton needs nv
-        of these per Jacobian."""
-        m, d = self.model, self.data
-        d.qpos[:] = q
-        d.qvel[:] = 0.0
-        mujoco.mj_kinematics(m, d)
-        mujoco.mj_comPos(m, d)
-        mujoco.mj_tendon(m, d)
-        mujoco.mj_transmission(m, d)
-        mujoco.mj_comVel(m, d)
-        mujoco.mj_passive(m, d)
-        mujoco.mj_fwdActuation(m, d)
-        self._apply(scale)
-        mujoco.mj_rne(m, d, 0, self._bias)
-        r = d.qfrc_passive + d.qfrc_actuator + d.qfrc_applied - self._bias
-        if correction and self._ball_q.size:
-            r += self.torsion_correction(q)
-        if self._smooth_eps > 0 and self._servo_ids.size:
-            r += self._smoothed_servo_change()
-        return r
-
-    def _smoothed_servo_change(self) -> np.ndarray:
-        """Replace each pull-only servo's clamp max(0, x) (x = kp (length - target)) by the
-        softplus eps log(1 + exp(x / eps)) while settle() homes in on the slack/taut switch;
-        the final Newton pass runs with eps = 0, MuJoCo's own force."""
-        m, d = self.model, self.data
-        a = self._servo_ids
-        eps = self._smooth_eps
-        x = self._servo_kp * (d.ten_length[self._servo_ten] - d.ctrl[a])
-        smooth = eps * np.logaddexp(0.0, x / eps)
-        f_new = -np.minimum(smooth, -m.actuator_forcerange[a, 0])  # keep any tension limit
-        J = d.ten_J.reshape(m.ntendon, m.nv)[self._servo_ten]
-        return (f_new - d.actuator_force[a]) @ J
-
-    def _newton(self, q, scale, tol, max_iter):
-        """Newton on the joint manifold (ball joints move by mj_integratePos).
-
-        The finite-difference Jacobian (nv residuals) is computed at the start and whenever
-        a step fails; in between, Broyden's rank-one update keeps it current at the cost of
-        one residual per iteration (superlinear instead of quadratic convergence).  With
-        pull-only servos, whose slack switch a secant cannot follow, it is recomputed at every
-        iteration.
+        tol: max |residual generalised force| (N m), default 1e-9 of the largest joint spring
+        torque at 1 rad.  On failure (no convergence, or only an unstable equilibrium) the
+        previous state is restored and, with ``strict``, :class:`SettleError` is raised.
         """
-        m = self.model
-        eps = 1e-7
-        r = self._residual(q, scale)
-
-        def moved(q0, dq):
-            q1 = q0.copy()
-            mujoco.mj_integratePos(m, q1, dq, 1.0)
-            return q1
-
-        K, fresh = None, False
-        for it in range(1, max_iter + 1):
-            if np.max(np.abs(r)) <= tol:
-                return q, r, it - 1, True
-            if K is None:
-                K, fresh = self._jacobian(q, r, scale, moved, eps), True
-            try:
-                dq = -np.linalg.solve(K, r)
-            except np.linalg.LinAlgError:
-                if fresh:
-                    return q, r, it, False
-                K = None
-                continue
-            if not np.all(np.isfinite(dq)):
-                if fresh:
-                    return q, r, it, False
-                K = None
-                continue
-            # trust region: no joint turns more than 0.1 rad per iteration, so Newton stays on
-            # the branch it started on (a folded segment has spurious equilibria)
-            big = np.max(np.abs(dq))
-            if big > self.max_joint_step:
-                dq *= self.max_joint_step / big
-            f0 = r @ r
-            alpha = 1.0
-            while alpha > 1e-4:
-                qn = moved(q, alpha * dq)
-                rn = self._residual(qn, scale)
-                if rn @ rn < f0 or np.max(np.abs(rn)) <= tol:
-                    break
-                alpha *= 0.5
-            else:
-                if fresh:
-                    return q, r, it, False
-                K = None  # the updated Jacobian misled the step: recompute it
-                continue
-            step = alpha * dq
-            if self._servo_ids.size:
-                K = None  # pull-only servos switch on and off: keep the true tangent
-            else:
-                K = K + np.outer(rn - r - K @ step, step) / (step @ step)
-            fresh = False
-            q, r = qn, rn
-        return q, r, max_iter, bool(np.max(np.abs(r)) <= tol)
-
-    def _jacobian(self, q, r, scale, moved, eps):
-        """Forward-difference d residual / dq (nv, nv).  The torsion correction acts on each
-        ball joint alone, so its block-diagonal part comes from 3 perturbations of all joints
-        at once instead of nv."""
-        nv = self.model.nv
-        K = np.empty((nv, nv))
-        e = np.zeros(nv)
-        corr0 = self.torsion_correction(q) if self._ball_q.size else None
-        base = r - corr0 if corr0 is not None else r
-        for j in range(nv):
-            e[j] = eps
-            K[:, j] = (self._residual(moved(q, e), scale, correction=False) - base) / eps
-            e[j] = 0.0
-        if corr0 is not None:
-            D = self._ball_d
-            for k in range(3):
-                e[:] = 0.0
-                e[D[:, k]] = eps
-                col = (self.torsion_correction(moved(q, e)) - corr0) / eps
-                for i in range(3):
-                    K[D[:, i], D[:, k]] += col[D[:, i]]
-        return K
+        self._push_commands()
+        last = self._settled
+        start = None
+        if last is not None and np.array_equal(last[0], self.data.qpos):
+            start = last[1:]  # still at the last equilibrium: continue from its commands
+        res = settle(
+            self.statics,
+            self.data,
+            self._ctrl,
+            self.loads,
+            self._g0,
+            tol=tol,
+            max_iter=max_iter,
+            max_load_steps=max_load_steps,
+            method=method,
+            strict=strict,
+            start=start,
+        )
+        if res.converged:
+            self._settled = (self.data.qpos.copy(), self._ctrl.copy(), tuple(self.loads), self._g0)
+        return res
 
     def torsion_correction(self, qpos: np.ndarray) -> np.ndarray:
         """Generalised force (nv,) of the torsion stiffness beyond MuJoCo's isotropic ball
@@ -428,136 +374,65 @@ class VirtualRobot:
         out[self._ball_d] = -tau
         return out
 
-    def settle(
-        self,
-        tol: float | None = None,
-        max_iter: int = 40,
-        max_load_steps: int = 64,
-        strict: bool = True,
-    ) -> SettleResult:
-        """Drive the robot to static equilibrium under the current commands and loads.
-
-        tol: max |residual generalised force| (N m), default 1e-9 of the largest joint spring
-        torque at 1 rad.  On failure the previous state is restored and, with ``strict``,
-        :class:`SettleError` is raised.
-        """
-        m, d = self.model, self.data
-        q_prev = d.qpos.copy()
-        if tol is None:
-            tol = 1e-9 * max(1.0, float(np.max(m.jnt_stiffness)))
-        g = self._g0.copy()
-        # load continuation: scale every load (gravity, applied, actuator commands relative to
-        # the current state) from what is already balanced up to 1
-        ctrl = d.ctrl.copy()
-        lam, step = 0.0, 1.0
-        q = q_prev.copy()
-        iters, steps = 0, 0
-        ok = True
-        msg = ""
-        ctrl0 = self._ctrl_at_rest(q)
-        while lam < 1.0:
-            target = min(1.0, lam + step)
-            m.opt.gravity[:] = target * g
-            d.ctrl[:] = ctrl0 + target * (ctrl - ctrl0)
-            qn, it, conv = self._solve_at(q, target, tol, max_iter)
-            iters += it
-            steps += 1
-            if conv:
-                q, lam = qn, target
-                step = min(1.0, step * 2)
-            else:
-                step /= 4
-                if steps > max_load_steps or step < 1e-4:
-                    ok = False
-                    msg = f"Newton failed at load fraction {target:.4g} (reached {lam:.4g})"
-                    break
-        m.opt.gravity[:] = g
-        d.ctrl[:] = ctrl
-        if ok:
-            r = self._residual(q, 1.0)
-            res = float(np.max(np.abs(r))) if r.size else 0.0
-            result = SettleResult(res <= tol * 10, res, iters, steps, "converged")
-            ok = result.converged
-            if not ok:
-                msg = f"residual {res:.3g} above tolerance {tol:.3g}"
-        if not ok:
-            self._residual(q_prev, 1.0)
-            d.qpos[:] = q_prev
-            mujoco.mj_forward(m, d)
-            result = SettleResult(False, float("nan"), iters, steps, msg)
-            if strict:
-                raise SettleError(f"settle: {msg}", result)
-            return result
-        d.qvel[:] = 0.0
-        d.qacc[:] = 0.0
-        mujoco.mj_forward(m, d)
-        return result
-
-    def _solve_at(self, q, scale, tol, max_iter):
-        """Newton at one load fraction.  Pull-only servos: first with their tension limit
-        lifted and their slack switch smoothed (eps in N, then 0), then with MuJoCo's exact
-        clamp.  A displacement command that would overload a tendon on the way clamps at the
-        limit, where the tangent loses kp and Newton stalls; lifting the limit avoids that
-        and the last pass restores it."""
-        if not self._servo_ids.size:
-            q, _, it, conv = self._newton(q, scale, tol, max_iter)
-            return q, it, conv
-        fr = self.model.actuator_forcerange
-        saved = fr[self._servo_ids, 0].copy()
-        total = 0
-        try:
-            fr[self._servo_ids, 0] = -1e12
-            for eps in (1.0, 1e-2, 0.0):
-                self._smooth_eps = eps
-                q, _, it, conv = self._newton(q, scale, tol, max_iter)
-                total += it
-                if not conv:
-                    return q, total, False
-        finally:
-            self._smooth_eps = 0.0
-            fr[self._servo_ids, 0] = saved
-        q, _, it, conv = self._newton(q, scale, tol, max_iter)
-        return q, total + it, conv
-
-    def _ctrl_at_rest(self, q: np.ndarray) -> np.ndarray:
-        """Controls that the current shape already balances, the start of load continuation:
-        motors and springs at 0, servos at their current tendon lengths (no force)."""
-        c = np.zeros(self.model.nu)
-        d = self.data
-        d.qpos[:] = q
-        mujoco.mj_forward(self.model, d)
-        for lp, a in self._servo.items():
-            c[a] = d.ten_length[self._loop[lp]]
-        if self._base_act is not None:
-            c[self._base_act] = d.qpos[0]
-        return c
-
     # ------------------------------------------------------------------ dynamics
     def step(self, n: int = 1) -> None:
-        """Advance the dynamics n steps; raise SimulationDiverged on any MuJoCo warning."""
+        """Advance the dynamics n >= 0 steps (an integer).  Raise SimulationDiverged on any
+        divergence, however many in a row: MuJoCo resets mjData silently (and its warning
+        counters with it), so the state itself is checked after every step: a warning raised
+        during that step (the counters are zeroed before it), time not advancing by one
+        timestep, or a non-finite qpos, qvel or qacc."""
+        if isinstance(n, bool) or not isinstance(n, numbers.Integral) or n < 0:
+            raise ValueError(f"n: must be an integer number of steps >= 0, got {n!r}")
         m, d = self.model, self.data
-        before = [int(w.number) for w in d.warning]
+        dt = m.opt.timestep
+        self._push_commands()
         for _ in range(int(n)):
-            self._apply()
+            for w in d.warning:
+                w.number = 0
+            t0 = d.time
+            self.statics.apply_loads(d, self.loads)
             if self._ball_q.size:
                 d.qfrc_applied += self.torsion_correction(d.qpos)
             mujoco.mj_step(m, d)
-            now = [int(w.number) for w in d.warning]
-            if now != before:
-                bad = [
-                    mujoco.mjtWarning(i).name
-                    for i, (a, b) in enumerate(zip(now, before, strict=True))
-                    if a != b
-                ]
-                raise SimulationDiverged(f"step: MuJoCo warning {bad} at t = {d.time:.4g} s")
+            bad = [mujoco.mjtWarning(i).name for i, w in enumerate(d.warning) if w.number]
+            if abs(d.time - (t0 + dt)) > 0.5 * dt:
+                bad.append(f"time went from {t0:.6g} to {d.time:.6g} s")
+            finite = [k for k in ("qpos", "qvel", "qacc") if not np.all(np.isfinite(getattr(d, k)))]
+            if finite:
+                bad.append(f"non-finite {', '.join(finite)}")
+            if bad:
+                self._push_commands()  # MuJoCo's reset zeroed the controls
+                raise SimulationDiverged(
+                    f"step: the simulation diverged at t = {t0:.6g} s (MuJoCo warning or reset: "
+                    f"{'; '.join(bad)}); the state is MuJoCo's reset, call reset() and settle()"
+                )
 
     # ------------------------------------------------------------------ read-outs
     def _encoder_bias(self) -> np.ndarray:
         return np.full(len(self._channel_names), self.spec.encoder.bias)
 
+    @property
+    def channel_names(self) -> list[str]:
+        """Names of the measurement channels, in :meth:`read`'s order."""
+        return list(self._channel_names)
+
+    @property
+    def channels(self) -> np.ndarray:
+        """The true channel values (:meth:`true_channels`), m."""
+        return self.true_channels()
+
     def line_lengths(self) -> dict[str, float]:
         """True (hole-to-hole) length of every line, m."""
         return {ln: float(self.data.ten_length[i]) for ln, i in self._tendon.items()}
+
+    def tensions(self) -> dict[str, float]:
+        """Tension (N, >= 0 pulls) of every actuated line and loop in the current state:
+        tendon motors and string preloads by line name, capstan loops by loop name."""
+        f = self.data.actuator_force
+        out = {ln: float(f[a]) for ln, a in self._motor.items()}
+        out.update({ln: float(f[a]) for ln, a in self._spring.items()})
+        out.update({lp: float(-f[a]) for lp, a in self._servo.items()})
+        return out
 
     def true_channels(self) -> np.ndarray:
         """The channels without encoder effects: string lengths, tendon lengths or the true
@@ -623,8 +498,9 @@ class VirtualRobot:
 
     def continuous_lengths(self, nodes: int = 6) -> dict[str, float]:
         """Lengths the lines would have if they followed their path r(s) continuously on the
-        simulated backbone (the estimator's continuous-routing assumption), m: eq. 12 with the
-        element-wise curvature of :meth:`element_curvature`, Gauss-Legendre per element."""
+        simulated backbone (the estimator's continuous-routing assumption), m: eq. 12
+        (``sensing.paths.length_integrand``) with the element-wise curvature of
+        :meth:`element_curvature`, Gauss-Legendre per element."""
         spec = self.spec
         b = self.info.boundaries
         u = self.element_curvature()
@@ -637,11 +513,8 @@ class VirtualRobot:
             e = np.flatnonzero(hi > lo)
             sq = lo[e, None] + (hi - lo)[e, None] * (x + 1) / 2  # (E, q)
             wq = (hi - lo)[e, None] * w / 2
-            path = ln.path.to_path()
-            r, dr = path.r(sq), path.dr(sq)
-            wp = np.cross(np.broadcast_to(u[e, None, :], r.shape), r) + dr
-            wp[..., 2] += 1.0
-            out[ln.name] = float(np.sum(wq * np.linalg.norm(wp, axis=-1)))
+            rate = length_integrand(ln.path.to_path(), sq, u[e, None, :])
+            out[ln.name] = float(np.sum(wq * rate))
         return out
 
     def base_frame(self) -> np.ndarray:
@@ -654,6 +527,8 @@ class VirtualRobot:
 
     def disk_poses(self, frame: str = "base") -> np.ndarray:
         """Ground truth: every disk's pose (n, 4, 4), in the base frame T(0) or the world."""
+        if frame not in ("base", "world"):
+            raise ValueError(f"frame: must be 'base' or 'world', got {frame!r}")
         d = self.data
         n = len(self.disk_body)
         T = np.tile(np.eye(4), (n, 1, 1))
@@ -661,13 +536,18 @@ class VirtualRobot:
         T[:, :3, 3] = d.xpos[self.disk_body]
         if frame == "world":
             return T
-        if frame != "base":
+        return inv_se3(self.base_frame()) @ T
+
+    def tip_pose(self, frame: str = "base") -> np.ndarray:
+        """Pose (4, 4) of the backbone's end T(L), in the base frame T(0) or the world."""
+        if frame not in ("base", "world"):
             raise ValueError(f"frame: must be 'base' or 'world', got {frame!r}")
-        B = self.base_frame()
-        Bi = np.eye(4)
-        Bi[:3, :3] = B[:3, :3].T
-        Bi[:3, 3] = -B[:3, :3].T @ B[:3, 3]
-        return Bi @ T
+        d = self.data
+        b, off = self.body_at(self.spec.length)
+        T = np.eye(4)
+        T[:3, :3] = d.xmat[b].reshape(3, 3)
+        T[:3, 3] = d.xpos[b] + T[:3, 2] * off
+        return T if frame == "world" else inv_se3(self.base_frame()) @ T
 
     def backbone_points(self, s, frame: str = "base") -> np.ndarray:
         """Backbone positions at arc lengths s (k,) -> (k, 3), m (piecewise-rigid bodies)."""

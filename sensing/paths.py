@@ -186,3 +186,17 @@ class String:
                 f"{label}: an end-plate line needs 0 <= s_a < L = {length:g} m, got {a:g} m"
             )
         return max(a, 0.0), float(length)
+
+
+def length_integrand(path: Path, s: np.ndarray, u: np.ndarray) -> np.ndarray:
+    """|w'(s)| of eq. 12, with w' = u x r + r' + e_z (eq. 13): the rate (m/m) at which a line
+    on ``path`` grows with arc length where the backbone's curvature is u.
+
+    s (...,) in m and u (..., 3) in 1/m broadcast together; returns (...,).  For a curvature
+    that is not a modal expansion (the simulated robot's, constant per element)."""
+    s = np.asarray(s, dtype=float)
+    u = np.asarray(u, dtype=float)
+    r, dr = path.r(s), path.dr(s)
+    wp = np.cross(np.broadcast_to(u, r.shape), r) + dr
+    wp[..., 2] += 1.0
+    return np.linalg.norm(wp, axis=-1)

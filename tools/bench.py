@@ -234,6 +234,113 @@ def _sensing_text(doc: dict) -> str:
     )
 
 
+def _random_commands(robot, rng) -> None:
+    """A random command jump: capstans within +-500 deg, tensions up to half their limit."""
+    spec = robot.spec
+    if spec.actuation.mode == "capstan":
+        robot.actuate(capstan_angles=rng.uniform(-1, 1, len(spec.actuation.capstans)) * 8.7)
+    else:
+        pre = [ln.preload for ln in spec.lines if ln.role == "tendon"]
+        hi = 0.5 * spec.actuation.max_tension
+        robot.actuate(tensions=np.maximum(pre, rng.uniform(0, hi, len(robot.tendon_names))))
+
+
+def jacobian_unit_ms(model, data, repeats: int = 7) -> float:
+    """The machine-independent unit of statics cost: one finite-difference Jacobian, nv calls
+    of mj_forward on this model (median of ``repeats``), in ms."""
+    import mujoco
+
+    def forwards(m=model, d=data):
+        for _ in range(m.nv):
+            mujoco.mj_forward(m, d)
+        return 1
+
+    return 1e3 / median_rate(forwards, repeats, min_time=0.02)
+
+
+def statics_speed(name: str, configurations: int, seed: int = 0, repeats: int = 3) -> dict:
+    """settle() after random command jumps on preset ``name``: the Newton solver with the
+    servos analytic against the earlier softplus-smoothed solver, both from the same start
+    state on the same configurations, run alternately.  Costs in Jacobian units (measured
+    around each pair, so load drifts cancel) and ms; the equilibria must agree to 1 um."""
+    from models.presets import preset
+    from models.robot import VirtualRobot
+
+    from models.statics import settle
+
+    robot = VirtualRobot(preset(name))
+    robot.settle()
+    d = robot.data
+    rng = np.random.default_rng(seed)
+    rows = []
+    for k in range(configurations):
+        start = d.qpos.copy()
+        before = (robot.ctrl, tuple(robot.loads), robot.gravity)
+        _random_commands(robot, rng)
+        out = {}
+        order = ("newton", "smoothed") if k % 2 == 0 else ("smoothed", "newton")
+        unit = jacobian_unit_ms(robot.model, d, repeats)
+        for method in order:
+            d.qpos[:] = start
+            t0 = time.perf_counter()
+            # today's solver as it was: continuation from rest; the new one continues from
+            # the commands the start shape is the equilibrium of (what VirtualRobot does)
+            res = settle(
+                robot.statics,
+                d,
+                robot.ctrl,
+                robot.loads,
+                robot.gravity,
+                method=method,
+                strict=False,
+                start=before if method == "newton" else None,
+                stability=method == "newton",  # today's solver had no stability test
+            )
+            ms = 1e3 * (time.perf_counter() - t0)
+            pos = robot.disk_poses()[:, :3, 3] if res.converged else None
+            out[method] = (ms, res, pos)
+        unit = 0.5 * (unit + jacobian_unit_ms(robot.model, d, repeats))
+        (ms_n, res_n, p_n), (ms_s, res_s, p_s) = out["newton"], out["smoothed"]
+        diff = float(np.max(np.abs(p_n - p_s))) if p_n is not None and p_s is not None else None
+        rows.append(
+            {
+                "unit_ms": unit,
+                "newton_ms": ms_n,
+                "smoothed_ms": ms_s,
+                "newton_units": ms_n / unit,
+                "smoothed_units": ms_s / unit,
+                "newton_evaluations": res_n.evaluations,
+                "smoothed_evaluations": res_s.evaluations,
+                "newton_converged": res_n.converged,
+                "smoothed_converged": res_s.converged,
+                "max_disk_difference_m": diff,
+            }
+        )
+        robot.settle()  # the next jump starts from this configuration's equilibrium
+
+    def med(key):
+        return float(np.median([r[key] for r in rows]))
+
+    diffs = [r["max_disk_difference_m"] for r in rows]
+    return {
+        "preset": name,
+        "nv": int(robot.model.nv),
+        "configurations": configurations,
+        "unit_ms": med("unit_ms"),
+        "newton_units_median": med("newton_units"),
+        "newton_units_max": float(max(r["newton_units"] for r in rows)),
+        "smoothed_units_median": med("smoothed_units"),
+        "newton_ms_median": med("newton_ms"),
+        "smoothed_ms_median": med("smoothed_ms"),
+        "speedup_median": float(np.median([r["smoothed_ms"] / r["newton_ms"] for r in rows])),
+        "all_converged": all(r["newton_converged"] and r["smoothed_converged"] for r in rows),
+        "max_disk_difference_m": None if None in diffs else float(max(diffs)),
+        "goal_units": 5.0,
+        "goal_met": all(r["newton_converged"] for r in rows) and med("newton_units") <= 5.0,
+        "rows": rows,
+    }
+
+
 def bench_models(repeats: int = 7, quick: bool = False) -> dict:
     """SoRoSim statics (tip error vs the published MuJoCo rod), settle() time against damped
     dynamics relaxation on the same case, and the mj_step rate of every preset."""

@@ -1,0 +1,723 @@
+"""Static equilibrium of the MuJoCo segment: the residual and the solver that zeroes it.
+
+Role: ground truth.  None of the paper's equations live here (the paper's robot is hardware);
+this module finds the shape that the simulated robot holds still in, which the estimator is
+then scored against.
+
+Residual.  With zero velocity the static residual is ``qfrc_smooth`` without the inertial
+term: passive springs + actuators + applied loads - bias (gravity), from MuJoCo's
+position-stage functions (``mj_forward`` would also factor the dense chain's mass matrix,
+10x the cost of the rest).  Stiffness K = -d(residual)/dq in the tangent coordinates of
+``mj_integratePos`` (ball joints move by rotation vectors).
+
+Solver (:func:`settle`), everything explicit in its arguments:
+
+- Newton with a backtracking line search and a trust region (no joint turns more than
+  ``max_joint_step`` per iteration, so Newton stays on the branch it starts on).
+- The Jacobian of the smooth part (springs, motors, loads, gravity) comes from forward
+  differences (nv residuals) and is then kept current by Broyden rank-one updates.
+- Length-controlled tendon actuators (the capstans' position servos with a pull-only force
+  range) enter analytically, ``method="newton"``: their force f_i(l_i) is a clamped affine
+  function of the tendon length, so their part of the Jacobian is
+  ``sum_i f_i dJ_i/dq + J_i^T (df_i/dl_i) J_i`` with ``df_i/dl_i`` from the active set at the
+  current iterate (semi-smooth Newton on the slack/taut/limit switch).  The tendon Jacobian's
+  own derivative dJ_i/dq comes from the same finite-difference sweep (``ten_J`` is read at
+  every perturbed state for free) and gets its own Broyden update.  This replaces
+  ``method="smoothed"``, the earlier solver (kept as the benchmark's baseline): a fresh
+  finite-difference Jacobian at every iteration, the servos' clamp replaced by a softplus
+  with ``eps`` = 1, 1e-2 and 0 N in turn and their tension limit lifted meanwhile.
+- Load continuation: when a full step fails, gravity, the loads and the controls (relative to
+  controls that the start shape already balances) are scaled from what is balanced up to 1.
+- Stability: a converged equilibrium is accepted only if the stiffness' symmetric part is
+  positive definite (tested on the Jacobian Newton has, confirmed on a fresh one).  From an
+  unstable one the solver walks off along the unstable directions (saddle-free Newton: the
+  step |S|^-1 r with S's eigenvalues made positive) and re-solves; if that fails it raises.
+
+Every temporary change (gravity scale, controls, force ranges) is restored in ``finally``; a
+shape that was not reached is never returned (:class:`SettleError`, the start state restored).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Literal
+
+import mujoco
+import numpy as np
+from scipy.linalg import lu_factor, lu_solve
+from threadpoolctl import ThreadpoolController
+
+Method = Literal["newton", "smoothed"]
+_BLAS: ThreadpoolController | None = None
+_TRACE = False
+
+
+def _one_blas_thread():
+    """BLAS limited to one thread while settling: the matrices are at most a few hundred
+    wide, where threads gain nothing, and on a loaded machine OpenBLAS's spinning threads made
+    a 150 x 150 solve take 86 ms instead of 1.2 ms (measured here, load 8 on 2 cores)."""
+    global _BLAS
+    if _BLAS is None:
+        _BLAS = ThreadpoolController()
+    return _BLAS.limit(limits=1, user_api="blas")
+
+
+class SettleError(RuntimeError):
+    """settle() did not reach a stable static equilibrium; ``result`` says how far it got."""
+
+    def __init__(self, message: str, result: SettleResult):
+        super().__init__(message)
+        self.result = result
+
+
+@dataclass
+class SettleResult:
+    """Outcome of :func:`settle`.  ``residual``: max |generalised force| (N m or N) at the end;
+    ``evaluations``: residual evaluations (nv of them cost one finite-difference Jacobian);
+    ``stable``: the stiffness' symmetric part was positive definite (None: not tested);
+    ``min_stiffness``: its smallest eigenvalue (N m/rad), computed only when a test failed."""
+
+    converged: bool
+    residual: float
+    iterations: int
+    load_steps: int
+    message: str = ""
+    evaluations: int = 0
+    stable: bool | None = None
+    min_stiffness: float = float("nan")
+
+
+@dataclass
+class Load:
+    """A wrench on a body at a point: force (N) and moment (N m); ``frame`` "world" or "body"
+    (a follower load in the body's frame); ``point`` in the body frame (m)."""
+
+    body: int
+    force: np.ndarray
+    moment: np.ndarray
+    point: np.ndarray
+    frame: str = "world"
+    name: str = ""
+
+
+@dataclass
+class _Count:
+    evaluations: int = 0
+
+
+@dataclass
+class _Eval:
+    """One residual evaluation: total r, the part without servos, servo tendon Jacobians
+    (ns, nv), servo forces (ns,) and their slopes df/dl (ns,)."""
+
+    r: np.ndarray
+    r0: np.ndarray
+    J: np.ndarray
+    f: np.ndarray
+    slope: np.ndarray
+    raw: np.ndarray | None = None  # (ns,) unclamped affine force, N
+    lo: np.ndarray | None = None  # (ns,) force range, N (-inf, inf when lifted)
+    hi: np.ndarray | None = None
+    b1: np.ndarray | None = None  # (ns,) df/dl of the affine force, N/m
+
+
+@dataclass
+class _Tangent:
+    """Newton's Jacobian dr/dq = A + sum_i f_i G_i + J^T diag(slope) J (see module doc)."""
+
+    A: np.ndarray  # (nv, nv) d r0 / dq
+    G: np.ndarray  # (ns, nv, nv) G_i[k, j] = d J_i[k] / d q_j
+    fresh: bool = True
+
+    def matrix(self, e: _Eval) -> np.ndarray:
+        K = self.A.copy()
+        if e.f.size:
+            K += np.tensordot(e.f, self.G, axes=1)
+            K += e.J.T @ (e.slope[:, None] * e.J)
+        return K
+
+    def step(self, e: _Eval, f_geo: np.ndarray | None = None, max_sets: int = 8):
+        """The Newton step (nv,) with the active set it predicts, and the plain one with the
+        servos' current active set (a descent direction of |r|^2 where the first may not be).
+
+        The servos' clamps sit inside the linear model: for a guess of which servos end taut
+        (the rest at a bound of their force range), solve the linear system, predict every
+        servo's force at the end of the step from its linearised length, update the guess and
+        repeat until it is consistent (a primal-dual active-set iteration on the linearised
+        problem; no MuJoCo calls).  A slack servo that the step pulls taut thus brings its
+        stiffness into the step that engages it, not into the one after an overshoot.
+        ``f_geo``: the servo forces in the geometric term sum_i f_i dJ_i/dq (default e.f)."""
+        if not e.f.size:
+            dq = -np.linalg.solve(self.A, e.r)
+            return dq, dq
+        f_geo = e.f if f_geo is None else f_geo
+        base = self.A + np.tensordot(f_geo, self.G, axes=1)
+        J, raw, b1, lo, hi = e.J, e.raw, e.b1, e.lo, e.hi
+
+        def state(x):  # 0: holds its lower bound (the tension limit), 1: taut, 2: slack
+            return np.where(x <= lo, 0, np.where(x >= hi, 2, 1))
+
+        # every active set's matrix is base + J_t^T diag(b1_t) J_t: one LU of base and the
+        # Woodbury identity make each set's solve a (taut x taut) one
+        lu = lu_factor(base, check_finite=False)
+        Z = lu_solve(lu, J.T, check_finite=False)  # (nv, ns)
+        st = state(raw)
+        first = None
+        for _ in range(max_sets):
+            taut = st == 1
+            bound = np.where(st == 0, lo, hi)
+            rhs = e.r0 + J[taut].T @ raw[taut] + J[~taut].T @ bound[~taut]
+            x = lu_solve(lu, rhs, check_finite=False)
+            if taut.any():
+                Jt = J[taut]
+                S = np.diag(1.0 / b1[taut]) + Jt @ Z[:, taut]
+                x = x - Z[:, taut] @ np.linalg.solve(S, Jt @ x)
+            dq = -x
+            pred = raw + b1 * (J @ dq)
+            if first is None:
+                first = dq
+            new = state(pred)
+            if np.array_equal(new, st):
+                break
+            st = new
+        return dq, first
+
+    def copy(self) -> _Tangent:
+        return _Tangent(self.A.copy(), self.G.copy(), self.fresh)
+
+    def update(self, old: _Eval, new: _Eval, step: np.ndarray) -> None:
+        """Broyden's rank-one update of A and of every G_i along ``step``."""
+        ss = step @ step
+        self.A += np.outer(new.r0 - old.r0 - self.A @ step, step) / ss
+        if old.f.size:
+            dJ = new.J - old.J - self.G @ step  # (ns, nv)
+            self.G += dJ[:, :, None] * step[None, None, :] / ss
+        self.fresh = False
+
+
+class Statics:
+    """The static residual of one MuJoCo model: which actuators are length-controlled, how to
+    move on the joint manifold, and the extra per-joint passive force.
+
+    ``extra_force(qpos) -> (nv,)``: a passive force MuJoCo does not model (the ball joints'
+    torsion correction); ``extra_dofs`` (N, k): it acts on each group of dofs from that joint's
+    own qpos only, so its Jacobian is block-diagonal (k perturbations instead of nv).
+    """
+
+    def __init__(
+        self,
+        model: mujoco.MjModel,
+        extra_force: Callable[[np.ndarray], np.ndarray] | None = None,
+        extra_dofs: np.ndarray | None = None,
+        max_joint_step: float = 0.1,
+        fd_step: float = 1e-7,
+    ):
+        m = self.model = model
+        self.extra_force = extra_force
+        self.extra_dofs = None if extra_dofs is None else np.asarray(extra_dofs, dtype=int)
+        self.max_joint_step = float(max_joint_step)
+        self.fd_step = float(fd_step)
+        # length-controlled tendon actuators: fixed gain, affine length bias, no dynamics
+        servo = (
+            (m.actuator_trntype == mujoco.mjtTrn.mjTRN_TENDON)
+            & (m.actuator_gaintype == mujoco.mjtGain.mjGAIN_FIXED)
+            & (m.actuator_biastype == mujoco.mjtBias.mjBIAS_AFFINE)
+            & (m.actuator_dyntype == mujoco.mjtDyn.mjDYN_NONE)
+            & (m.actuator_biasprm[:, 1] != 0)
+        )
+        self.servo = np.flatnonzero(servo)
+        self.servo_tendon = m.actuator_trnid[self.servo, 0].copy()
+        self.servo_gear = m.actuator_gear[self.servo, 0].copy()
+        self._bias = np.zeros(m.nv)
+
+    # ------------------------------------------------------------------ residual
+    def moved(self, q: np.ndarray, dq: np.ndarray) -> np.ndarray:
+        q1 = q.copy()
+        mujoco.mj_integratePos(self.model, q1, dq, 1.0)
+        return q1
+
+    def apply_loads(self, data: mujoco.MjData, loads, scale: float = 1.0) -> None:
+        """Map the loads onto ``qfrc_applied`` at the current kinematics."""
+        d = data
+        d.qfrc_applied[:] = 0.0
+        for ld in loads:
+            R = d.xmat[ld.body].reshape(3, 3)
+            p = d.xpos[ld.body] + R @ ld.point
+            f, mo = (R @ ld.force, R @ ld.moment) if ld.frame == "body" else (ld.force, ld.moment)
+            mujoco.mj_applyFT(self.model, d, scale * f, scale * mo, p, ld.body, d.qfrc_applied)
+
+    def residual(
+        self,
+        data: mujoco.MjData,
+        q: np.ndarray,
+        loads=(),
+        scale: float = 1.0,
+        *,
+        extra: bool = True,
+        smoothing: float = 0.0,
+    ) -> np.ndarray:
+        """Static residual (nv,) at qpos q with the controls and gravity in data/model now.
+
+        ``scale`` multiplies the applied loads; ``smoothing`` (N) > 0 replaces each servo's
+        pull-only clamp max(0, x) by the softplus eps log(1 + exp(x / eps))."""
+        return self._evaluate(data, q, loads, scale, extra, smoothing).r
+
+    def _evaluate(
+        self,
+        data,
+        q,
+        loads,
+        scale,
+        extra=True,
+        smoothing=0.0,
+        count=None,
+        analytic=True,
+        limits=True,
+        offset=None,
+    ) -> _Eval:
+        """The residual and its servo split.  ``limits=False``: the servos' tension limit is
+        lifted (the pull-only clamp stays), the first phase of a solve: a limit that an
+        overshooting iterate hits takes the servo's stiffness out of the tangent, and Newton,
+        seeing a constant-tension tendon, stalls far from the equilibrium (measured: 40
+        iterations at a 3000 N limit without progress)."""
+        m, d = self.model, data
+        if count is not None:
+            count.evaluations += 1
+        d.qpos[:] = q
+        d.qvel[:] = 0.0
+        mujoco.mj_kinematics(m, d)
+        mujoco.mj_comPos(m, d)
+        mujoco.mj_tendon(m, d)
+        mujoco.mj_transmission(m, d)
+        mujoco.mj_comVel(m, d)
+        mujoco.mj_passive(m, d)
+        mujoco.mj_fwdActuation(m, d)
+        self.apply_loads(d, loads, scale)
+        mujoco.mj_rne(m, d, 0, self._bias)
+        r = d.qfrc_passive + d.qfrc_actuator + d.qfrc_applied - self._bias
+        if extra and self.extra_force is not None:
+            r += self.extra_force(q)
+        if offset is not None:  # residual continuation: r(q) - (1 - lambda) r(q_start)
+            r -= offset
+        a = self.servo
+        if a.size and smoothing > 0:
+            J = d.ten_J.reshape(m.ntendon, m.nv)[self.servo_tendon] * self.servo_gear[:, None]
+            r = r + self._smoothed_servo_change(d, J, smoothing)
+        if not (a.size and analytic):  # every force inside the finite differences
+            z = np.zeros(0)
+            return _Eval(r, r, np.zeros((0, m.nv)), z, z)
+        J = d.ten_J.reshape(m.ntendon, m.nv)[self.servo_tendon] * self.servo_gear[:, None]
+        f = d.actuator_force[a].copy()
+        r0 = r - f @ J
+        # slope df/dl of the clamped affine force: b1 where the clamp is not active
+        ctrl = d.ctrl[a]
+        lo, hi = m.actuator_ctrlrange[a].T
+        ctrl = np.where(m.actuator_ctrllimited[a].astype(bool), np.clip(ctrl, lo, hi), ctrl)
+        raw = (
+            m.actuator_gainprm[a, 0] * ctrl
+            + m.actuator_biasprm[a, 0]
+            + m.actuator_biasprm[a, 1] * d.actuator_length[a]
+        )
+        flo, fhi = m.actuator_forcerange[a].T
+        limited = m.actuator_forcelimited[a].astype(bool)
+        if not limits:
+            flo = np.full_like(flo, -np.inf)
+            f = np.where(limited, np.minimum(raw, fhi), raw)
+            r = r0 + f @ J
+        free = ~limited | ((raw > flo) & (raw < fhi))
+        slope = np.where(free, m.actuator_biasprm[a, 1], 0.0)
+        return _Eval(r, r0, J.copy(), f, slope, raw, flo, fhi, m.actuator_biasprm[a, 1].copy())
+
+    def _smoothed_servo_change(self, d, J, eps) -> np.ndarray:
+        """Softplus instead of the pull-only clamp (the earlier solver's smoothing): for a
+        position servo x = kp (length - target) and f = -min(softplus(x), max tension)."""
+        m, a = self.model, self.servo
+        kp = m.actuator_gainprm[a, 0]
+        x = kp * (d.actuator_length[a] - d.ctrl[a])
+        smooth = eps * np.logaddexp(0.0, x / eps)
+        f_new = -np.minimum(smooth, -m.actuator_forcerange[a, 0])
+        return (f_new - d.actuator_force[a]) @ J
+
+    # ------------------------------------------------------------------ Jacobians
+    def _sweep(
+        self, data, q, loads, scale, e0: _Eval, count, smoothing=0.0, offset=None
+    ) -> _Tangent:
+        """Forward differences of r0 and of the servo tendon Jacobians (one pass of nv
+        residuals).  The extra force acts on each joint alone: its block-diagonal part comes
+        from k perturbations of all joints at once."""
+        nv = self.model.nv
+        eps = self.fd_step
+        A = np.empty((nv, nv))
+        analytic = e0.f.size > 0
+        G = np.empty((e0.f.size, nv, nv))
+        e = np.zeros(nv)
+        has_extra = self.extra_force is not None
+        corr0 = self.extra_force(q) if has_extra else None
+        base = e0.r0 - corr0 if has_extra else e0.r0
+        for j in range(nv):
+            e[j] = eps
+            ej = self._evaluate(
+                data,
+                self.moved(q, e),
+                loads,
+                scale,
+                False,
+                smoothing,
+                count,
+                analytic,
+                offset=offset,
+            )
+            A[:, j] = (ej.r0 - base) / eps
+            G[:, :, j] = (ej.J - e0.J) / eps
+            e[j] = 0.0
+        if has_extra:
+            D = self.extra_dofs
+            if D is None:
+                for j in range(nv):
+                    e[:] = 0.0
+                    e[j] = eps
+                    A[:, j] += (self.extra_force(self.moved(q, e)) - corr0) / eps
+            else:
+                for k in range(D.shape[1]):
+                    e[:] = 0.0
+                    e[D[:, k]] = eps
+                    col = (self.extra_force(self.moved(q, e)) - corr0) / eps
+                    for i in range(D.shape[1]):
+                        A[D[:, i], D[:, k]] += col[D[:, i]]
+        return _Tangent(A, G)
+
+    def jacobian(self, data, q, loads=(), scale: float = 1.0) -> np.ndarray:
+        """dr/dq (nv, nv) at q by forward differences with the servo part analytic."""
+        e0 = self._evaluate(data, q, loads, scale)
+        return self._sweep(data, q, loads, scale, e0, None).matrix(e0)
+
+    # ------------------------------------------------------------------ Newton
+    def _newton(
+        self,
+        data,
+        q,
+        loads,
+        scale,
+        tol,
+        max_iter,
+        count,
+        smoothing=0.0,
+        refresh=False,
+        limits=True,
+        T=None,
+        offset=None,
+    ):
+        """Newton at one load fraction; returns (q, eval, tangent, iterations, converged).
+        ``T``: a tangent to start from (the previous load step's: then the first step is the
+        continuation's Euler predictor, and no new finite differences are needed).
+        ``refresh``: the earlier solver's tangent, a fresh finite-difference Jacobian of the
+        whole residual (servos included) at every iteration, no Broyden update."""
+        analytic = not refresh
+
+        def evaluate(qq):
+            return self._evaluate(
+                data, qq, loads, scale, True, smoothing, count, analytic, limits, offset
+            )
+
+        ev = evaluate(q)
+        if refresh:
+            T = None
+        history = []
+        for it in range(1, max_iter + 1):
+            res = np.max(np.abs(ev.r), initial=0.0)
+            if res <= tol:
+                return q, ev, T, it - 1, True
+            history.append(res)
+            # stalled (less than a factor 3 in 5 iterations): hand back to the continuation,
+            # whose smaller step costs less than crawling on here
+            if not refresh and len(history) > 5 and res > history[-6] / 3:
+                return q, ev, T, it, False
+            if T is None or refresh:
+                T = self._sweep(data, q, loads, scale, ev, count, smoothing, offset)
+            try:
+                dq, plain = T.step(ev)
+            except np.linalg.LinAlgError:
+                dq = plain = np.full_like(ev.r, np.nan)
+            if not (np.all(np.isfinite(dq)) and np.all(np.isfinite(plain))):
+                if T.fresh:
+                    return q, ev, T, it, False
+                T = None
+                continue
+            f0 = ev.r @ ev.r
+            # the active-set step in full (within the trust region); if it does not lower |r|,
+            # the plain Newton direction (current active set) with a backtracking line search
+            tries = [(dq, False)] if plain is dq else [(dq, True), (plain, False)]
+            ok_step = False
+            for d_try, single in tries:
+                big = np.max(np.abs(d_try))
+                gamma = min(1.0, self.max_joint_step / big) if big > 0 else 1.0
+                dq = d_try * gamma
+                alpha = 1.0
+                while alpha > 1e-4:
+                    qn = self.moved(q, alpha * dq)
+                    en = evaluate(qn)
+                    if en.r @ en.r < f0 or np.max(np.abs(en.r)) <= tol:
+                        ok_step = True
+                        break
+                    if single:
+                        break
+                    alpha *= 0.5
+                if ok_step:
+                    break
+            if not ok_step:
+                if T.fresh:
+                    return q, ev, T, it, False
+                T = None  # the updated Jacobian misled the step: recompute it
+                continue
+            if _TRACE:
+                print(
+                    f"    it {it} |r| {np.max(np.abs(ev.r)):.3g} -> {np.max(np.abs(en.r)):.3g} "
+                    f"alpha {alpha:.3g} gamma {gamma:.3g} fresh {T.fresh} "
+                    f"f {np.round(en.f, 1)}"
+                )
+            T.update(ev, en, alpha * dq)
+            q, ev = qn, en
+        return q, ev, T, max_iter, bool(np.max(np.abs(ev.r), initial=0.0) <= tol)
+
+    def _solve_at(self, data, q, loads, scale, tol, max_iter, method, count, T=None, offset=None):
+        """Newton at one continuation level by ``method`` (see the module doc); ``T``, the
+        last converged tangent, is copied, not changed."""
+        T = None if T is None else T.copy()
+        kw = dict(T=T, offset=offset)
+        if not self.servo.size:
+            return self._newton(data, q, loads, scale, tol, max_iter, count, **kw)
+        if method == "newton":
+            # the servos' tension limit lifted, then restored (see _evaluate)
+            q, ev, T, it, ok = self._newton(
+                data, q, loads, scale, tol, max_iter, count, limits=False, **kw
+            )
+            if not ok:
+                return q, ev, T, it, False
+            kw["T"] = T
+            q, ev, T, it2, ok = self._newton(data, q, loads, scale, tol, max_iter, count, **kw)
+            return q, ev, T, it + it2, ok
+        # the earlier solver: servo tension limit lifted, softplus eps 1, 1e-2, 0 N, then the
+        # exact clamp, each pass with a fresh Jacobian per iteration
+        fr = self.model.actuator_forcerange
+        saved = fr[self.servo, 0].copy()
+        total = 0
+        try:
+            fr[self.servo, 0] = -1e12
+            for eps in (1.0, 1e-2, 0.0):
+                q, ev, T, it, ok = self._newton(
+                    data, q, loads, scale, tol, max_iter, count, smoothing=eps, refresh=True
+                )
+                total += it
+                if not ok:
+                    return q, ev, T, total, False
+        finally:
+            fr[self.servo, 0] = saved
+        q, ev, T, it, ok = self._newton(data, q, loads, scale, tol, max_iter, count, refresh=True)
+        return q, ev, T, total + it, ok
+
+    def controls_at_rest(self, data, q: np.ndarray) -> np.ndarray:
+        """Controls (nu,) that shape q already balances, the start of load continuation:
+        force actuators at 0, affine (position) actuators at their current length."""
+        m, d = self.model, data
+        d.qpos[:] = q
+        mujoco.mj_kinematics(m, d)
+        mujoco.mj_comPos(m, d)
+        mujoco.mj_tendon(m, d)
+        mujoco.mj_transmission(m, d)
+        c = np.zeros(m.nu)
+        aff = np.flatnonzero(
+            (m.actuator_biastype == mujoco.mjtBias.mjBIAS_AFFINE) & (m.actuator_gainprm[:, 0] != 0)
+        )
+        c[aff] = -(m.actuator_biasprm[aff, 0] + m.actuator_biasprm[aff, 1] * d.actuator_length[aff])
+        c[aff] /= m.actuator_gainprm[aff, 0]
+        return c
+
+    # ------------------------------------------------------------------ stability
+    @staticmethod
+    def _stable(K: np.ndarray, rel: float) -> tuple[bool, float, np.ndarray | None]:
+        """Is S = -(K + K^T) / 2 positive definite (to ``rel`` of its largest diagonal)?
+        A Cholesky factorisation answers (a tenth of an eigendecomposition's cost); only
+        when it fails are the smallest eigenvalue and its eigenvector computed."""
+        S = -0.5 * (K + K.T)
+        scale = float(np.max(np.abs(np.diag(S)), initial=0.0))
+        try:
+            np.linalg.cholesky(S + rel * scale * np.eye(len(S)))
+            return True, float("nan"), None
+        except np.linalg.LinAlgError:
+            w, V = np.linalg.eigh(S)
+            return bool(w[0] > -rel * scale), float(w[0]), V[:, 0]
+
+    def _escape(self, data, q, loads, tol, max_iter, count, rel, v0, max_steps=60):
+        """Walk off an unstable equilibrium: a nudge along the unstable mode v0, then
+        saddle-free Newton steps (|S|^-1 r within the trust region) until the stiffness is
+        positive definite, then plain Newton.  Returns (q, eval, tangent, converged)."""
+        step = self.max_joint_step
+        q = self.moved(q, 0.2 * step * v0 / np.max(np.abs(v0)))
+        for _ in range(max_steps):
+            ev = self._evaluate(data, q, loads, 1.0, count=count)
+            K = self._sweep(data, q, loads, 1.0, ev, count).matrix(ev)
+            S = -0.5 * (K + K.T)
+            w, V = np.linalg.eigh(S)
+            if w[0] > rel * np.max(np.abs(np.diag(S))):
+                break
+            dq = V @ ((V.T @ ev.r) / np.maximum(np.abs(w), 1e-12 * np.max(np.abs(w))))
+            big = np.max(np.abs(dq))
+            if not np.isfinite(big):
+                return q, ev, None, False
+            if big > step:
+                dq *= step / big
+            q = self.moved(q, dq)
+        else:
+            return q, ev, None, False
+        q, ev, T, _, ok = self._newton(data, q, loads, 1.0, tol, max_iter, count)
+        return q, ev, T, ok
+
+
+def _blend(old, new, lam: float) -> list[Load]:
+    """The loads at continuation level lam: the start's scaled by 1 - lam, the target's by
+    lam (the same list on both sides cancels to itself)."""
+    if len(old) == len(new) and all(a is b for a, b in zip(old, new, strict=True)):
+        return list(new)
+    return [_scaled(ld, 1.0 - lam) for ld in old] + [_scaled(ld, lam) for ld in new]
+
+
+def _scaled(ld: Load, w: float) -> Load:
+    return Load(ld.body, w * ld.force, w * ld.moment, ld.point, ld.frame, ld.name)
+
+
+def settle(
+    statics: Statics,
+    data: mujoco.MjData,
+    ctrl: np.ndarray,
+    loads=(),
+    gravity=None,
+    *,
+    q0: np.ndarray | None = None,
+    tol: float | None = None,
+    max_iter: int = 40,
+    max_load_steps: int = 64,
+    method: Method = "newton",
+    stability: bool = True,
+    stability_tol: float = 1e-7,
+    strict: bool = True,
+    start: tuple | None = None,
+) -> SettleResult:
+    """Drive ``data`` to a stable static equilibrium under controls ``ctrl`` (nu,), ``loads``
+    and ``gravity`` (3,) m/s^2 (default: the model's), from ``q0`` (default: data.qpos).
+
+    tol: max |residual generalised force| (N m), default 1e-9 of the largest joint spring
+    torque at 1 rad.  On success data holds the equilibrium after ``mj_forward`` with zero
+    velocity; on failure the start state is restored and, with ``strict``, :class:`SettleError`
+    raised (its ``result`` says how far it got).  ``start``: (controls, loads, gravity) that the
+    start shape is an equilibrium of; continuation then blends from those to the targets.
+    Without it, it scales gravity, loads and controls up from rest.
+    ``method``: "newton" (default) or the earlier "smoothed" solver; ``stability``: refuse
+    unstable equilibria (see the module doc).
+    model.opt.gravity and data.ctrl end as ``gravity`` and ``ctrl`` either way.
+    """
+    if method not in ("newton", "smoothed"):
+        raise ValueError(f"method: must be 'newton' or 'smoothed', got {method!r}")
+    m, d = statics.model, data
+    ctrl = np.asarray(ctrl, dtype=float).reshape(m.nu).copy()
+    g = (m.opt.gravity if gravity is None else np.asarray(gravity, dtype=float)).copy()
+    q_prev = d.qpos.copy() if q0 is None else np.asarray(q0, dtype=float).copy()
+    if tol is None:
+        tol = 1e-9 * max(1.0, float(np.max(m.jnt_stiffness, initial=0.0)))
+    count = _Count()
+    iters = steps = 0
+    msg = ""
+    ok = True
+    q = q_prev.copy()
+    T, ev = None, None
+    blas = _one_blas_thread()
+    try:
+        if start is None:
+            # from controls that the start shape balances with no gravity and no loads
+            c_s, g_s, loads_s, scaled = statics.controls_at_rest(d, q), 0.0 * g, (), True
+        else:
+            # from the commands the start shape is the equilibrium of (the robot's last
+            # settle): every level is a real configuration, and the tangent carries over
+            c_s = np.asarray(start[0], dtype=float).reshape(m.nu)
+            loads_s = tuple(start[1])
+            g_s = np.asarray(start[2], dtype=float).reshape(3)
+            scaled = False
+        lam, step = 0.0, 1.0
+        while lam < 1.0:
+            target = min(1.0, lam + step)
+            m.opt.gravity[:] = g_s + target * (g - g_s)
+            d.ctrl[:] = c_s + target * (ctrl - c_s)
+            level = _blend(loads_s, loads, target)
+            qn, evn, Tn, it, conv = statics._solve_at(
+                d, q, level, 1.0, tol, max_iter, method, count, None if scaled else T
+            )
+            iters += it
+            steps += 1
+            if _TRACE:
+                print(f"  level {target:.4g} conv {conv} it {it} evals {count.evaluations}")
+            if conv:
+                q, lam, ev, T = qn, target, evn, Tn
+                step = min(1.0, step * 2)
+            else:
+                step /= 4
+                if steps > max_load_steps or step < 1e-4:
+                    ok = False
+                    msg = f"Newton failed at load fraction {target:.4g} (reached {lam:.4g})"
+                    break
+        m.opt.gravity[:] = g
+        d.ctrl[:] = ctrl
+        if method == "smoothed" and statics.servo.size:
+            T = None  # its tangent has the servos inside the differences: test a fresh one
+        stable, kmin = None, float("nan")
+        if ok:
+            ev = statics._evaluate(d, q, loads, 1.0, count=count)
+            res = float(np.max(np.abs(ev.r), initial=0.0))
+            ok = res <= tol * 10
+            if not ok:
+                msg = f"residual {res:.3g} above tolerance {tol:.3g}"
+        if ok and stability and m.nv:
+            K = T.matrix(ev) if T is not None else None
+            good = False
+            if K is not None:
+                good, kmin, _ = statics._stable(K, stability_tol)
+            if not good:  # confirm on a fresh Jacobian before acting on it
+                K = statics._sweep(d, q, loads, 1.0, ev, count).matrix(ev)
+                good, kmin, v = statics._stable(K, stability_tol)
+                if not good:
+                    q, ev, T, conv = statics._escape(
+                        d, q, loads, tol, max_iter, count, stability_tol, v
+                    )
+                    good = False
+                    if conv:
+                        K = statics._sweep(d, q, loads, 1.0, ev, count).matrix(ev)
+                        good, kmin2, _ = statics._stable(K, stability_tol)
+                    if not good:
+                        ok = False
+                        msg = (
+                            f"unstable equilibrium: the stiffness has eigenvalue {kmin:.3g} "
+                            "N m/rad < 0 and no stable one was found from there"
+                        )
+                    else:
+                        kmin = kmin2
+            stable = good
+        if not ok:
+            statics.residual(d, q_prev)
+            d.qpos[:] = q_prev
+            d.qvel[:] = 0.0
+            mujoco.mj_forward(m, d)
+            result = SettleResult(
+                False, float("nan"), iters, steps, msg, count.evaluations, stable, kmin
+            )
+            if strict:
+                raise SettleError(f"settle: {msg}", result)
+            return result
+        res = float(np.max(np.abs(ev.r), initial=0.0))
+        d.qpos[:] = q
+        d.qvel[:] = 0.0
+        d.qacc[:] = 0.0
+        mujoco.mj_forward(m, d)
+        return SettleResult(True, res, iters, steps, "converged", count.evaluations, stable, kmin)
+    finally:
+        blas.restore_original_limits()
+        m.opt.gravity[:] = g
+        d.ctrl[:] = ctrl
