@@ -265,7 +265,6 @@ def statics_speed(name: str, configurations: int, seed: int = 0, repeats: int = 
     around each pair, so load drifts cancel) and ms; the equilibria must agree to 1 um."""
     from models.presets import preset
     from models.robot import VirtualRobot
-
     from models.statics import settle
 
     robot = VirtualRobot(preset(name))
