@@ -50,7 +50,6 @@ from threadpoolctl import ThreadpoolController
 
 Method = Literal["newton", "smoothed"]
 _BLAS: ThreadpoolController | None = None
-_TRACE = False
 
 
 def _one_blas_thread():
@@ -470,12 +469,6 @@ class Statics:
                     return q, ev, T, it, False
                 T = None  # the updated Jacobian misled the step: recompute it
                 continue
-            if _TRACE:
-                print(
-                    f"    it {it} |r| {np.max(np.abs(ev.r)):.3g} -> {np.max(np.abs(en.r)):.3g} "
-                    f"alpha {alpha:.3g} gamma {gamma:.3g} fresh {T.fresh} "
-                    f"f {np.round(en.f, 1)}"
-                )
             T.update(ev, en, alpha * dq)
             q, ev = qn, en
         return q, ev, T, max_iter, bool(np.max(np.abs(ev.r), initial=0.0) <= tol)
@@ -653,8 +646,6 @@ def settle(
             )
             iters += it
             steps += 1
-            if _TRACE:
-                print(f"  level {target:.4g} conv {conv} it {it} evals {count.evaluations}")
             if conv:
                 q, lam, ev, T = qn, target, evn, Tn
                 step = min(1.0, step * 2)

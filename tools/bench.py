@@ -349,7 +349,18 @@ def bench_models(repeats: int = 7, quick: bool = False) -> dict:
     from models.reference import PUBLISHED, compare, load_cases, rod_spec, run_case
     from models.robot import VirtualRobot
 
-    doc: dict = {"suite": "models", "repeats": repeats, "sorosim": [], "settle": {}, "step": {}}
+    doc: dict = {
+        "suite": "models",
+        "repeats": repeats,
+        "sorosim": [],
+        "settle": {},
+        "step": {},
+        "statics_speed": [],
+    }
+    # capstan statics (issue 9 item 7): settle() after random command jumps, in Jacobian
+    # units, against the earlier solver on the same configurations
+    for name in ("bellows", "soft_helical"):
+        doc["statics_speed"].append(statics_speed(name, 3 if quick else 12, repeats=3))
     stride = 25 if quick else 1
     for rod in ("steel", "tpu"):
         cases = load_cases(rod)
@@ -454,7 +465,39 @@ def _models_text(doc: dict) -> str:
             for k, v in doc["step"].items()
         ],
     )
-    return "\n\n".join([a, b, c])
+    rows = [
+        (
+            o["preset"],
+            o["nv"],
+            o["configurations"],
+            f"{o['unit_ms']:.3g}",
+            f"{o['newton_units_median']:.2f} ({o['newton_units_max']:.2f})",
+            f"{o['smoothed_units_median']:.2f}",
+            f"{o['newton_ms_median']:.3g}",
+            f"{o['smoothed_ms_median']:.3g}",
+            "-" if o["max_disk_difference_m"] is None else f"{o['max_disk_difference_m']:.2g}",
+            "met" if o["goal_met"] else "MISSED",
+        )
+        for o in doc["statics_speed"]
+    ]
+    e = format_table(
+        [
+            "preset",
+            "nv",
+            "configs",
+            "unit ms",
+            "settle units median (max)",
+            "earlier units",
+            "settle ms",
+            "earlier ms",
+            "max disk diff m",
+            "goal <= 5 units",
+        ],
+        rows,
+        title="settle() after random command jumps; 1 unit = one finite-difference Jacobian "
+        "(nv calls of mj_forward) timed in the same run; earlier = the softplus-smoothed solver",
+    )
+    return "\n\n".join([a, b, c, e])
 
 
 def bench_runner(repeats: int = 7, quick: bool = False) -> dict:
