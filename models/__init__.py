@@ -1,15 +1,25 @@
-"""The virtual robot: RobotSpec, presets, MuJoCo model building, the sim adapter."""
+"""The virtual robot: RobotSpec, presets, MuJoCo model building, statics, the sim adapter.
+
+``spec`` describes a robot once (SI units), ``build`` compiles it with ``mujoco.MjSpec``,
+``statics`` finds its stable static equilibria (the ground truth), and ``robot`` wraps it as
+commands plus named read-outs (the sensors the estimator sees, the poses it is scored on).
+"""
 
 from .presets import PRESETS, preset
-from .robot import SettleError, SettleResult, SimulationDiverged, VirtualRobot
+from .robot import Reading, SimulationDiverged, VirtualRobot
 from .spec import RobotSpec
+from .statics import Load, SettleError, SettleResult, Statics, settle
 
 __all__ = [
     "PRESETS",
+    "Load",
+    "Reading",
     "RobotSpec",
     "SettleError",
     "SettleResult",
     "SimulationDiverged",
+    "Statics",
     "VirtualRobot",
     "preset",
+    "settle",
 ]
