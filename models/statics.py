@@ -190,8 +190,10 @@ class _Tangent:
         ss = step @ step
         self.A += np.outer(new.r0 - old.r0 - self.A @ step, step) / ss
         if old.f.size:
-            dJ = new.J - old.J - self.G @ step  # (ns, nv)
-            self.G += dJ[:, :, None] * step[None, None, :] / ss
+            ns, nv = old.J.shape
+            G2 = self.G.reshape(ns * nv, nv)  # a view: one BLAS rank-one update for all i
+            dJ = (new.J - old.J).reshape(-1) - G2 @ step
+            G2 += np.outer(dJ / ss, step)
         self.fresh = False
 
 
