@@ -2,10 +2,11 @@
 
 Role: commands in, named read-outs out, the way dm_control's ``Physics`` subclasses are.  The
 commands (tendon tensions, string preloads, capstan servo targets, base angle, loads, gravity)
-are the robot's own state: they are written into ``mjData`` before every step and settle and
-re-applied after MuJoCo resets its data on a divergence, so what the robot reports
-(``capstan_angles``, :meth:`read`) is always what is applied.  Statics live in
-:mod:`models.statics`; this module only hands it the commands.
+are the robot's own state: ``actuate`` writes them into ``mjData``, and they are re-applied
+after MuJoCo resets its data on a divergence (and by :meth:`reset`), so what the robot reports
+(``capstan_angles``, :meth:`read`) is always what is applied.  Code that writes ``data.ctrl``
+directly is followed: the applied controls are taken as the commands before every step and
+settle.  Statics live in :mod:`models.statics`; this module hands it the commands.
 
 Read-outs: the sensors (:meth:`read`: string encoders and tendon/capstan encoders with the
 encoder model; :meth:`true_channels`), line tensions, and separately the ground truth (every
@@ -151,17 +152,26 @@ class VirtualRobot:
 
     @property
     def ctrl(self) -> np.ndarray:
-        """The commanded control of every actuator (nu,), as written into ``data.ctrl``."""
+        """The commanded control of every actuator (nu,), as applied in ``data.ctrl``."""
+        self._adopt_commands()
         return self._ctrl.copy()
 
     @property
     def gravity(self) -> np.ndarray:
         """The commanded world gravity (3,) m/s^2."""
+        self._adopt_commands()
         return self._g0.copy()
 
+    def _adopt_commands(self) -> None:
+        """Take what is applied as the commands: ``actuate`` writes both, and code that
+        writes ``data.ctrl`` or ``model.opt.gravity`` directly (envs, for speed) is followed.
+        Called before every step and settle, so the copy is the last applied one when MuJoCo
+        zeroes ``data.ctrl`` on a divergence."""
+        self._ctrl = self.data.ctrl.copy()
+        self._g0 = self.model.opt.gravity.copy()
+
     def _push_commands(self) -> None:
-        """Write the commands into mjData (after MuJoCo's reset zeroed them, and before every
-        step or settle)."""
+        """Write the commands back into mjData (after MuJoCo's reset zeroed the controls)."""
         self.data.ctrl[:] = self._ctrl
         self.model.opt.gravity[:] = self._g0
 
@@ -324,7 +334,7 @@ class VirtualRobot:
         torque at 1 rad.  On failure (no convergence, or only an unstable equilibrium) the
         previous state is restored and, with ``strict``, :class:`SettleError` is raised.
         """
-        self._push_commands()
+        self._adopt_commands()
         last = self._settled
         start = None
         if last is not None and np.array_equal(last[0], self.data.qpos):
@@ -385,7 +395,7 @@ class VirtualRobot:
             raise ValueError(f"n: must be an integer number of steps >= 0, got {n!r}")
         m, d = self.model, self.data
         dt = m.opt.timestep
-        self._push_commands()
+        self._adopt_commands()
         for _ in range(int(n)):
             for w in d.warning:
                 w.number = 0

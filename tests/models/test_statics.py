@@ -211,6 +211,23 @@ def test_commands_survive_mujoco_resetting_its_data():
     assert r.tensions()["string1"] == pytest.approx(3.3)
 
 
+def test_direct_control_writes_are_followed_and_survive_a_divergence():
+    """Code that writes data.ctrl itself (the envs do, for speed): settle() balances what is
+    written, and a divergence restores it, not MuJoCo's zeros."""
+    r = VirtualRobot(preset("soft_helical"))
+    motor = r._motor["tendon1"]
+    r.data.ctrl[motor] = 200.0
+    r.settle()
+    assert r.tensions()["tendon1"] == pytest.approx(200.0)
+    big = r.apply_load(force=(1e7, 0, 0), disk=10)
+    with pytest.raises(SimulationDiverged):
+        r.step(5)
+    assert r.data.ctrl[motor] == 200.0
+    r.loads.remove(big)
+    r.reset()
+    assert r.data.ctrl[motor] == 200.0
+
+
 def test_read_outs_name_what_they_are():
     r = _bent_bellows()
     T = r.tip_pose()
