@@ -431,10 +431,6 @@ class VirtualRobot:
         """The true channel values (:meth:`true_channels`), m."""
         return self.true_channels()
 
-    def line_lengths(self) -> dict[str, float]:
-        """True (hole-to-hole) length of every line, m."""
-        return {ln: float(self.data.ten_length[i]) for ln, i in self._tendon.items()}
-
     def tensions(self) -> dict[str, float]:
         """Tension (N, >= 0 pulls) of every actuated line and loop in the current state:
         tendon motors and string preloads by line name, capstan loops by loop name."""
@@ -443,6 +439,10 @@ class VirtualRobot:
         out.update({ln: float(f[a]) for ln, a in self._spring.items()})
         out.update({lp: float(-f[a]) for lp, a in self._servo.items()})
         return out
+
+    def line_lengths(self) -> dict[str, float]:
+        """True (hole-to-hole) length of every line, m."""
+        return {ln: float(self.data.ten_length[i]) for ln, i in self._tendon.items()}
 
     def true_channels(self) -> np.ndarray:
         """The channels without encoder effects: string lengths, tendon lengths or the true
