@@ -320,13 +320,14 @@ class Statics:
             + m.actuator_biasprm[a, 0]
             + m.actuator_biasprm[a, 1] * d.actuator_length[a]
         )
-        flo, fhi = m.actuator_forcerange[a].T
         limited = m.actuator_forcelimited[a].astype(bool)
+        flo = np.where(limited, m.actuator_forcerange[a, 0], -np.inf)
+        fhi = np.where(limited, m.actuator_forcerange[a, 1], np.inf)
         if not limits:
             flo = np.full_like(flo, -np.inf)
-            f = np.where(limited, np.minimum(raw, fhi), raw)
+            f = np.minimum(raw, fhi)
             r = r0 + f @ J
-        free = ~limited | ((raw > flo) & (raw < fhi))
+        free = (raw > flo) & (raw < fhi)
         slope = np.where(free, m.actuator_biasprm[a, 1], 0.0)
         return _Eval(r, r0, J.copy(), f, slope, raw, flo, fhi, m.actuator_biasprm[a, 1].copy())
 
