@@ -45,10 +45,13 @@ from typing import Literal
 
 import mujoco
 import numpy as np
-from scipy.linalg import lu_factor, lu_solve
+from scipy.linalg.lapack import dgetrf as _getrf
+from scipy.linalg.lapack import dgetrs as _getrs
 from threadpoolctl import ThreadpoolController
 
 Method = Literal["newton", "smoothed"]
+STALL = True
+CLIPPED_COUNT = True
 _BLAS: ThreadpoolController | None = None
 
 
@@ -132,7 +135,8 @@ class _Tangent:
     def matrix(self, e: _Eval) -> np.ndarray:
         K = self.A.copy()
         if e.f.size:
-            K += np.tensordot(e.f, self.G, axes=1)
+            ns, nv = e.J.shape
+            K += (e.f @ self.G.reshape(ns, nv * nv)).reshape(nv, nv)
             K += e.J.T @ (e.slope[:, None] * e.J)
         return K
 
@@ -151,7 +155,8 @@ class _Tangent:
             dq = -np.linalg.solve(self.A, e.r)
             return dq, dq
         f_geo = e.f if f_geo is None else f_geo
-        base = self.A + np.tensordot(f_geo, self.G, axes=1)
+        ns, nv = e.J.shape
+        base = self.A + (f_geo @ self.G.reshape(ns, nv * nv)).reshape(nv, nv)
         J, raw, b1, lo, hi = e.J, e.raw, e.b1, e.lo, e.hi
 
         def state(x):  # 0: holds its lower bound (the tension limit), 1: taut, 2: slack
@@ -159,15 +164,18 @@ class _Tangent:
 
         # every active set's matrix is base + J_t^T diag(b1_t) J_t: one LU of base and the
         # Woodbury identity make each set's solve a (taut x taut) one
-        lu = lu_factor(base, check_finite=False)
-        Z = lu_solve(lu, J.T, check_finite=False)  # (nv, ns)
+        # LAPACK directly: scipy.linalg's wrappers cost more than the 97 x 97 solves here
+        lu, piv, info = _getrf(base)
+        if info != 0:
+            raise np.linalg.LinAlgError("singular tangent")
+        Z = _getrs(lu, piv, J.T)[0]  # (nv, ns)
         st = state(raw)
         first = None
         for _ in range(max_sets):
             taut = st == 1
             bound = np.where(st == 0, lo, hi)
             rhs = e.r0 + J[taut].T @ raw[taut] + J[~taut].T @ bound[~taut]
-            x = lu_solve(lu, rhs, check_finite=False)
+            x = _getrs(lu, piv, rhs)[0]
             if taut.any():
                 Jt = J[taut]
                 S = np.diag(1.0 / b1[taut]) + Jt @ Z[:, taut]
@@ -230,6 +238,19 @@ class Statics:
         self.servo = np.flatnonzero(servo)
         self.servo_tendon = m.actuator_trnid[self.servo, 0].copy()
         self.servo_gear = m.actuator_gear[self.servo, 0].copy()
+        a = self.servo
+        # the servos' force law, read once (these are model constants; the evaluation is in
+        # Newton's inner loop): f = clamp(gain * clamp(ctrl) + b0 + b1 * length)
+        self._gain = m.actuator_gainprm[a, 0].copy()
+        self._b0 = m.actuator_biasprm[a, 0].copy()
+        self._b1 = m.actuator_biasprm[a, 1].copy()
+        climited = m.actuator_ctrllimited[a].astype(bool)
+        self._ctrl_lo = np.where(climited, m.actuator_ctrlrange[a, 0], -np.inf)
+        self._ctrl_hi = np.where(climited, m.actuator_ctrlrange[a, 1], np.inf)
+        flimited = m.actuator_forcelimited[a].astype(bool)
+        self._flo = np.where(flimited, m.actuator_forcerange[a, 0], -np.inf)
+        self._fhi = np.where(flimited, m.actuator_forcerange[a, 1], np.inf)
+        self._no_lo = np.full(a.size, -np.inf)
         self._bias = np.zeros(m.nv)
 
     # ------------------------------------------------------------------ residual
@@ -309,27 +330,18 @@ class Statics:
             z = np.zeros(0)
             return _Eval(r, r, np.zeros((0, m.nv)), z, z)
         J = d.ten_J.reshape(m.ntendon, m.nv)[self.servo_tendon] * self.servo_gear[:, None]
-        f = d.actuator_force[a].copy()
+        f = d.actuator_force[a]
         r0 = r - f @ J
         # slope df/dl of the clamped affine force: b1 where the clamp is not active
-        ctrl = d.ctrl[a]
-        lo, hi = m.actuator_ctrlrange[a].T
-        ctrl = np.where(m.actuator_ctrllimited[a].astype(bool), np.clip(ctrl, lo, hi), ctrl)
-        raw = (
-            m.actuator_gainprm[a, 0] * ctrl
-            + m.actuator_biasprm[a, 0]
-            + m.actuator_biasprm[a, 1] * d.actuator_length[a]
-        )
-        limited = m.actuator_forcelimited[a].astype(bool)
-        flo = np.where(limited, m.actuator_forcerange[a, 0], -np.inf)
-        fhi = np.where(limited, m.actuator_forcerange[a, 1], np.inf)
+        ctrl = np.minimum(np.maximum(d.ctrl[a], self._ctrl_lo), self._ctrl_hi)
+        raw = self._gain * ctrl + self._b0 + self._b1 * d.actuator_length[a]
+        flo, fhi = self._flo, self._fhi
         if not limits:
-            flo = np.full_like(flo, -np.inf)
+            flo = self._no_lo
             f = np.minimum(raw, fhi)
             r = r0 + f @ J
-        free = (raw > flo) & (raw < fhi)
-        slope = np.where(free, m.actuator_biasprm[a, 1], 0.0)
-        return _Eval(r, r0, J.copy(), f, slope, raw, flo, fhi, m.actuator_biasprm[a, 1].copy())
+        slope = np.where((raw > flo) & (raw < fhi), self._b1, 0.0)
+        return _Eval(r, r0, J, f, slope, raw, flo, fhi, self._b1)
 
     def _smoothed_servo_change(self, d, J, eps) -> np.ndarray:
         """Softplus instead of the pull-only clamp (the earlier solver's smoothing): for a
@@ -433,7 +445,7 @@ class Statics:
             history.append(res)
             # stalled (less than a factor 3 in 5 iterations): hand back to the continuation,
             # whose smaller step costs less than crawling on here
-            if not refresh and len(history) > 5 and res > history[-6] / 3:
+            if STALL and not refresh and len(history) > 5 and res > history[-6] / 3:
                 return q, ev, T, it, False
             if T is None or refresh:
                 T = self._sweep(data, q, loads, scale, ev, count, smoothing, offset)
@@ -472,6 +484,8 @@ class Statics:
                     return q, ev, T, it, False
                 T = None  # the updated Jacobian misled the step: recompute it
                 continue
+            if not CLIPPED_COUNT and gamma < 1.0 and alpha == 1.0:
+                history.pop()  # progress at the trust region's full rate is not a stall
             T.update(ev, en, alpha * dq)
             q, ev = qn, en
         return q, ev, T, max_iter, bool(np.max(np.abs(ev.r), initial=0.0) <= tol)
