@@ -50,8 +50,6 @@ from scipy.linalg.lapack import dgetrs as _getrs
 from threadpoolctl import ThreadpoolController
 
 Method = Literal["newton", "smoothed"]
-STALL = True
-CLIPPED_COUNT = True
 _BLAS: ThreadpoolController | None = None
 
 
@@ -445,7 +443,7 @@ class Statics:
             history.append(res)
             # stalled (less than a factor 3 in 5 iterations): hand back to the continuation,
             # whose smaller step costs less than crawling on here
-            if STALL and not refresh and len(history) > 5 and res > history[-6] / 3:
+            if not refresh and len(history) > 5 and res > history[-6] / 3:
                 return q, ev, T, it, False
             if T is None or refresh:
                 T = self._sweep(data, q, loads, scale, ev, count, smoothing, offset)
@@ -484,8 +482,6 @@ class Statics:
                     return q, ev, T, it, False
                 T = None  # the updated Jacobian misled the step: recompute it
                 continue
-            if not CLIPPED_COUNT and gamma < 1.0 and alpha == 1.0:
-                history.pop()  # progress at the trust region's full rate is not a stall
             T.update(ev, en, alpha * dq)
             q, ev = qn, en
         return q, ev, T, max_iter, bool(np.max(np.abs(ev.r), initial=0.0) <= tol)
