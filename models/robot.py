@@ -12,6 +12,9 @@ Read-outs: the sensors (:meth:`read`: string encoders and tendon/capstan encoder
 encoder model; :meth:`true_channels`), line tensions, and separately the ground truth (every
 disk's pose, backbone points, element curvature, and the lines' lengths under the paper's
 continuous-routing assumption, eq. 12, evaluated by ``sensing``).
+
+Why one module of this length: it is the one adapter between a RobotSpec and its compiled
+MuJoCo model; every method maps spec names (lines, loops, capstans, disks) to MuJoCo ids.
 """
 
 from __future__ import annotations

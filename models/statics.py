@@ -19,22 +19,35 @@ Solver (:func:`settle`), everything explicit in its arguments:
 - Length-controlled tendon actuators (the capstans' position servos with a pull-only force
   range) enter analytically, ``method="newton"``: their force f_i(l_i) is a clamped affine
   function of the tendon length, so their part of the Jacobian is
-  ``sum_i f_i dJ_i/dq + J_i^T (df_i/dl_i) J_i`` with ``df_i/dl_i`` from the active set at the
-  current iterate (semi-smooth Newton on the slack/taut/limit switch).  The tendon Jacobian's
-  own derivative dJ_i/dq comes from the same finite-difference sweep (``ten_J`` is read at
-  every perturbed state for free) and gets its own Broyden update.  This replaces
-  ``method="smoothed"``, the earlier solver (kept as the benchmark's baseline): a fresh
-  finite-difference Jacobian at every iteration, the servos' clamp replaced by a softplus
-  with ``eps`` = 1, 1e-2 and 0 N in turn and their tension limit lifted meanwhile.
-- Load continuation: when a full step fails, gravity, the loads and the controls (relative to
-  controls that the start shape already balances) are scaled from what is balanced up to 1.
+  ``sum_i f_i dJ_i/dq + J_i^T (df_i/dl_i) J_i``.  The tendon Jacobians' derivative dJ_i/dq
+  comes from the same finite-difference sweep (``ten_J`` is read at every perturbed state)
+  and gets its own Broyden update.  The step is an active-set one (:meth:`_Tangent.step`):
+  which servo ends slack, taut or at its tension limit is predicted on the linear model, so
+  a servo that the step pulls taut brings its 5e5 N/m into that step, not into the next one
+  after an overshoot; when that step does not lower |r|, the plain Newton direction with a
+  line search follows.  Each solve runs first with the tension limit lifted (an iterate that
+  overshoots onto the limit would lose the servo's stiffness and stall), then with it.
+- Continuation: when a solve fails or stalls (|r| down by less than 3x in 5 iterations),
+  the commands are blended from where the start shape is balanced towards the targets, the
+  step in the blend doubling after a success and quartering after a failure.  With
+  ``start`` (the commands the start shape is the equilibrium of; ``VirtualRobot`` passes its
+  last settle's) every level is a real configuration and Newton's tangent carries over;
+  without it gravity, loads and controls are scaled up from rest.
+- ``method="smoothed"`` is the earlier solver, kept as the benchmark's baseline: a fresh
+  finite-difference Jacobian at every iteration, the servos' clamp replaced by a softplus with
+  ``eps`` = 1, 1e-2 and 0 N in turn and their tension limit lifted meanwhile, continuation
+  from rest.
 - Stability: a converged equilibrium is accepted only if the stiffness' symmetric part is
   positive definite (tested on the Jacobian Newton has, confirmed on a fresh one).  From an
   unstable one the solver walks off along the unstable directions (saddle-free Newton: the
   step |S|^-1 r with S's eigenvalues made positive) and re-solves; if that fails it raises.
+- BLAS runs on one thread while settling (see :func:`_one_blas_thread`).
 
 Every temporary change (gravity scale, controls, force ranges) is restored in ``finally``; a
 shape that was not reached is never returned (:class:`SettleError`, the start state restored).
+
+Why one module of this length: residual, tangent, step, continuation and stability test share
+one evaluation record (``_Eval``) and one tangent (``_Tangent``) and are used only together.
 """
 
 from __future__ import annotations
