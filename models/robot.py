@@ -399,18 +399,22 @@ class VirtualRobot:
         m, d = self.model, self.data
         dt = m.opt.timestep
         self._adopt_commands()
+        warnings = d.warning.number  # a view of mjData's counters (iterating the structs
+        # costs 0.4 ms per pass, longer than the step)
         for _ in range(int(n)):
-            for w in d.warning:
-                w.number = 0
+            warnings[:] = 0
             t0 = d.time
             self.statics.apply_loads(d, self.loads)
             if self._ball_q.size:
                 d.qfrc_applied += self.torsion_correction(d.qpos)
             mujoco.mj_step(m, d)
-            bad = [mujoco.mjtWarning(i).name for i, w in enumerate(d.warning) if w.number]
-            if abs(d.time - (t0 + dt)) > 0.5 * dt:
+            moved = abs(d.time - (t0 + dt)) <= 0.5 * dt
+            if moved and not warnings.any() and math.isfinite(d.qacc.sum() + d.qpos.sum()):
+                continue
+            bad = [mujoco.mjtWarning(i).name for i in np.flatnonzero(warnings)]
+            if not moved:
                 bad.append(f"time went from {t0:.6g} to {d.time:.6g} s")
-            finite = [k for k in ("qpos", "qvel", "qacc") if not np.all(np.isfinite(getattr(d, k)))]
+            finite = [k for k in ("qpos", "qvel", "qacc") if not np.isfinite(getattr(d, k)).all()]
             if finite:
                 bad.append(f"non-finite {', '.join(finite)}")
             if bad:
@@ -573,5 +577,5 @@ class VirtualRobot:
         P = np.array(out)
         if frame == "world":
             return P
-        B = self.base_frame()
-        return (P - B[:3, 3]) @ B[:3, :3]
+        Bi = inv_se3(self.base_frame())
+        return P @ Bi[:3, :3].T + Bi[:3, 3]
