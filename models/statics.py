@@ -307,7 +307,6 @@ class Statics:
         count=None,
         analytic=True,
         limits=True,
-        offset=None,
     ) -> _Eval:
         """The residual and its servo split.  ``limits=False``: the servos' tension limit is
         lifted (the pull-only clamp stays), the first phase of a solve: a limit that an
@@ -331,8 +330,6 @@ class Statics:
         r = d.qfrc_passive + d.qfrc_actuator + d.qfrc_applied - self._bias
         if extra and self.extra_force is not None:
             r += self.extra_force(q)
-        if offset is not None:  # residual continuation: r(q) - (1 - lambda) r(q_start)
-            r -= offset
         a = self.servo
         if a.size and smoothing > 0:
             J = d.ten_J.reshape(m.ntendon, m.nv)[self.servo_tendon] * self.servo_gear[:, None]
@@ -365,9 +362,7 @@ class Statics:
         return (f_new - d.actuator_force[a]) @ J
 
     # ------------------------------------------------------------------ Jacobians
-    def _sweep(
-        self, data, q, loads, scale, e0: _Eval, count, smoothing=0.0, offset=None
-    ) -> _Tangent:
+    def _sweep(self, data, q, loads, scale, e0: _Eval, count, smoothing=0.0) -> _Tangent:
         """Forward differences of r0 and of the servo tendon Jacobians (one pass of nv
         residuals).  The extra force acts on each joint alone: its block-diagonal part comes
         from k perturbations of all joints at once."""
@@ -391,7 +386,6 @@ class Statics:
                 smoothing,
                 count,
                 analytic,
-                offset=offset,
             )
             A[:, j] = (ej.r0 - base) / eps
             G[:, :, j] = (ej.J - e0.J) / eps
@@ -431,7 +425,6 @@ class Statics:
         refresh=False,
         limits=True,
         T=None,
-        offset=None,
     ):
         """Newton at one load fraction; returns (q, eval, tangent, iterations, converged).
         ``T``: a tangent to start from (the previous load step's: then the first step is the
@@ -441,9 +434,7 @@ class Statics:
         analytic = not refresh
 
         def evaluate(qq):
-            return self._evaluate(
-                data, qq, loads, scale, True, smoothing, count, analytic, limits, offset
-            )
+            return self._evaluate(data, qq, loads, scale, True, smoothing, count, analytic, limits)
 
         ev = evaluate(q)
         if refresh:
@@ -459,7 +450,7 @@ class Statics:
             if not refresh and len(history) > 5 and res > history[-6] / 3:
                 return q, ev, T, it, False
             if T is None or refresh:
-                T = self._sweep(data, q, loads, scale, ev, count, smoothing, offset)
+                T = self._sweep(data, q, loads, scale, ev, count, smoothing)
             try:
                 dq, plain = T.step(ev)
             except np.linalg.LinAlgError:
@@ -499,11 +490,11 @@ class Statics:
             q, ev = qn, en
         return q, ev, T, max_iter, bool(np.max(np.abs(ev.r), initial=0.0) <= tol)
 
-    def _solve_at(self, data, q, loads, scale, tol, max_iter, method, count, T=None, offset=None):
+    def _solve_at(self, data, q, loads, scale, tol, max_iter, method, count, T=None):
         """Newton at one continuation level by ``method`` (see the module doc); ``T``, the
         last converged tangent, is copied, not changed."""
         T = None if T is None else T.copy()
-        kw = dict(T=T, offset=offset)
+        kw = dict(T=T)
         if not self.servo.size:
             return self._newton(data, q, loads, scale, tol, max_iter, count, **kw)
         if method == "newton":
