@@ -426,7 +426,8 @@ class Statics:
         limits=True,
         T=None,
     ):
-        """Newton at one load fraction; returns (q, eval, tangent, iterations, converged).
+        """Newton at one load fraction; returns (q, eval, tangent, iterations, converged,
+        start tangent): the last is the tangent at the start q, for a retry from there.
         ``T``: a tangent to start from (the previous load step's: then the first step is the
         continuation's Euler predictor, and no new finite differences are needed).
         ``refresh``: the earlier solver's tangent, a fresh finite-difference Jacobian of the
@@ -440,24 +441,28 @@ class Statics:
         if refresh:
             T = None
         history = []
+        moved_yet = False
+        T0 = None  # the tangent at the start point, untouched by the updates
         for it in range(1, max_iter + 1):
             res = np.max(np.abs(ev.r), initial=0.0)
             if res <= tol:
-                return q, ev, T, it - 1, True
+                return q, ev, T, it - 1, True, T0
             history.append(res)
             # stalled (less than a factor 3 in 5 iterations): hand back to the continuation,
             # whose smaller step costs less than crawling on here
             if not refresh and len(history) > 5 and res > history[-6] / 3:
-                return q, ev, T, it, False
+                return q, ev, T, it, False, T0
             if T is None or refresh:
                 T = self._sweep(data, q, loads, scale, ev, count, smoothing)
+            if T0 is None and not moved_yet:
+                T0 = T.copy()
             try:
                 dq, plain = T.step(ev)
             except np.linalg.LinAlgError:
                 dq = plain = np.full_like(ev.r, np.nan)
             if not (np.all(np.isfinite(dq)) and np.all(np.isfinite(plain))):
                 if T.fresh:
-                    return q, ev, T, it, False
+                    return q, ev, T, it, False, T0
                 T = None
                 continue
             f0 = ev.r @ ev.r
@@ -483,30 +488,31 @@ class Statics:
                     break
             if not ok_step:
                 if T.fresh:
-                    return q, ev, T, it, False
+                    return q, ev, T, it, False, T0
                 T = None  # the updated Jacobian misled the step: recompute it
                 continue
             T.update(ev, en, alpha * dq)
-            q, ev = qn, en
-        return q, ev, T, max_iter, bool(np.max(np.abs(ev.r), initial=0.0) <= tol)
+            q, ev, moved_yet = qn, en, True
+        return q, ev, T, max_iter, bool(np.max(np.abs(ev.r), initial=0.0) <= tol), T0
 
     def _solve_at(self, data, q, loads, scale, tol, max_iter, method, count, T=None):
         """Newton at one continuation level by ``method`` (see the module doc); ``T``, the
-        last converged tangent, is copied, not changed."""
+        last converged tangent, is copied, not changed.  Returns (q, eval, tangent,
+        iterations, converged, the tangent at the start q or None)."""
         T = None if T is None else T.copy()
         kw = dict(T=T)
         if not self.servo.size:
             return self._newton(data, q, loads, scale, tol, max_iter, count, **kw)
         if method == "newton":
             # the servos' tension limit lifted, then restored (see _evaluate)
-            q, ev, T, it, ok = self._newton(
+            q, ev, T, it, ok, T0 = self._newton(
                 data, q, loads, scale, tol, max_iter, count, limits=False, **kw
             )
             if not ok:
-                return q, ev, T, it, False
+                return q, ev, T, it, False, T0
             kw["T"] = T
-            q, ev, T, it2, ok = self._newton(data, q, loads, scale, tol, max_iter, count, **kw)
-            return q, ev, T, it + it2, ok
+            q, ev, T, it2, ok, _ = self._newton(data, q, loads, scale, tol, max_iter, count, **kw)
+            return q, ev, T, it + it2, ok, T0
         # the earlier solver: servo tension limit lifted, softplus eps 1, 1e-2, 0 N, then the
         # exact clamp, each pass with a fresh Jacobian per iteration
         fr = self.model.actuator_forcerange
@@ -515,16 +521,18 @@ class Statics:
         try:
             fr[self.servo, 0] = -1e12
             for eps in (1.0, 1e-2, 0.0):
-                q, ev, T, it, ok = self._newton(
+                q, ev, T, it, ok, _ = self._newton(
                     data, q, loads, scale, tol, max_iter, count, smoothing=eps, refresh=True
                 )
                 total += it
                 if not ok:
-                    return q, ev, T, total, False
+                    return q, ev, T, total, False, None
         finally:
             fr[self.servo, 0] = saved
-        q, ev, T, it, ok = self._newton(data, q, loads, scale, tol, max_iter, count, refresh=True)
-        return q, ev, T, total + it, ok
+        q, ev, T, it, ok, _ = self._newton(
+            data, q, loads, scale, tol, max_iter, count, refresh=True
+        )
+        return q, ev, T, total + it, ok, None
 
     def controls_at_rest(self, data, q: np.ndarray) -> np.ndarray:
         """Controls (nu,) that shape q already balances, the start of load continuation:
@@ -580,7 +588,7 @@ class Statics:
             q = self.moved(q, dq)
         else:
             return q, ev, None, False
-        q, ev, T, _, ok = self._newton(data, q, loads, 1.0, tol, max_iter, count)
+        q, ev, T, _, ok, _ = self._newton(data, q, loads, 1.0, tol, max_iter, count)
         return q, ev, T, ok
 
 
@@ -658,7 +666,7 @@ def settle(
             m.opt.gravity[:] = g_s + target * (g - g_s)
             d.ctrl[:] = c_s + target * (ctrl - c_s)
             level = _blend(loads_s, loads, target)
-            qn, evn, Tn, it, conv = statics._solve_at(
+            qn, evn, Tn, it, conv, T0 = statics._solve_at(
                 d, q, level, 1.0, tol, max_iter, method, count, None if scaled else T
             )
             iters += it
@@ -667,6 +675,8 @@ def settle(
                 q, lam, ev, T = qn, target, evn, Tn
                 step = min(1.0, step * 2)
             else:
+                if T0 is not None and not scaled:
+                    T = T0  # the retry starts at the same q: no new finite differences
                 step /= 4
                 if steps > max_load_steps or step < 1e-4:
                     ok = False
