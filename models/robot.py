@@ -356,7 +356,13 @@ class VirtualRobot:
             start=start,
         )
         if res.converged:
-            self._settled = (self.data.qpos.copy(), self._ctrl.copy(), tuple(self.loads), self._g0)
+            self._settled = (
+                self.data.qpos.copy(),
+                self._ctrl.copy(),
+                tuple(self.loads),
+                self._g0,
+                res.tangent,
+            )
         return res
 
     def torsion_correction(self, qpos: np.ndarray) -> np.ndarray:

@@ -53,7 +53,7 @@ one evaluation record (``_Eval``) and one tangent (``_Tangent``) and are used on
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Literal
 
 import mujoco
@@ -99,6 +99,9 @@ class SettleResult:
     evaluations: int = 0
     stable: bool | None = None
     min_stiffness: float = float("nan")
+    # Newton's tangent at the equilibrium: pass it back in ``start`` to skip the first
+    # finite-difference sweep of the next settle from here (valid for the same Statics)
+    tangent: object = field(default=None, repr=False, compare=False)
 
 
 @dataclass
@@ -628,7 +631,8 @@ def settle(
     torque at 1 rad.  On success data holds the equilibrium after ``mj_forward`` with zero
     velocity; on failure the start state is restored and, with ``strict``, :class:`SettleError`
     raised (its ``result`` says how far it got).  ``start``: (controls, loads, gravity) that the
-    start shape is an equilibrium of; continuation then blends from those to the targets.
+    start shape is an equilibrium of, optionally with the ``tangent`` of the settle that
+    reached it; continuation then blends from those to the targets.
     Without it, it scales gravity, loads and controls up from rest.
     ``method``: "newton" (default) or the earlier "smoothed" solver; ``stability``: refuse
     unstable equilibria (see the module doc).
@@ -659,6 +663,8 @@ def settle(
             c_s = np.asarray(start[0], dtype=float).reshape(m.nu)
             loads_s = tuple(start[1])
             g_s = np.asarray(start[2], dtype=float).reshape(3)
+            if len(start) > 3 and isinstance(start[3], _Tangent):
+                T = start[3]  # the tangent the start equilibrium was reached with
             scaled = False
         lam, step = 0.0, 1.0
         while lam < 1.0:
@@ -699,8 +705,11 @@ def settle(
             if K is not None:
                 good, kmin, _ = statics._stable(K, stability_tol)
             if not good:  # confirm on a fresh Jacobian before acting on it
-                K = statics._sweep(d, q, loads, 1.0, ev, count).matrix(ev)
+                Tf = statics._sweep(d, q, loads, 1.0, ev, count)
+                K = Tf.matrix(ev)
                 good, kmin, v = statics._stable(K, stability_tol)
+                if good:
+                    T = Tf
                 if not good:
                     q, ev, T, conv = statics._escape(
                         d, q, loads, tol, max_iter, count, stability_tol, v
@@ -734,7 +743,9 @@ def settle(
         d.qvel[:] = 0.0
         d.qacc[:] = 0.0
         mujoco.mj_forward(m, d)
-        return SettleResult(True, res, iters, steps, "converged", count.evaluations, stable, kmin)
+        return SettleResult(
+            True, res, iters, steps, "converged", count.evaluations, stable, kmin, T
+        )
     finally:
         blas.restore_original_limits()
         m.opt.gravity[:] = g

@@ -263,6 +263,8 @@ def statics_speed(name: str, configurations: int, seed: int = 0, repeats: int = 
     servos analytic against the earlier softplus-smoothed solver, both from the same start
     state on the same configurations, run alternately.  Costs in Jacobian units (measured
     around each pair, so load drifts cancel) and ms; the equilibria must agree to 1 um."""
+    import mujoco
+
     from models.presets import preset
     from models.robot import VirtualRobot
     from models.statics import settle
@@ -274,7 +276,6 @@ def statics_speed(name: str, configurations: int, seed: int = 0, repeats: int = 
     rows = []
     for k in range(configurations):
         start = d.qpos.copy()
-        before = (robot.ctrl, tuple(robot.loads), robot.gravity)
         _random_commands(robot, rng)
         out = {}
         order = ("newton", "smoothed") if k % 2 == 0 else ("smoothed", "newton")
@@ -282,22 +283,27 @@ def statics_speed(name: str, configurations: int, seed: int = 0, repeats: int = 
         for method in order:
             d.qpos[:] = start
             t0 = time.perf_counter()
-            # today's solver as it was: continuation from rest; the new one continues from
-            # the commands the start shape is the equilibrium of (what VirtualRobot does)
-            res = settle(
-                robot.statics,
-                d,
-                robot.ctrl,
-                robot.loads,
-                robot.gravity,
-                method=method,
-                strict=False,
-                start=before if method == "newton" else None,
-                stability=method == "newton",  # today's solver had no stability test
-            )
+            if method == "newton":
+                # what VirtualRobot.settle() does: continue from the commands (and Newton's
+                # tangent) of the equilibrium it is at
+                res = robot.settle(strict=False)
+            else:
+                # today's solver as it was: continuation from rest, no stability test
+                res = settle(
+                    robot.statics,
+                    d,
+                    robot.ctrl,
+                    robot.loads,
+                    robot.gravity,
+                    method="smoothed",
+                    strict=False,
+                    stability=False,
+                )
             ms = 1e3 * (time.perf_counter() - t0)
             pos = robot.disk_poses()[:, :3, 3] if res.converged else None
             out[method] = (ms, res, pos)
+            if method == "newton":
+                q_new = d.qpos.copy()
         unit = 0.5 * (unit + jacobian_unit_ms(robot.model, d, repeats))
         (ms_n, res_n, p_n), (ms_s, res_s, p_s) = out["newton"], out["smoothed"]
         diff = float(np.max(np.abs(p_n - p_s))) if p_n is not None and p_s is not None else None
@@ -315,7 +321,9 @@ def statics_speed(name: str, configurations: int, seed: int = 0, repeats: int = 
                 "max_disk_difference_m": diff,
             }
         )
-        robot.settle()  # the next jump starts from this configuration's equilibrium
+        # the next jump starts from this configuration's equilibrium, as the robot has it
+        d.qpos[:] = q_new
+        mujoco.mj_forward(robot.model, d)
 
     def med(key):
         return float(np.median([r[key] for r in rows]))
