@@ -73,6 +73,21 @@ def test_new_solver_reaches_the_earlier_solvers_equilibrium(angles):
     assert out["newton"][1] < out["smoothed"][1] / 3
 
 
+def test_a_settle_from_the_last_equilibrium_reuses_its_tangent():
+    """VirtualRobot continues from the equilibrium it is at: a small capstan move needs far
+    fewer residual evaluations than one finite-difference Jacobian (nv), and lands where a
+    robot that settles the same command from scratch does."""
+    r = _bent_bellows()
+    nv = r.model.nv
+    r.actuate(capstan_angles=np.radians([210.0, -100.0]))
+    res = r.settle()
+    assert res.converged and res.evaluations < nv / 4
+    fresh = VirtualRobot(preset("bellows"))
+    fresh.actuate(capstan_angles=np.radians([210.0, -100.0]))
+    fresh.settle()
+    assert np.max(np.abs(r.disk_poses() - fresh.disk_poses())) < 1e-6
+
+
 def test_settle_restores_gravity_controls_and_force_ranges_when_interrupted():
     """An exception inside the solver (here from the extra passive force) leaves the model's
     gravity, the data's controls and the servos' force ranges as they were asked to be."""
