@@ -1,0 +1,379 @@
+"""Routing geometry and encoder parameters as data, and the channels' Jacobian w.r.t. them.
+
+A real robot's holes, phases and encoder zeros differ from the drawing by manufacturing-sized
+amounts.  This module names those differences as a parameter vector g (offsets from a nominal
+:class:`~sensing.model.SensingModel`) and gives what calibration and sensitivity analysis need:
+
+- per line: ``radius`` and ``phase`` of a :class:`~sensing.paths.Helical` path (m, rad), or
+  ``rx`` and ``ry`` of a :class:`~sensing.paths.ConstantPitch` path (m); ``anchor``: the arc
+  offset of s_a (m, continuous routing only: a hole-to-hole line ends in a disk hole);
+- per channel: ``bias`` (encoder zero offset, m) and ``scale`` (relative gain error, 1).
+
+The channels the robot reports are modelled as y = (1 + scale) * ybar(c, g) + bias, with ybar
+the sensing model's channel values (eq. 12 or hole-to-hole lengths, combined by the channel
+weights, eq. 45) on the perturbed routing.  :meth:`GeometryLayout.jacobians` returns dy/dc and
+dy/dg, both analytic:
+
+- continuous routing (eq. 12, 13): w' = e3 + u x r + r', so
+  dl/dg = int (w'/|w'|) . (u x dr/dg + dr'/dg) ds, and dl/ds_a = +-|w'(s_a)| (Leibniz);
+- hole-to-hole routing: a hole at w = p(s_k) + R(s_k) r(s_k) moves by R dr/dg, so each
+  straight segment's length changes by its unit vector dotted with the difference of its ends.
+
+Pure numpy; the perturbed model is a new SensingModel built from its public fields.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import fnmatch
+import itertools
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from .model import SensingModel
+from .paths import ConstantPitch, Helical, String
+
+LINE_KINDS = ("radius", "phase", "rx", "ry", "anchor")
+CHANNEL_KINDS = ("bias", "scale")
+KINDS = LINE_KINDS + CHANNEL_KINDS
+UNITS = {"radius": "m", "phase": "rad", "rx": "m", "ry": "m", "anchor": "m", "bias": "m"}
+UNITS["scale"] = "1"
+#: what calibration fits unless told otherwise: hole positions and encoder zeros
+DEFAULT_KINDS = ("radius", "phase", "rx", "ry", "bias")
+
+
+@dataclass(frozen=True)
+class GeometryParameter:
+    """One entry of g: ``name`` is ``<line or channel name>.<kind>``; ``index`` the line's or
+    channel's index in the model; ``unit`` "m", "rad" or "1"."""
+
+    name: str
+    kind: str
+    index: int
+    unit: str
+
+
+def _line_kinds(line: String) -> tuple[str, ...]:
+    if isinstance(line.path, Helical):
+        return ("radius", "phase", "anchor")
+    if isinstance(line.path, ConstantPitch):
+        return ("rx", "ry", "anchor")
+    raise ValueError(
+        f"lines: line {line.name or '?'} has a {type(line.path).__name__} path; geometry "
+        "parameters exist for Helical and ConstantPitch paths"
+    )
+
+
+def _line_label(model: SensingModel, i: int) -> str:
+    return model.lines[i].name or f"line{i}"
+
+
+def _channel_label(model: SensingModel, k: int) -> str:
+    return model.channels[k].name or f"channel{k}"
+
+
+def all_parameters(model: SensingModel) -> list[GeometryParameter]:
+    """Every geometry parameter of ``model``: lines in order (their kinds), then channels."""
+    out = []
+    for i, ln in enumerate(model.lines):
+        for kind in _line_kinds(ln):
+            out.append(GeometryParameter(f"{_line_label(model, i)}.{kind}", kind, i, UNITS[kind]))
+    for k in range(model.n_channels):
+        for kind in CHANNEL_KINDS:
+            out.append(GeometryParameter(f"{_channel_label(model, k)}.{kind}", kind, k, UNITS[kind]))
+    return out
+
+
+def select_parameters(model: SensingModel, select: Sequence[str] | None = None) -> list[str]:
+    """Parameter names picked by ``select``: kinds ("radius"), exact names ("string1.phase")
+    or shell patterns ("tendon*.rx").  None: :data:`DEFAULT_KINDS` (anchors only with
+    continuous routing).  An entry that matches nothing is an error naming it."""
+    params = all_parameters(model)
+    if select is None:
+        select = [k for k in DEFAULT_KINDS]
+    names = []
+    for entry in select:
+        entry = entry.strip()
+        if not entry:
+            continue
+        if entry in KINDS:
+            hit = [p.name for p in params if p.kind == entry]
+        else:
+            hit = [p.name for p in params if fnmatch.fnmatchcase(p.name, entry)]
+        if not hit and entry not in KINDS:
+            allowed = ", ".join(KINDS)
+            raise ValueError(
+                f"params: {entry!r} matches no parameter of this robot; use kinds ({allowed}), "
+                f"names like {params[0].name!r} or patterns like '*.bias'"
+            )
+        names += [h for h in hit if h not in names]
+    if not names:
+        raise ValueError(f"params: {list(select)} selects no parameter of this robot")
+    return names
+
+
+class GeometryLayout:
+    """The layout of g for a nominal SensingModel and a chosen set of parameters.
+
+    model: the nominal estimator model (continuous or discrete routing); names: the selected
+    parameter names (see :func:`select_parameters`), default every parameter.
+    """
+
+    def __init__(self, model: SensingModel, names: Sequence[str] | None = None) -> None:
+        self.nominal = model
+        by_name = {p.name: p for p in all_parameters(model)}
+        if names is None:
+            names = list(by_name)
+        unknown = [n for n in names if n not in by_name]
+        if unknown:
+            raise ValueError(f"params: unknown parameter(s) {unknown}; known: {sorted(by_name)}")
+        if len(set(names)) != len(names):
+            raise ValueError(f"params: repeated parameter names in {list(names)}")
+        self.params = tuple(by_name[n] for n in names)
+        if model.routing == "discrete":
+            bad = [p.name for p in self.params if p.kind == "anchor"]
+            if bad:
+                raise ValueError(
+                    f"params: {bad}: a hole-to-hole (discrete routing) line ends in a disk hole, "
+                    "so its anchor has no arc offset; use the continuous model for anchors"
+                )
+        self._model_cache: tuple[bytes, SensingModel] | None = None
+
+    # ------------------------------------------------------------------ layout
+    @property
+    def names(self) -> list[str]:
+        return [p.name for p in self.params]
+
+    @property
+    def units(self) -> list[str]:
+        return [p.unit for p in self.params]
+
+    def __len__(self) -> int:
+        return len(self.params)
+
+    def zeros(self) -> np.ndarray:
+        return np.zeros(len(self.params))
+
+    def vector(self, values: dict[str, float]) -> np.ndarray:
+        """g from a {name: offset} dict (missing names are 0); unknown names are errors."""
+        idx = {n: i for i, n in enumerate(self.names)}
+        unknown = sorted(set(values) - set(idx))
+        if unknown:
+            raise ValueError(f"geometry: parameter(s) {unknown} not in this layout")
+        g = self.zeros()
+        for n, v in values.items():
+            g[idx[n]] = float(v)
+        return g
+
+    def _check_g(self, g) -> np.ndarray:
+        g = np.asarray(g, dtype=float)
+        if g.shape != (len(self.params),):
+            raise ValueError(f"g: expected shape ({len(self.params)},), got {g.shape}")
+        if not np.all(np.isfinite(g)):
+            raise ValueError("g: geometry offsets must be finite")
+        return g
+
+    # ------------------------------------------------------------------ perturbed model
+    def lines(self, g) -> list[String]:
+        """The routed lines with the offsets of g applied (radius, phase, rx, ry, anchor)."""
+        g = self._check_g(g)
+        d: dict[int, dict[str, float]] = {}
+        for p, v in zip(self.params, g, strict=True):
+            if p.kind in LINE_KINDS:
+                d.setdefault(p.index, {})[p.kind] = float(v)
+        out = []
+        for i, ln in enumerate(self.nominal.lines):
+            off = d.get(i)
+            if not off:
+                out.append(ln)
+                continue
+            path = ln.path
+            try:
+                if isinstance(path, Helical):
+                    path = Helical(
+                        path.radius + off.get("radius", 0.0),
+                        path.twist_rate,
+                        path.phase + off.get("phase", 0.0),
+                    )
+                elif isinstance(path, ConstantPitch):
+                    path = ConstantPitch(path.rx + off.get("rx", 0.0), path.ry + off.get("ry", 0.0))
+            except ValueError as exc:
+                raise ValueError(f"g: line {_line_label(self.nominal, i)}: {exc}") from None
+            out.append(dataclasses.replace(ln, path=path, anchor=ln.anchor + off.get("anchor", 0.0)))
+        return out
+
+    def model(self, g) -> SensingModel:
+        """The SensingModel on the perturbed routing (same basis, channels, quadrature,
+        routing and holes as the nominal one).  The last one is cached."""
+        g = self._check_g(g)
+        key = g.tobytes()
+        if self._model_cache is not None and self._model_cache[0] == key:
+            return self._model_cache[1]
+        line_mask = np.array([p.kind in LINE_KINDS for p in self.params], dtype=bool)
+        if not np.any(g[line_mask]):
+            m = self.nominal
+        else:
+            m = dataclasses.replace(self.nominal, lines=self.lines(g))
+        self._model_cache = (key, m)
+        return m
+
+    def encoder(self, g) -> tuple[np.ndarray, np.ndarray]:
+        """Per-channel (bias (n,) m, scale (n,)) of g; 0 where not a parameter."""
+        g = self._check_g(g)
+        n = self.nominal.n_channels
+        bias, scale = np.zeros(n), np.zeros(n)
+        for p, v in zip(self.params, g, strict=True):
+            if p.kind == "bias":
+                bias[p.index] = v
+            elif p.kind == "scale":
+                scale[p.index] = v
+        return bias, scale
+
+    def measure(self, c, g) -> np.ndarray:
+        """What the encoders report for shape c (..., m) on geometry g: (..., n), m."""
+        bias, scale = self.encoder(g)
+        return (1.0 + scale) * self.model(g).measure(c) + bias
+
+    def correct(self, measured, g) -> np.ndarray:
+        """Readings (..., n) mapped to the model's channel values: (y - bias) / (1 + scale)."""
+        bias, scale = self.encoder(g)
+        return (np.asarray(measured, dtype=float) - bias) / (1.0 + scale)
+
+    # ------------------------------------------------------------------ Jacobians
+    def jacobians(self, c, g) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """At shape c (..., m) and geometry g: y (..., n), dy/dc (..., n, m), dy/dg (..., n, k).
+
+        dy/dc = (1 + scale) J_yc (eq. 18 through the channel weights); dy/dg as in the module
+        docstring, in the parameters' units (m, rad, 1).
+        """
+        g = self._check_g(g)
+        model = self.model(g)
+        c = np.asarray(c, dtype=float)
+        bias, scale = self.encoder(g)
+        ybar = model.measure(c)
+        Jc = (1.0 + scale)[:, None] * model.measurement_jacobian(c)
+        line_idx = [j for j, p in enumerate(self.params) if p.kind in LINE_KINDS]
+        Jg = np.zeros((*ybar.shape, len(self.params)))
+        if line_idx:
+            specs = [(self.params[j].index, self.params[j].kind) for j in line_idx]
+            Jl = line_geometry_jacobian(model, c, specs)  # (..., p, k_line)
+            C, rel = _channel_matrix(model)
+            Jy = np.einsum("np,...pk->...nk", C, Jl)
+            if rel.any():
+                J0 = line_geometry_jacobian(model, np.zeros(model.m), specs)
+                Jy = Jy - (rel[:, None] * (C @ J0))
+            Jg[..., line_idx] = (1.0 + scale)[:, None] * Jy
+        for j, p in enumerate(self.params):
+            if p.kind == "bias":
+                Jg[..., p.index, j] = 1.0
+            elif p.kind == "scale":
+                Jg[..., p.index, j] = ybar[..., p.index]
+        return (1.0 + scale) * ybar + bias, Jc, Jg
+
+
+def _channel_matrix(model: SensingModel) -> tuple[np.ndarray, np.ndarray]:
+    """Channel weights C (n, p) and the relative flags (n,) from the model's public channels."""
+    C = np.zeros((model.n_channels, model.p))
+    for k, ch in enumerate(model.channels):
+        for i, w in ch.weights:
+            C[k, i] += w
+    rel = np.array([ch.relative for ch in model.channels], dtype=bool)
+    return C, rel
+
+
+def _path_derivatives(path, kind: str, s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """d r / dg and d r' / dg at arc lengths s (Q,) -> two (Q, 3) arrays."""
+    z = np.zeros((*s.shape, 3))
+    if isinstance(path, Helical):
+        a = path.twist_rate * s + path.phase
+        cs, sn = np.cos(a), np.sin(a)
+        w, R = path.twist_rate, path.radius
+        if kind == "radius":  # r = R [cos a, sin a, 0]
+            return np.stack([cs, sn, 0 * a], -1), w * np.stack([-sn, cs, 0 * a], -1)
+        if kind == "phase":
+            return R * np.stack([-sn, cs, 0 * a], -1), -R * w * np.stack([cs, sn, 0 * a], -1)
+    elif isinstance(path, ConstantPitch):
+        if kind in ("rx", "ry"):
+            d = z.copy()
+            d[..., 0 if kind == "rx" else 1] = 1.0
+            return d, z
+    raise ValueError(f"params: kind {kind!r} does not apply to a {type(path).__name__} path")
+
+
+def line_geometry_jacobian(
+    model: SensingModel, c, specs: Sequence[tuple[int, str]], nodes: int = 16
+) -> np.ndarray:
+    """J_lg: d line length / d geometry, c (..., m) -> (..., p, k), beside J_lc (eq. 18).
+
+    specs: (line index, kind) per column, kind in radius, phase, rx, ry, anchor.  Column k
+    is non-zero only in row specs[k][0].  Continuous routing integrates
+    (w'/|w'|) . (u x dr/dg + dr'/dg) by Gauss-Legendre (``nodes`` per piece, pieces split at
+    the basis' jumps, as the model's own quadrature is); discrete routing sums over the
+    hole-to-hole segments, with the frames at the holes from the Magnus expansion (eq. 5).
+    """
+    c = np.asarray(c, dtype=float)
+    if c.shape[-1:] != (model.m,):
+        raise ValueError(f"c: expected shape (..., {model.m}), got {c.shape}")
+    out = np.zeros((*c.shape[:-1], model.p, len(specs)))
+    if model.routing == "discrete":
+        return _discrete_jacobian(model, c, specs, out)
+    L = model.length
+    jumps = np.asarray(model.basis.jumps, dtype=float)
+    x, wq = np.polynomial.legendre.leggauss(int(nodes))
+    by_line: dict[int, list[tuple[int, str]]] = {}
+    for k, (i, kind) in enumerate(specs):
+        by_line.setdefault(int(i), []).append((k, kind))
+    e3 = np.array([0.0, 0.0, 1.0])
+    for i, cols in by_line.items():  # a loop over lines (a handful), vectorised over nodes
+        ln = model.lines[i]
+        s0, s1 = ln.interval(L)
+        cuts = np.array([s0, *jumps[(jumps > s0) & (jumps < s1)], s1])
+        a, b = cuts[:-1], cuts[1:]
+        s = (a[:, None] + (b - a)[:, None] * (x + 1) / 2).reshape(-1)
+        w = ((b - a)[:, None] * wq / 2).reshape(-1)
+        u = np.einsum("qim,...m->...qi", model.basis.phi(s), c)  # (..., Q, 3)
+        r, dr = ln.path.r(s), ln.path.dr(s)
+        wp = e3 + np.cross(u, r) + dr
+        t = wp / np.linalg.norm(wp, axis=-1, keepdims=True)
+        for k, kind in cols:
+            if kind == "anchor":
+                sa = np.array([float(ln.anchor)])
+                ua = np.einsum("qim,...m->...qi", model.basis.phi(sa), c)
+                wa = e3 + np.cross(ua, ln.path.r(sa)) + ln.path.dr(sa)
+                sign = 1.0 if ln.mount == "base" else -1.0
+                out[..., i, k] = sign * np.linalg.norm(wa, axis=-1)[..., 0]
+                continue
+            dg, ddg = _path_derivatives(ln.path, kind, s)
+            integrand = np.einsum("...qi,...qi->...q", t, np.cross(u, dg) + ddg)
+            out[..., i, k] = integrand @ w
+    return out
+
+
+def _discrete_jacobian(model, c, specs, out):
+    L = model.length
+    holes = np.minimum(np.asarray(model.holes, dtype=float), L)
+    knots = np.unique(np.concatenate([[0.0], holes]))
+    T = model.frames(c, knots)  # (..., K, 4, 4)
+    R, P = T[..., :3, :3], T[..., :3, 3]
+    for k, (i, kind) in enumerate(specs):
+        if kind == "anchor":
+            raise ValueError(
+                "params: a hole-to-hole line ends in a disk hole; its anchor has no arc offset"
+            )
+        ln = model.lines[int(i)]
+        s0, s1 = ln.interval(L)
+        on = np.flatnonzero((knots >= s0 - 1e-12 * L) & (knots <= s1 + 1e-12 * L))
+        sk = knots[on]
+        r = ln.path.r(sk)  # (n, 3)
+        dg, _ = _path_derivatives(ln.path, kind, sk)
+        w = P[..., on, :] + np.einsum("...nij,nj->...ni", R[..., on, :, :], r)
+        dw = np.einsum("...nij,nj->...ni", R[..., on, :, :], dg)
+        total = 0.0
+        for a, b in itertools.pairwise(range(len(on))):
+            d = w[..., b, :] - w[..., a, :]
+            uvec = d / np.linalg.norm(d, axis=-1, keepdims=True)
+            total = total + np.einsum("...i,...i->...", uvec, dw[..., b, :] - dw[..., a, :])
+        out[..., int(i), k] = total
+    return out
