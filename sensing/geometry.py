@@ -377,3 +377,20 @@ def _discrete_jacobian(model, c, specs, out):
             total = total + np.einsum("...i,...i->...", uvec, dw[..., b, :] - dw[..., a, :])
         out[..., int(i), k] = total
     return out
+
+
+def tip_sensitivity(layout: GeometryLayout, c, g, s: float) -> tuple[np.ndarray, np.ndarray]:
+    """First-order change of the estimated pose at arc length s per unit of each parameter.
+
+    The readings come from geometry g; an estimator whose model is off by dg solves
+    y(c + dc, g + dg) = y(c, g), so dc = -J_yc^+ J_yg dg (least squares when n > m).  Returns
+    dp (..., 3, k), the position change in the base frame T(0) (m per unit), and dtheta
+    (..., 3, k), the rotation in T(s) (rad per unit): dp = R J_v dc, dtheta = J_omega dc
+    with the body Jacobian of eq. 20.
+    """
+    c = np.asarray(c, dtype=float)
+    _, Jc, Jg = layout.jacobians(c, g)
+    dc = -np.linalg.pinv(Jc) @ Jg  # (..., m, k)
+    T, J = layout.model(g).frames_and_jacobian(c, np.array([float(s)]))
+    R, Jw, Jv = T[..., 0, :3, :3], J[..., 0, :3, :], J[..., 0, 3:, :]
+    return R @ Jv @ dc, Jw @ dc

@@ -1,0 +1,766 @@
+"""``stringsense calibrate``: identify a robot's routing geometry and encoder offsets from data.
+
+Data: one row per configuration, the encoder channels (named as ``RobotSpec.channels()``, m)
+and the end disk's pose from a tracker in the base frame T(0): ``tip_x, tip_y, tip_z`` (m),
+``tip_qw, tip_qx, tip_qy, tip_qz`` (unit quaternion, w first).
+
+Fit: joint nonlinear least squares over the geometry parameters g (``sensing.geometry``) and
+every configuration's modal coefficients c_j, residuals weighted by their standard deviations:
+channels (y(c_j, g) - y_j) / sigma_y, tip position (p(c_j) - p_j) / sigma_p and tip rotation
+log(R_j^T R(c_j)) / sigma_theta.  The Jacobian is analytic and block sparse (g columns touch
+every configuration's channel rows, c_j columns only configuration j's rows);
+scipy.optimize.least_squares solves it.  Standard deviations come from the reduced information
+of g (each c_j eliminated by its Schur complement), scaled by the reduced chi-square when
+that exceeds 1.  Parameters that the data cannot determine are named and refused.
+
+``--simulate PRESET --perturb FILE.toml --configs N --out DATA.csv`` writes such a data set
+from the virtual robot with the perturbed geometry (see ``tools.mismatch`` for the file).
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import io
+import math
+import sys
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import scipy.sparse
+from scipy.optimize import least_squares
+from scipy.spatial.transform import Rotation
+
+from models.fileio import atomic_write
+from models.presets import PRESETS, preset
+from models.robot import SettleError, VirtualRobot
+from models.spec import RobotSpec
+from models.units import parse_quantity
+from sensing.geometry import DEFAULT_KINDS, GeometryLayout, select_parameters
+
+from .mismatch import Mismatch, channel_encoder, layout_for, perturbed_spec
+from .output import emit, format_table, to_json
+
+POSE_COLUMNS = ("tip_x", "tip_y", "tip_z", "tip_qw", "tip_qx", "tip_qy", "tip_qz")
+#: a parameter whose standard deviation exceeds this is reported as not determined
+STD_LIMITS = {"m": 1e-3, "rad": math.radians(5.0), "1": 0.05}
+RANK_TOL = 1e-6  # normalised singular value below which a direction is unobservable
+WEAK_TOL = 1e-2  # ... below which its parameters are reported as hard to separate
+
+
+class CalibrationRefused(ValueError):
+    """The data cannot determine some parameters; ``report`` holds the identifiability."""
+
+    def __init__(self, message: str, report: dict):
+        super().__init__(message)
+        self.report = report
+
+
+# ----------------------------------------------------------------------------- data sets
+@dataclass
+class CalibrationData:
+    """Channels Y (N, n) m; tip positions P (N, 3) m; tip quaternions Q (N, 4) w-x-y-z or
+    None (position-only tracker); channel names (n,)."""
+
+    names: list[str]
+    Y: np.ndarray
+    P: np.ndarray
+    Q: np.ndarray | None = None
+
+    @property
+    def n_configs(self) -> int:
+        return self.Y.shape[0]
+
+
+def data_csv(data: CalibrationData) -> str:
+    buf = io.StringIO()
+    w = csv.writer(buf)
+    pose = POSE_COLUMNS if data.Q is not None else POSE_COLUMNS[:3]
+    w.writerow([*data.names, *pose])
+    for j in range(data.n_configs):
+        vals = [*data.Y[j], *data.P[j], *(data.Q[j] if data.Q is not None else ())]
+        w.writerow([repr(float(v)) for v in vals])
+    return buf.getvalue()
+
+
+def read_data(path: str | Path, channel_names: list[str], position_only: bool) -> CalibrationData:
+    """Read and check a data CSV: columns exactly the channels and the tip pose (the quaternion
+    columns may be absent with ``position_only``, and are then ignored); every cell finite."""
+    p = Path(path)
+    if not p.is_file():
+        raise ValueError(f"{p}: data file does not exist")
+    rows = list(csv.reader(io.StringIO(p.read_text())))
+    if not rows:
+        raise ValueError(f"{p}: empty file; expected a header row and one row per configuration")
+    header = [h.strip() for h in rows[0]]
+    dup = sorted({h for h in header if header.count(h) > 1})
+    if dup:
+        raise ValueError(f"{p}: repeated column(s) {dup}")
+    need = list(channel_names) + list(POSE_COLUMNS[:3])
+    optional = list(POSE_COLUMNS[3:]) if position_only else []
+    if not position_only:
+        need += list(POSE_COLUMNS[3:])
+    missing = [c for c in need if c not in header]
+    extra = [c for c in header if c not in need and c not in optional]
+    if missing or extra:
+        msg = []
+        if missing:
+            msg.append(f"missing column(s) {missing}")
+        if extra:
+            msg.append(f"unknown column(s) {extra}")
+        raise ValueError(
+            f"{p}: {'; '.join(msg)}; the robot's channels are {list(channel_names)}, then "
+            f"{list(POSE_COLUMNS)}"
+        )
+    col = {h: i for i, h in enumerate(header)}
+    body = [r for r in rows[1:] if any(x.strip() for x in r)]
+    A = np.empty((len(body), len(need)))
+    for j, r in enumerate(body):
+        if len(r) != len(header):
+            raise ValueError(f"{p}: row {j + 2} has {len(r)} cells, the header {len(header)}")
+        for k, name in enumerate(need):
+            cell = r[col[name]].strip()
+            try:
+                v = float(cell)
+            except ValueError:
+                raise ValueError(f"{p}: row {j + 2}, column {name}: not a number: {cell!r}") from None
+            if not math.isfinite(v):
+                raise ValueError(f"{p}: row {j + 2}, column {name}: {cell!r} is not finite")
+            A[j, k] = v
+    n = len(channel_names)
+    Q = None
+    if not position_only:
+        Q = A[:, n + 3 : n + 7]
+        norm = np.linalg.norm(Q, axis=1)
+        bad = np.flatnonzero(np.abs(norm - 1) > 1e-3)
+        if bad.size:
+            raise ValueError(
+                f"{p}: row(s) {(bad + 2).tolist()}: tip_q* is not a unit quaternion "
+                f"(norm {norm[bad[0]]:.4g})"
+            )
+        Q = Q / norm[:, None]
+    return CalibrationData(list(channel_names), A[:, :n], A[:, n : n + 3], Q)
+
+
+def min_configs(n_params: int, n_channels: int, m: int, pose_rows: int) -> int:
+    """Fewest configurations whose equations outnumber the unknowns (and at least 3)."""
+    per = n_channels + pose_rows - m
+    if per <= 0:
+        return 10**9
+    return max(3, math.ceil((n_params + 1) / per))
+
+
+# ----------------------------------------------------------------------------- simulation
+def random_loads(spec: RobotSpec, n: int, seed: int = 0) -> list[dict]:
+    """n random loads for a tension-driven robot: 25 N on every tendon plus up to 300 N in a
+    random bending direction (shared by the tendons by cos of their angle), a tip force of up
+    to 10 N and a tip moment of up to 1 N m in random directions."""
+    if spec.actuation.mode != "tension":
+        raise ValueError(
+            f"--simulate: {spec.name} is capstan-driven; random loads are implemented for "
+            "tension-driven robots"
+        )
+    rng = np.random.default_rng(seed)
+    tendons = [ln for ln in spec.lines if ln.role == "tendon"]
+    ang = np.array([math.atan2(ln.path.ry, ln.path.rx) for ln in tendons])
+    out = []
+    for _ in range(n):
+        phi, f = rng.uniform(0, 2 * np.pi), rng.uniform(0, 300.0)
+        t = 25.0 + f * np.maximum(0.0, np.cos(ang - phi))
+        t = np.minimum(t, spec.actuation.max_tension)
+
+        def ball(r):
+            v = rng.normal(size=3)
+            return r * rng.uniform() ** (1 / 3) * v / np.linalg.norm(v)
+
+        out.append({"tensions": t, "force": ball(10.0), "moment": ball(1.0)})
+    return out
+
+
+def simulate(
+    spec: RobotSpec,
+    offsets: dict[str, float],
+    n: int,
+    *,
+    seed: int = 0,
+    tracker_sigma: float = 1e-4,
+    tracker_angle_sigma: float = math.radians(0.1),
+    noise: bool = True,
+    progress: bool = False,
+) -> tuple[CalibrationData, list[np.ndarray]]:
+    """Settle n random loads on the robot perturbed by ``offsets`` (the "true" robot) and
+    record what a lab would: encoder readings (with the offsets' bias and gain) and the end
+    disk pose from a tracker with Gaussian noise (per axis, m and rad).  Returns the data and
+    the true end-disk poses (4, 4).  Loads that do not settle are replaced by new draws."""
+    true_spec = perturbed_spec(spec, offsets)
+    bias, scale = channel_encoder(spec, offsets)
+    robot = VirtualRobot(true_spec, seed=seed)
+    rng = np.random.default_rng([seed, 1])
+    names = [ch.name for ch in spec.channels()]
+    Y, P, Q, truth = [], [], [], []
+    k, attempts = 0, 0
+    loads = random_loads(spec, 3 * n + 10, seed)
+    n_disks = len(spec.disks)
+    while len(Y) < n:
+        if attempts >= len(loads):
+            raise RuntimeError(f"--simulate: only {len(Y)} of {n} random loads settled")
+        ld = loads[attempts]
+        attempts += 1
+        robot.clear_loads()
+        robot.actuate(tensions=ld["tensions"])
+        robot.apply_load(ld["force"], ld["moment"], disk=n_disks, name="tip")
+        try:
+            robot.settle()
+        except SettleError:
+            robot.reset()
+            continue
+        y = robot.read(noise=noise).channels
+        Y.append((1.0 + scale) * y + bias)
+        T = robot.disk_poses()[-1]
+        truth.append(T)
+        P.append(T[:3, 3] + tracker_sigma * rng.normal(size=3))
+        Rm = Rotation.from_matrix(T[:3, :3]) * Rotation.from_rotvec(
+            tracker_angle_sigma * rng.normal(size=3)
+        )
+        Q.append(Rm.as_quat(scalar_first=True))
+        k += 1
+        if progress:
+            sys.stderr.write(f"\rsimulate {k}/{n}")
+            sys.stderr.flush()
+    if progress:
+        sys.stderr.write("\n")
+    return CalibrationData(names, np.array(Y), np.array(P), np.array(Q)), truth
+
+
+# ----------------------------------------------------------------------------- the fit
+def _so3_right_jacobian_inv(e: np.ndarray) -> np.ndarray:
+    """J_r^{-1}(e) (..., 3, 3): d log(R0 exp(e^) exp(w^)) / dw at w = 0.  Closed form with
+    a Taylor branch near 0 (scipy's Rotation has no Jacobians)."""
+    th = np.linalg.norm(e, axis=-1)[..., None, None]
+    E = np.zeros((*e.shape[:-1], 3, 3))
+    E[..., 0, 1], E[..., 0, 2], E[..., 1, 2] = -e[..., 2], e[..., 1], -e[..., 0]
+    E = E - np.swapaxes(E, -1, -2)
+    small = th < 1e-4
+    ths = np.where(small, 1.0, th)
+    coef = np.where(
+        small, 1.0 / 12.0, 1.0 / ths**2 - (1 + np.cos(ths)) / (2 * ths * np.sin(ths))
+    )
+    return np.eye(3) + 0.5 * E + coef * (E @ E)
+
+
+@dataclass
+class CalibrationResult:
+    names: list[str]
+    units: list[str]
+    g: np.ndarray  # (k,) offsets from the nominal robot, SI
+    std: np.ndarray  # (k,)
+    C: np.ndarray  # (N, m) modal coefficients per configuration
+    routing: str
+    chi2_reduced: float
+    residuals: dict  # rms and max per residual kind, SI
+    identifiability: dict
+    converged: bool
+    message: str
+    nfev: int
+    layout: GeometryLayout = field(repr=False)
+
+    def offsets(self) -> dict[str, float]:
+        return {n: float(v) for n, v in zip(self.names, self.g, strict=True)}
+
+
+def _sigma_channels(spec: RobotSpec) -> float:
+    enc = spec.encoder
+    s = math.sqrt(enc.noise**2 + enc.resolution**2 / 12.0)
+    return s if s > 0 else 1e-6
+
+
+def calibrate(
+    spec: RobotSpec,
+    data: CalibrationData,
+    *,
+    params: list[str] | None = None,
+    routing: str = "discrete",
+    sigma_channels: float | None = None,
+    sigma_position: float = 1e-4,
+    sigma_angle: float = math.radians(0.1),
+    max_nfev: int = 200,
+) -> CalibrationResult:
+    """Joint least squares over g and every c_j (see the module docstring).
+
+    routing: the length model used in the fit, "discrete" (hole to hole, as the strings
+    really run; default) or "continuous".  Raises :class:`CalibrationRefused` naming the
+    parameters that the data cannot determine."""
+    names_ch = [ch.name for ch in spec.channels()]
+    if list(data.names) != names_ch:
+        raise ValueError(
+            f"data: channels {list(data.names)} do not match the robot's {names_ch}"
+        )
+    base = layout_for(spec, routing, names=[])
+    selected = select_parameters(base.nominal, params if params else list(DEFAULT_KINDS))
+    if routing == "discrete":
+        bad = [n for n in selected if n.endswith(".anchor")]
+        if bad and params:
+            raise ValueError(
+                f"params: {bad}: the hole-to-hole model has no anchor offsets; use "
+                "--routing continuous to fit anchors"
+            )
+        selected = [n for n in selected if not n.endswith(".anchor")]
+    layout = GeometryLayout(base.nominal, selected)
+    model0 = layout.nominal
+    N, n, m, k = data.n_configs, model0.n_channels, model0.m, len(layout)
+    pose = 3 if data.Q is None else 6
+    need = min_configs(k, n, m, pose)
+    if N < need:
+        raise ValueError(
+            f"data: {N} configurations cannot determine {k} geometry parameters and {m} modal "
+            f"coefficients per configuration from {n} channels and {pose} pose values each; "
+            f"need at least {need}"
+        )
+    sy = _sigma_channels(spec) if sigma_channels is None else float(sigma_channels)
+    for label, v in (("sigma_channels", sy), ("sigma_position", sigma_position)):
+        if not (math.isfinite(v) and v > 0):
+            raise ValueError(f"{label}: must be > 0 m, got {v}")
+    if not (math.isfinite(sigma_angle) and sigma_angle > 0):
+        raise ValueError(f"sigma_angle: must be > 0 rad, got {sigma_angle}")
+    L = model0.length
+    Rm = None if data.Q is None else Rotation.from_quat(data.Q, scalar_first=True).as_matrix()
+
+    # start: nominal geometry, each configuration solved from its channels alone
+    C0 = np.zeros((N, m))
+    c = None
+    for j in range(N):
+        r = model0.solve(data.Y[j], c0=c)
+        C0[j] = r.c
+        c = r.c if r.converged else None
+    rows = n + pose
+    cache: dict[bytes, tuple] = {}
+
+    def evaluate(x):
+        key = x.tobytes()
+        if key in cache:
+            return cache[key]
+        g, C = x[:k], x[k:].reshape(N, m)
+        try:
+            y, Jc, Jg = layout.jacobians(C, g)
+        except ValueError as exc:
+            raise ValueError(f"calibrate: the fit left the valid geometry: {exc}") from None
+        T, J = layout.model(g).frames_and_jacobian(C, np.array([L]))
+        T, J = T[:, 0], J[:, 0]
+        R, p = T[:, :3, :3], T[:, :3, 3]
+        res = np.empty((N, rows))
+        res[:, :n] = (y - data.Y) / sy
+        res[:, n : n + 3] = (p - data.P) / sigma_position
+        Jp = (R @ J[:, 3:, :]) / sigma_position
+        blocks = [Jc / sy, Jp]
+        if Rm is not None:
+            e = Rotation.from_matrix(np.swapaxes(Rm, -1, -2) @ R).as_rotvec()
+            res[:, n + 3 :] = e / sigma_angle
+            blocks.append(_so3_right_jacobian_inv(e) @ J[:, :3, :] / sigma_angle)
+        Bc = np.concatenate(blocks, axis=1)  # (N, rows, m)
+        A = np.zeros((N, rows, k))
+        A[:, :n, :] = Jg / sy
+        out = (res.reshape(-1), A, Bc)
+        cache.clear()
+        cache[key] = out
+        return out
+
+    n_x = k + N * m
+    dense = n_x <= 800
+    ri = np.arange(N * rows).reshape(N, rows)
+    rows_g = np.repeat(ri[:, :, None], k, axis=2).reshape(-1)
+    cols_g = np.tile(np.arange(k), N * rows)
+    cols_c = k + np.arange(N)[:, None, None] * m + np.arange(m)[None, None, :]
+    rows_c = np.repeat(ri[:, :, None], m, axis=2).reshape(-1)
+    cols_c = np.broadcast_to(cols_c, (N, rows, m)).reshape(-1)
+    rr = np.concatenate([rows_g, rows_c])
+    cc = np.concatenate([cols_g, cols_c])
+
+    def jac(x):
+        _, A, Bc = evaluate(x)
+        J = scipy.sparse.csr_matrix(
+            (np.concatenate([A.reshape(-1), Bc.reshape(-1)]), (rr, cc)), shape=(N * rows, n_x)
+        )
+        return J.toarray() if dense else J
+
+    x0 = np.concatenate([layout.zeros(), C0.reshape(-1)])
+    sol = least_squares(
+        lambda x: evaluate(x)[0],
+        x0,
+        jac=jac,
+        method="trf",
+        x_scale="jac",
+        tr_solver="exact" if dense else "lsmr",
+        xtol=1e-12,
+        ftol=1e-12,
+        gtol=1e-10,
+        max_nfev=max_nfev,
+    )
+    r, A, Bc = evaluate(sol.x)
+    dof = N * rows - n_x
+    chi2 = float(r @ r / dof) if dof > 0 else float("nan")
+    ident = identifiability(layout, A, Bc, chi2)
+    g = sol.x[:k]
+    res = r.reshape(N, rows)
+    resid = {
+        "channels_m": _rms_max(res[:, :n] * sy),
+        "tip_position_m": _rms_max(np.linalg.norm(res[:, n : n + 3], axis=1) * sigma_position),
+    }
+    if Rm is not None:
+        resid["tip_angle_rad"] = _rms_max(np.linalg.norm(res[:, n + 3 :], axis=1) * sigma_angle)
+    result = CalibrationResult(
+        names=layout.names,
+        units=layout.units,
+        g=g,
+        std=np.asarray(ident.pop("std")),
+        C=sol.x[k:].reshape(N, m),
+        routing=routing,
+        chi2_reduced=chi2,
+        residuals=resid,
+        identifiability=ident,
+        converged=bool(sol.success),
+        message=str(sol.message),
+        nfev=int(sol.nfev),
+        layout=layout,
+    )
+    if ident["undetermined"]:
+        raise CalibrationRefused(
+            "calibrate: the data cannot determine "
+            + ", ".join(ident["undetermined"])
+            + "; leave them out with --params, or add configurations that move them.\n"
+            + identifiability_text(result),
+            ident,
+        )
+    if not result.converged:
+        raise RuntimeError(f"calibrate: least squares did not converge: {sol.message}")
+    return result
+
+
+def _rms_max(v: np.ndarray) -> dict:
+    v = np.abs(np.asarray(v, dtype=float))
+    return {"rms": float(np.sqrt(np.mean(v**2))), "max": float(v.max())}
+
+
+def identifiability(layout: GeometryLayout, A: np.ndarray, Bc: np.ndarray, chi2: float) -> dict:
+    """Rank and conditioning of the joint Jacobian, and of g once every c_j is eliminated.
+
+    A (N, rows, k): weighted d residual / dg per configuration; Bc (N, rows, m): d / dc_j.
+    The reduced information I_g = sum_j A_j^T (I - B_j B_j^+) A_j is what the data say about
+    g alone; normalised by the diagonal of sum_j A_j^T A_j its eigenvalues lie in [0, 1]
+    (1: the parameter's effect is unlike any other's; 0: another combination of parameters
+    and shapes explains it).  Eigenvectors with small values name what cannot be separated.
+    """
+    N, rows, k = A.shape
+    m = Bc.shape[2]
+    names = layout.names
+    Bp = np.linalg.pinv(Bc)  # (N, m, rows)
+    PA = A - Bc @ (Bp @ A)
+    Ig = np.einsum("nri,nrj->ij", A, PA)
+    Ig = 0.5 * (Ig + Ig.T)
+    D = np.einsum("nri,nri->i", A, A)
+    sb = np.linalg.svd(Bc, compute_uv=False)
+    shape_rank = int(np.min(np.sum(sb > sb[:, :1] * 1e-10, axis=1)))
+    # the joint Jacobian's singular values, columns scaled to unit norm
+    Jd = np.zeros((N * rows, k + N * m))
+    Jd[:, :k] = A.reshape(N * rows, k)
+    for j in range(N):
+        Jd[j * rows : (j + 1) * rows, k + j * m : k + (j + 1) * m] = Bc[j]
+    cn = np.linalg.norm(Jd, axis=0)
+    sv = np.linalg.svd(Jd / np.where(cn > 0, cn, 1.0), compute_uv=False)
+    joint_rank = int(np.sum(sv > sv[0] * RANK_TOL))
+    zero = D <= 0
+    d = np.where(zero, 1.0, np.sqrt(D))
+    K = Ig / d[:, None] / d[None, :]
+    lam, V = np.linalg.eigh(K)
+    nsv = np.sqrt(np.clip(lam, 0.0, None))
+    scale = max(1.0, chi2) if math.isfinite(chi2) else 1.0
+    with np.errstate(divide="ignore", invalid="ignore"):
+        cov = np.linalg.pinv(Ig, rcond=1e-14, hermitian=True) * scale
+    std = np.sqrt(np.clip(np.diag(cov), 0.0, None))
+    undetermined: list[str] = [names[i] for i in np.flatnonzero(zero)]
+    groups = []
+    for j in np.argsort(nsv):
+        if nsv[j] >= WEAK_TOL:
+            break
+        v = V[:, j]
+        big = np.flatnonzero(np.abs(v) >= 0.25)
+        big = big[np.argsort(-np.abs(v[big]))]
+        groups.append(
+            {
+                "singular_value": float(nsv[j]),
+                "parameters": {names[i]: float(v[i]) for i in big},
+            }
+        )
+        if nsv[j] < RANK_TOL:
+            undetermined += [names[i] for i in big if names[i] not in undetermined]
+    for i, p in enumerate(layout.params):
+        if not math.isfinite(std[i]) or std[i] > STD_LIMITS[p.unit]:
+            if names[i] not in undetermined:
+                undetermined.append(names[i])
+    return {
+        "joint_columns": int(k + N * m),
+        "joint_rank": joint_rank,
+        "joint_condition": float(sv[0] / sv[-1]) if sv[-1] > 0 else float("inf"),
+        "shape_rank_min": shape_rank,
+        "modes": int(m),
+        "geometry_rank": int(np.sum(nsv >= RANK_TOL)),
+        "geometry_parameters": int(k),
+        "geometry_condition": float(nsv.max() / nsv.min()) if nsv.min() > 0 else float("inf"),
+        "hard_to_separate": groups,
+        "undetermined": undetermined,
+        "std": std,
+        "chi2_scale": scale,
+    }
+
+
+# ----------------------------------------------------------------------------- reports
+_SHOW = {"m": (1e3, "mm"), "rad": (180 / math.pi, "deg"), "1": (1e2, "%")}
+
+
+def parameter_rows(res: CalibrationResult, truth: dict[str, float] | None = None) -> list:
+    rows = []
+    for name, unit, v, s in zip(res.names, res.units, res.g, res.std, strict=True):
+        f, u = _SHOW[unit]
+        row = [name, u, f"{f * v:+.4g}", f"{f * s:.3g}"]
+        if truth is not None:
+            t = truth.get(name, 0.0)
+            row += [f"{f * t:+.4g}", f"{(v - t) / s:+.2f}" if s > 0 else "inf"]
+        rows.append(row)
+    return rows
+
+
+def identifiability_text(res: CalibrationResult) -> str:
+    idt = res.identifiability
+    lines = [
+        f"identifiability: joint Jacobian rank {idt['joint_rank']} of {idt['joint_columns']} "
+        f"columns (condition {idt['joint_condition']:.3g}, columns scaled to unit norm); "
+        f"geometry rank {idt['geometry_rank']} of {idt['geometry_parameters']} after "
+        f"eliminating the shapes (condition {idt['geometry_condition']:.3g}); every "
+        f"configuration's shape rank >= {idt['shape_rank_min']} of {idt['modes']} modes"
+    ]
+    for grp in idt["hard_to_separate"]:
+        terms = ", ".join(f"{v:+.2f} {n}" for n, v in grp["parameters"].items())
+        lines.append(f"  hard to separate (normalised sv {grp['singular_value']:.2g}): {terms}")
+    if not idt["hard_to_separate"]:
+        lines.append(f"  every direction has a normalised singular value >= {WEAK_TOL:g}")
+    if idt["undetermined"]:
+        lines.append(f"  not determined by these data: {', '.join(idt['undetermined'])}")
+    return "\n".join(lines)
+
+
+def result_text(res: CalibrationResult, truth: dict[str, float] | None = None) -> str:
+    headers = ["parameter", "unit", "offset", "std"]
+    if truth is not None:
+        headers += ["true", "(est - true) / std"]
+    t1 = format_table(
+        headers,
+        parameter_rows(res, truth),
+        title=f"calibrated offsets from the nominal robot ({res.routing} length model, "
+        f"std scaled by max(1, chi2_red = {res.chi2_reduced:.3g}))",
+    )
+    rr = res.residuals
+    rows = [
+        ["channels, um", f"{1e6 * rr['channels_m']['rms']:.3g}", f"{1e6 * rr['channels_m']['max']:.3g}"],
+        [
+            "tip position, mm",
+            f"{1e3 * rr['tip_position_m']['rms']:.3g}",
+            f"{1e3 * rr['tip_position_m']['max']:.3g}",
+        ],
+    ]
+    if "tip_angle_rad" in rr:
+        a = rr["tip_angle_rad"]
+        rows.append(["tip angle, deg", f"{math.degrees(a['rms']):.3g}", f"{math.degrees(a['max']):.3g}"])
+    t2 = format_table(["fit residual", "rms", "max"], rows)
+    return "\n\n".join([t1, t2, identifiability_text(res)])
+
+
+def result_doc(res: CalibrationResult) -> dict:
+    return {
+        "routing": res.routing,
+        "parameters": {
+            n: {"offset": float(v), "std": float(s), "unit": u}
+            for n, u, v, s in zip(res.names, res.units, res.g, res.std, strict=True)
+        },
+        "chi2_reduced": res.chi2_reduced,
+        "residuals": res.residuals,
+        "identifiability": res.identifiability,
+        "converged": res.converged,
+        "message": res.message,
+        "function_evaluations": res.nfev,
+        "configurations": int(res.C.shape[0]),
+    }
+
+
+def calibration_toml(res: CalibrationResult) -> str:
+    """The sidecar file: every fitted offset with its std (the encoder's bias and scale are
+    not RobotSpec fields: correct readings as (y - bias) / (1 + scale))."""
+    import tomli_w
+
+    doc = {
+        "routing": res.routing,
+        "chi2_reduced": res.chi2_reduced,
+        "parameters": {
+            n: {"offset": float(v), "std": float(s), "unit": u}
+            for n, u, v, s in zip(res.names, res.units, res.g, res.std, strict=True)
+        },
+    }
+    return tomli_w.dumps(doc)
+
+
+def load_calibration(path: str | Path) -> dict[str, float]:
+    """{parameter name: offset} from a ``*.calibration.toml`` sidecar."""
+    import tomllib
+
+    p = Path(path)
+    data = tomllib.loads(p.read_text())
+    try:
+        return {n: float(v["offset"]) for n, v in data["parameters"].items()}
+    except (KeyError, TypeError, ValueError) as exc:
+        raise ValueError(f"{p}: not a calibration file ({exc})") from None
+
+
+def sidecar_path(out: Path) -> Path:
+    return out.with_name(out.stem + ".calibration.toml")
+
+
+# ----------------------------------------------------------------------------- command line
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("robot", nargs="?", help="ROBOT.toml (a RobotSpec file) or a preset name")
+    p.add_argument("data", nargs="?", type=Path, help="DATA.csv (see the module help)")
+    p.add_argument("--out", type=Path, default=None, help="CALIBRATED.toml (or DATA.csv)")
+    p.add_argument(
+        "--params",
+        default=",".join(DEFAULT_KINDS),
+        help="comma-separated kinds (radius, phase, rx, ry, anchor, bias, scale), names "
+        "(string1.phase) or patterns (tendon*.rx)",
+    )
+    p.add_argument("--position-only", action="store_true", help="the tracker gives no rotation")
+    p.add_argument(
+        "--routing",
+        choices=("discrete", "continuous"),
+        default="discrete",
+        help="length model of the fit (discrete: hole to hole)",
+    )
+    p.add_argument("--tracker-sigma", default="0.1 mm", help="tracker position std")
+    p.add_argument("--tracker-angle-sigma", default="0.1 deg", help="tracker rotation std")
+    p.add_argument(
+        "--channel-sigma", default=None, help="encoder std (default: from the robot's encoder)"
+    )
+    p.add_argument("--simulate", default=None, help=f"write a data set from a preset {sorted(PRESETS)}")
+    p.add_argument("--perturb", default=None, help="with --simulate: mismatch TOML or 'default'")
+    p.add_argument("--configs", type=int, default=20, help="with --simulate: configurations")
+    p.add_argument("--seed", type=int, default=0, help="with --simulate: load and noise seed")
+    p.add_argument("--json", action="store_true", help="print one JSON document instead")
+
+
+def _robot(arg: str) -> RobotSpec:
+    if arg in PRESETS:
+        return preset(arg)
+    p = Path(arg)
+    if not p.is_file():
+        raise ValueError(f"robot: {arg!r} is neither a preset {sorted(PRESETS)} nor a file")
+    return RobotSpec.load(p)
+
+
+def _run_simulate(args) -> int:
+    if args.out is None or args.out.suffix != ".csv":
+        raise ValueError(f"--out: --simulate writes a .csv data set, got {args.out}")
+    if args.configs < 1:
+        raise ValueError(f"--configs: must be >= 1, got {args.configs}")
+    spec = _robot(args.simulate)
+    mm = Mismatch.load(args.perturb) if args.perturb else Mismatch()
+    offsets = mm.offsets(spec)
+    data, _ = simulate(
+        spec,
+        offsets,
+        args.configs,
+        seed=args.seed,
+        tracker_sigma=parse_quantity("--tracker-sigma", args.tracker_sigma, "length"),
+        tracker_angle_sigma=parse_quantity(
+            "--tracker-angle-sigma", args.tracker_angle_sigma, "angle"
+        ),
+        progress=not args.json,
+    )
+    if args.position_only:
+        data.Q = None
+    atomic_write(args.out, data_csv(data))
+    true = {n: v for n, v in offsets.items() if v}
+    doc = {"out": str(args.out), "configurations": data.n_configs, "true_offsets": true}
+    text = f"wrote {args.out}: {data.n_configs} configurations of {spec.name}\n" + format_table(
+        ["true offset", "value"], [[n, f"{v:+.4g}"] for n, v in true.items()]
+    )
+    emit(doc, text, args.json)
+    return 0
+
+
+def run(args: argparse.Namespace) -> int:
+    if args.simulate is not None:
+        return _run_simulate(args)
+    if args.robot is None or args.data is None:
+        raise ValueError("calibrate: give ROBOT.toml DATA.csv --out CALIBRATED.toml (or --simulate)")
+    if args.out is None or args.out.suffix != ".toml":
+        raise ValueError(f"--out: the calibrated robot is a .toml file, got {args.out}")
+    spec = _robot(args.robot)
+    names = [ch.name for ch in spec.channels()]
+    data = read_data(args.data, names, args.position_only)
+    if args.position_only:
+        data.Q = None
+    params = [s for s in args.params.split(",") if s.strip()]
+    sy = None
+    if args.channel_sigma is not None:
+        sy = parse_quantity("--channel-sigma", args.channel_sigma, "length")
+    res = calibrate(
+        spec,
+        data,
+        params=params,
+        routing=args.routing,
+        sigma_channels=sy,
+        sigma_position=parse_quantity("--tracker-sigma", args.tracker_sigma, "length"),
+        sigma_angle=parse_quantity("--tracker-angle-sigma", args.tracker_angle_sigma, "angle"),
+    )
+    cal = perturbed_spec(spec, {n: v for n, v in res.offsets().items() if not n.endswith(".anchor")})
+    cal = cal.replace(description=(cal.description + " (calibrated)").strip())
+    side = sidecar_path(args.out)
+    text_side = calibration_toml(res)
+    text_spec = cal.to_toml()
+    atomic_write(side, text_side)
+    atomic_write(args.out, text_spec)
+    doc = result_doc(res)
+    doc["files"] = [str(args.out), str(side)]
+    emit(doc, result_text(res) + f"\n\nwrote {args.out}, {side}", args.json)
+    return 0
+
+
+__all__ = [
+    "CalibrationData",
+    "CalibrationRefused",
+    "CalibrationResult",
+    "calibrate",
+    "read_data",
+    "simulate",
+    "to_json",
+]
+
+
+# ----------------------------------------------------------------------------- evaluation
+def tip_errors(
+    spec: RobotSpec,
+    offsets: dict[str, float],
+    data: CalibrationData,
+    truth: list[np.ndarray],
+    routing: str,
+) -> np.ndarray:
+    """End-disk position error (N,) m of the estimator whose geometry carries ``offsets``
+    (from the nominal ``spec``), on readings ``data.Y`` against the true poses."""
+    from .mismatch import mismatched_estimator
+
+    layout, g = mismatched_estimator(spec, offsets, routing)
+    model = layout.model(g)
+    Y = layout.correct(data.Y, g)
+    out, c = [], None
+    for y, T in zip(Y, truth, strict=True):
+        r = model.solve(y, c0=c)
+        c = r.c if r.converged else None
+        p = model.frames(r.c, np.array([model.length]))[0, :3, 3]
+        out.append(np.linalg.norm(p - T[:3, 3]))
+    return np.array(out)

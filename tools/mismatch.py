@@ -1,0 +1,263 @@
+"""Model mismatch: the estimator on a perturbed routing geometry while MuJoCo keeps the true one.
+
+A mismatch file (TOML) gives, per parameter kind, how far the estimator's geometry is off:
+
+```toml
+seed = 7                                   # seeds every random draw below
+radius = { offset = "0.3 mm" }             # every line's pitch radius +0.3 mm
+phase  = { offset = "2 deg" }              # every line's angular position +2 deg
+bias   = { offset = "100 um", random_sign = true }   # each channel +-100 um, seeded signs
+scale  = { sigma = 1e-3 }                  # each channel's gain error ~ N(0, 1e-3)
+```
+
+Kinds: ``radius``, ``phase`` (every line: a helix's radius and phase; a constant-pitch line is
+moved radially and around the axis by the same amounts), ``rx``, ``ry`` (constant-pitch lines),
+``anchor`` (arc offset of every anchor; continuous model only), ``bias`` (encoder zero, m) and
+``scale`` (encoder gain error, 1) per channel.  Each kind is a table with ``offset`` (the same
+signed value for every line or channel), ``random_sign`` (multiply the offset by a seeded +-1
+each) and ``sigma`` (add a seeded Gaussian draw each); quantities carry units ("0.3 mm",
+"2 deg", "100 um") or are SI numbers.  Unknown keys are errors that name them.  The offsets are
+what the estimator believes minus the truth.
+
+``default`` is a preset of manufacturing-sized tolerances (:data:`DEFAULT_MISMATCH`).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import tomllib
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from models.spec import PathSpec, RobotSpec
+from models.units import parse_quantity
+from sensing import SensingModel
+from sensing.geometry import KINDS, LINE_KINDS, GeometryLayout, all_parameters, tip_sensitivity
+
+#: laser-cut holes to +-0.05 mm (1 sigma) on a 30 mm pitch circle (0.1 deg of phase), encoder
+#: zeros to 20 um after homing, capstan/pulley radius to 0.1 % (6 um on 6 mm)
+DEFAULT_MISMATCH = """\
+# manufacturing-sized tolerances, 1 sigma, seeded
+seed = 0
+radius = { sigma = "0.05 mm" }
+phase = { sigma = "0.1 deg" }
+bias = { sigma = "20 um" }
+scale = { sigma = 1e-3 }
+"""
+
+_DIM = {
+    "radius": "length",
+    "phase": "angle",
+    "rx": "length",
+    "ry": "length",
+    "anchor": "length",
+    "bias": "length",
+    "scale": "dimensionless",
+}
+
+
+@dataclass(frozen=True)
+class KindMismatch:
+    """How one parameter kind is off: offset (SI), random_sign, sigma (SI)."""
+
+    offset: float = 0.0
+    random_sign: bool = False
+    sigma: float = 0.0
+
+
+@dataclass(frozen=True)
+class Mismatch:
+    """A parsed mismatch file: seed and a :class:`KindMismatch` per kind given."""
+
+    seed: int = 0
+    kinds: tuple[tuple[str, KindMismatch], ...] = ()
+    source: str = ""
+
+    @classmethod
+    def from_toml(cls, text: str, where: str = "mismatch") -> Mismatch:
+        try:
+            data = tomllib.loads(text)
+        except tomllib.TOMLDecodeError as exc:
+            raise ValueError(f"{where}: not valid TOML: {exc}") from None
+        seed = data.pop("seed", 0)
+        if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
+            raise ValueError(f"{where}.seed: must be an integer >= 0, got {seed!r}")
+        unknown = sorted(set(data) - set(KINDS))
+        if unknown:
+            raise ValueError(f"{where}: unknown key(s) {unknown}; allowed: seed, {list(KINDS)}")
+        kinds = []
+        for kind in KINDS:
+            if kind not in data:
+                continue
+            t = data[kind]
+            label = f"{where}.{kind}"
+            if not isinstance(t, dict):
+                raise ValueError(f"{label}: expected a table like {{ offset = ..., sigma = ... }}")
+            bad = sorted(set(t) - {"offset", "random_sign", "sigma"})
+            if bad:
+                raise ValueError(f"{label}: unknown key(s) {bad}; allowed: offset, random_sign, sigma")
+            off = parse_quantity(f"{label}.offset", t.get("offset", 0.0), _DIM[kind])
+            sig = parse_quantity(f"{label}.sigma", t.get("sigma", 0.0), _DIM[kind])
+            rs = t.get("random_sign", False)
+            if not isinstance(rs, bool):
+                raise ValueError(f"{label}.random_sign: must be true or false, got {rs!r}")
+            if not (math.isfinite(off) and math.isfinite(sig) and sig >= 0):
+                raise ValueError(f"{label}: offset must be finite and sigma finite and >= 0")
+            kinds.append((kind, KindMismatch(off, rs, sig)))
+        return cls(seed, tuple(kinds), where)
+
+    @classmethod
+    def load(cls, arg: str | Path) -> Mismatch:
+        """A mismatch file, or the word ``default`` for :data:`DEFAULT_MISMATCH`."""
+        if str(arg) == "default":
+            return cls.from_toml(DEFAULT_MISMATCH, "default")
+        p = Path(arg)
+        if not p.is_file():
+            raise ValueError(f"--mismatch: {p} is not a file (or use 'default')")
+        return cls.from_toml(p.read_text(), p.name)
+
+    def offsets(self, spec: RobotSpec) -> dict[str, float]:
+        """Offsets of every geometry parameter of the spec's estimator model ({name: SI}).
+
+        Draws are seeded per kind, so adding a kind does not change another kind's draws.
+        ``radius``/``phase`` on a constant-pitch line become its rx, ry offsets (exactly:
+        the hole moves to polar(R + dR, a + da))."""
+        model = spec.sensing_model()
+        out: dict[str, float] = {p.name: 0.0 for p in all_parameters(model)}
+        targets = {
+            kind: [p for p in all_parameters(model) if p.kind == kind] for kind in KINDS
+        }
+        draws: dict[str, dict[int, float]] = {}
+        for kind, km in self.kinds:
+            rng = np.random.default_rng([self.seed, KINDS.index(kind)])
+            if kind in ("radius", "phase"):  # every line, whatever its path
+                idx = list(range(len(model.lines)))
+            elif kind in LINE_KINDS:
+                idx = [p.index for p in targets[kind]]
+            else:
+                idx = list(range(model.n_channels))
+            vals = {}
+            for i in idx:
+                sign = rng.choice([-1.0, 1.0]) if km.random_sign else 1.0
+                vals[i] = float(km.offset * sign + km.sigma * rng.normal())
+            draws[kind] = vals
+        for i, ln in enumerate(model.lines):
+            name = ln.name or f"line{i}"
+            dR = draws.get("radius", {}).get(i, 0.0)
+            da = draws.get("phase", {}).get(i, 0.0)
+            if f"{name}.radius" in out:
+                out[f"{name}.radius"] += dR
+                out[f"{name}.phase"] += da
+            elif dR or da:
+                R, a = math.hypot(ln.path.rx, ln.path.ry), math.atan2(ln.path.ry, ln.path.rx)
+                out[f"{name}.rx"] += (R + dR) * math.cos(a + da) - ln.path.rx
+                out[f"{name}.ry"] += (R + dR) * math.sin(a + da) - ln.path.ry
+        for kind in ("rx", "ry", "anchor"):
+            for p in targets[kind]:
+                out[p.name] += draws.get(kind, {}).get(p.index, 0.0)
+        for kind in ("bias", "scale"):
+            for p in targets[kind]:
+                out[p.name] += draws.get(kind, {}).get(p.index, 0.0)
+        return out
+
+
+def layout_for(spec: RobotSpec, routing: str = "continuous", names=None) -> GeometryLayout:
+    """The geometry layout of the spec's estimator (continuous, or hole-to-hole through the
+    disks) over ``names`` (default: every parameter that routing has)."""
+    model = spec.sensing_model()
+    if routing == "discrete":
+        model = SensingModel(
+            model.basis, model.lines, channels=model.channels, routing="discrete", holes=spec.disks
+        )
+    elif routing != "continuous":
+        raise ValueError(f"routing: must be 'continuous' or 'discrete', got {routing!r}")
+    if names is None:
+        names = [
+            p.name
+            for p in all_parameters(model)
+            if not (routing == "discrete" and p.kind == "anchor")
+        ]
+    return GeometryLayout(model, names)
+
+
+def mismatched_estimator(
+    spec: RobotSpec, offsets: dict[str, float], routing: str = "continuous"
+) -> tuple[GeometryLayout, np.ndarray]:
+    """The estimator's view with ``offsets`` applied: (layout, g).  Use ``layout.model(g)`` to
+    estimate from ``layout.correct(reading, g)``.  The hole-to-hole model refuses anchor
+    offsets (its lines end in disk holes)."""
+    layout = layout_for(spec, routing)
+    if routing == "discrete":
+        bad = [n for n, v in offsets.items() if n.endswith(".anchor") and v]
+        if bad:
+            raise ValueError(
+                f"mismatch: anchor offsets {bad} do not apply to the hole-to-hole model"
+            )
+        offsets = {n: v for n, v in offsets.items() if not n.endswith(".anchor")}
+    return layout, layout.vector(offsets)
+
+
+def perturbed_spec(spec: RobotSpec, offsets: dict[str, float]) -> RobotSpec:
+    """The RobotSpec whose routing carries ``offsets`` (radius, phase, rx, ry): the "true"
+    robot for simulated calibration data.  Anchor offsets cannot be simulated (MuJoCo ties a
+    line at a disk) and are refused by name; encoder bias/scale are not spec fields (apply
+    them to the readings)."""
+    bad = [n for n, v in offsets.items() if n.endswith(".anchor") and v]
+    if bad:
+        raise ValueError(f"perturb: the simulated robot ties lines at disks; anchor offsets {bad}")
+    lines = []
+    for ln in spec.lines:
+        ps = ln.path
+        d = {k: offsets.get(f"{ln.name}.{k}", 0.0) for k in ("radius", "phase", "rx", "ry")}
+        if ps.kind == "helical":
+            ps = dataclasses.replace(ps, radius=ps.radius + d["radius"], phase=ps.phase + d["phase"])
+        else:
+            ps = dataclasses.replace(ps, rx=ps.rx + d["rx"], ry=ps.ry + d["ry"])
+        lines.append(dataclasses.replace(ln, path=PathSpec(**ps.to_dict())))
+    return spec.replace(lines=tuple(lines))
+
+
+def channel_encoder(spec: RobotSpec, offsets: dict[str, float]) -> tuple[np.ndarray, np.ndarray]:
+    """Per-channel (bias, scale) from ``offsets``, in ``spec.channels()`` order."""
+    names = [ch.name for ch in spec.channels()]
+    bias = np.array([offsets.get(f"{n}.bias", 0.0) for n in names])
+    scale = np.array([offsets.get(f"{n}.scale", 0.0) for n in names])
+    return bias, scale
+
+
+# ----------------------------------------------------------------------------- sensitivity
+PER_UNIT = {"m": (1e-3, "mm"), "rad": (math.pi / 180, "deg"), "1": (1e-3, "0.1 %")}
+
+
+def sensitivity(layout: GeometryLayout, C: np.ndarray, s: float) -> dict:
+    """First-order end-disk error per unit of each parameter over shapes C (B, m).
+
+    dc = -J_yc^+ J_yg dg (the estimator's model is off by dg, the readings are not), then
+    dp = R J_v dc and dtheta = J_omega dc at arc length s (eq. 20).  Per parameter: mean and
+    max over the shapes of |dp| (mm) and |dtheta| (deg) per unit (mm, deg or 0.1 % of gain).
+    """
+    dp, dth = tip_sensitivity(layout, C, layout.zeros(), s)  # (B, 3, k)
+    rows = []
+    for j, p in enumerate(layout.params):
+        unit, label = PER_UNIT[p.unit]
+        ep = 1e3 * unit * np.linalg.norm(dp[..., j], axis=-1)
+        et = np.degrees(unit * np.linalg.norm(dth[..., j], axis=-1))
+        rows.append(
+            {
+                "parameter": p.name,
+                "per": label,
+                "p_e_mm": {"mean": float(ep.mean()), "max": float(ep.max())},
+                "theta_e_deg": {"mean": float(et.mean()), "max": float(et.max())},
+            }
+        )
+    return {"rows": rows, "dp": dp, "dtheta": dth}
+
+
+def predicted_displacement(layout: GeometryLayout, C: np.ndarray, g: np.ndarray, s: float):
+    """First-order end-disk displacement of the estimate when the model is off by g:
+    (B,) position (m) and (B,) angle (rad)."""
+    dp, dth = tip_sensitivity(layout, C, layout.zeros(), s)
+    return np.linalg.norm(dp @ g, axis=-1), np.linalg.norm(dth @ g, axis=-1)
