@@ -9,9 +9,11 @@ amounts.  This module names those differences as a parameter vector g (offsets f
   offset of s_a (m, continuous routing only: a hole-to-hole line ends in a disk hole);
 - per channel: ``bias`` (encoder zero offset, m) and ``scale`` (relative gain error, 1).
 
-The channels the robot reports are modelled as y = (1 + scale) * ybar(c, g) + bias, with ybar
-the sensing model's channel values (eq. 12 or hole-to-hole lengths, combined by the channel
-weights, eq. 45) on the perturbed routing.  :meth:`GeometryLayout.jacobians` returns dy/dc and
+The channels the robot reports are modelled as y = ybar(c, g) + scale * (ybar(c, g) - ybar(0, g))
++ bias, with ybar the sensing model's channel values (eq. 12 or hole-to-hole lengths, combined
+by the channel weights, eq. 45) on the perturbed routing: an encoder is zeroed with the robot
+straight (home), so its gain error scales the length change from there, and its zero error is
+the bias.  :meth:`GeometryLayout.jacobians` returns dy/dc and
 dy/dg, both analytic:
 
 - continuous routing (eq. 12, 13): w' = e3 + u x r + r', so
@@ -111,7 +113,8 @@ def select_parameters(model: SensingModel, select: Sequence[str] | None = None) 
         names += [h for h in hit if h not in names]
     if not names:
         raise ValueError(f"params: {list(select)} selects no parameter of this robot")
-    return names
+    chosen = set(names)
+    return [p.name for p in params if p.name in chosen]  # the model's order
 
 
 class GeometryLayout:
@@ -234,12 +237,17 @@ class GeometryLayout:
     def measure(self, c, g) -> np.ndarray:
         """What the encoders report for shape c (..., m) on geometry g: (..., n), m."""
         bias, scale = self.encoder(g)
-        return (1.0 + scale) * self.model(g).measure(c) + bias
+        model = self.model(g)
+        ybar = model.measure(c)
+        return ybar + scale * (ybar - model.measure(np.zeros(model.m))) + bias
 
     def correct(self, measured, g) -> np.ndarray:
-        """Readings (..., n) mapped to the model's channel values: (y - bias) / (1 + scale)."""
+        """Readings (..., n) mapped to the model's channel values (inverse of :meth:`measure`
+        in ybar): (y - bias + scale * ybar(0)) / (1 + scale)."""
         bias, scale = self.encoder(g)
-        return (np.asarray(measured, dtype=float) - bias) / (1.0 + scale)
+        model = self.model(g)
+        y0 = model.measure(np.zeros(model.m))
+        return (np.asarray(measured, dtype=float) - bias + scale * y0) / (1.0 + scale)
 
     # ------------------------------------------------------------------ Jacobians
     def jacobians(self, c, g) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -252,25 +260,26 @@ class GeometryLayout:
         model = self.model(g)
         c = np.asarray(c, dtype=float)
         bias, scale = self.encoder(g)
-        ybar = model.measure(c)
+        zero = np.zeros(model.m)
+        ybar, y0 = model.measure(c), model.measure(zero)
         Jc = (1.0 + scale)[:, None] * model.measurement_jacobian(c)
         line_idx = [j for j, p in enumerate(self.params) if p.kind in LINE_KINDS]
         Jg = np.zeros((*ybar.shape, len(self.params)))
         if line_idx:
             specs = [(self.params[j].index, self.params[j].kind) for j in line_idx]
-            Jl = line_geometry_jacobian(model, c, specs)  # (..., p, k_line)
             C, rel = _channel_matrix(model)
-            Jy = np.einsum("np,...pk->...nk", C, Jl)
-            if rel.any():
-                J0 = line_geometry_jacobian(model, np.zeros(model.m), specs)
-                Jy = Jy - (rel[:, None] * (C @ J0))
-            Jg[..., line_idx] = (1.0 + scale)[:, None] * Jy
+            Jy = np.einsum("np,...pk->...nk", C, line_geometry_jacobian(model, c, specs))
+            Jy0 = C @ line_geometry_jacobian(model, zero, specs)  # d ybar(0) / dg
+            # a relative channel reports ybar = C l(c) - C l(0): its offset moves with g too
+            Jy = Jy - rel[:, None] * Jy0
+            Jy0 = Jy0 - rel[:, None] * Jy0
+            Jg[..., line_idx] = (1.0 + scale)[:, None] * Jy - scale[:, None] * Jy0
         for j, p in enumerate(self.params):
             if p.kind == "bias":
                 Jg[..., p.index, j] = 1.0
             elif p.kind == "scale":
-                Jg[..., p.index, j] = ybar[..., p.index]
-        return (1.0 + scale) * ybar + bias, Jc, Jg
+                Jg[..., p.index, j] = ybar[..., p.index] - y0[p.index]
+        return ybar + scale * (ybar - y0) + bias, Jc, Jg
 
 
 def _channel_matrix(model: SensingModel) -> tuple[np.ndarray, np.ndarray]:

@@ -196,6 +196,7 @@ def simulate(
     true_spec = perturbed_spec(spec, offsets)
     bias, scale = channel_encoder(spec, offsets)
     robot = VirtualRobot(true_spec, seed=seed)
+    home = robot.true_channels()  # straight at rest (qpos0): where the encoders are zeroed
     rng = np.random.default_rng([seed, 1])
     names = [ch.name for ch in spec.channels()]
     Y, P, Q, truth = [], [], [], []
@@ -216,7 +217,7 @@ def simulate(
             robot.reset()
             continue
         y = robot.read(noise=noise).channels
-        Y.append((1.0 + scale) * y + bias)
+        Y.append(y + scale * (y - home) + bias)  # gain error on the change from home
         T = robot.disk_poses()[-1]
         truth.append(T)
         P.append(T[:3, 3] + tracker_sigma * rng.normal(size=3))
@@ -593,7 +594,7 @@ def result_doc(res: CalibrationResult) -> dict:
 
 def calibration_toml(res: CalibrationResult) -> str:
     """The sidecar file: every fitted offset with its std (the encoder's bias and scale are
-    not RobotSpec fields: correct readings as (y - bias) / (1 + scale))."""
+    not RobotSpec fields; ``sensing.geometry.GeometryLayout.correct`` applies them)."""
     import tomli_w
 
     doc = {

@@ -40,6 +40,12 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--plot", action="store_true", help="also write error histograms (PNG)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.add_argument("--json", action="store_true", help="print one JSON document instead")
+    p.add_argument(
+        "--mismatch",
+        default=None,
+        help="estimate also on a perturbed geometry: a mismatch TOML file or 'default' "
+        "(see tools/mismatch.py); prints exact and mismatched tables side by side",
+    )
 
 
 ROUTINGS = {
@@ -135,6 +141,26 @@ def run(args: argparse.Namespace) -> int:
         if spec.actuation.mode != sc.spec.actuation.mode or len(spec.lines) != len(sc.spec.lines):
             raise ValueError(f"--preset: {args.preset} is not actuated like {sc.spec.name}")
         sc.spec = spec
+    if args.mismatch is not None:  # calibration issue 13: a self-contained side-by-side run
+        from .mismatch import Mismatch, mismatch_text, run_mismatch
+
+        mm = Mismatch.load(args.mismatch)
+        docs = []
+        for sc in scenarios:
+            docs.append(
+                run_mismatch(
+                    sc,
+                    mm,
+                    noise=not args.no_noise,
+                    noise_std=args.noise,
+                    seed=args.seed,
+                    limit=args.limit,
+                    progress=not args.quiet and not args.json,
+                )
+            )
+        out_doc = docs[0] if len(docs) == 1 else {"runs": docs}
+        emit(out_doc, "\n\n".join(mismatch_text(d) for d in docs), args.json)
+        return 0
     base = args.out or Path("out") / scenarios[0].name
     docs, texts, files = [], [], []
     for k, sc in enumerate(scenarios):
