@@ -84,7 +84,9 @@ def all_parameters(model: SensingModel) -> list[GeometryParameter]:
             out.append(GeometryParameter(f"{_line_label(model, i)}.{kind}", kind, i, UNITS[kind]))
     for k in range(model.n_channels):
         for kind in CHANNEL_KINDS:
-            out.append(GeometryParameter(f"{_channel_label(model, k)}.{kind}", kind, k, UNITS[kind]))
+            out.append(
+                GeometryParameter(f"{_channel_label(model, k)}.{kind}", kind, k, UNITS[kind])
+            )
     return out
 
 
@@ -204,7 +206,9 @@ class GeometryLayout:
                     path = ConstantPitch(path.rx + off.get("rx", 0.0), path.ry + off.get("ry", 0.0))
             except ValueError as exc:
                 raise ValueError(f"g: line {_line_label(self.nominal, i)}: {exc}") from None
-            out.append(dataclasses.replace(ln, path=path, anchor=ln.anchor + off.get("anchor", 0.0)))
+            out.append(
+                dataclasses.replace(ln, path=path, anchor=ln.anchor + off.get("anchor", 0.0))
+            )
         return out
 
     def model(self, g) -> SensingModel:

@@ -416,6 +416,21 @@ SUITES: dict[str, tuple[Callable[..., dict], Callable[[dict], str]]] = {
 }
 
 
+def _bench_calibration(repeats: int = 7, quick: bool = False) -> dict:
+    from .calibrate import bench_calibration
+
+    return bench_calibration(repeats, quick)
+
+
+def _calibration_text(doc: dict) -> str:
+    from .calibrate import bench_calibration_text
+
+    return bench_calibration_text(doc)
+
+
+SUITES["calibration"] = (_bench_calibration, _calibration_text)  # issue 13
+
+
 def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("suite", choices=sorted(SUITES), help="which benchmark suite to run")
     p.add_argument("--repeats", type=int, default=7, help="timed repeats; the median is reported")

@@ -45,6 +45,7 @@ from .output import emit, format_table, to_json
 POSE_COLUMNS = ("tip_x", "tip_y", "tip_z", "tip_qw", "tip_qx", "tip_qy", "tip_qz")
 #: a parameter whose standard deviation exceeds this is reported as not determined
 STD_LIMITS = {"m": 1e-3, "rad": math.radians(5.0), "1": 0.05}
+BOUNDS = {"m": 5e-3, "rad": 0.5, "1": 0.5}  # |offset| limits of the fit
 RANK_TOL = 1e-6  # normalised singular value below which a direction is unobservable
 WEAK_TOL = 1e-2  # ... below which its parameters are reported as hard to separate
 
@@ -124,7 +125,9 @@ def read_data(path: str | Path, channel_names: list[str], position_only: bool) -
             try:
                 v = float(cell)
             except ValueError:
-                raise ValueError(f"{p}: row {j + 2}, column {name}: not a number: {cell!r}") from None
+                raise ValueError(
+                    f"{p}: row {j + 2}, column {name}: not a number: {cell!r}"
+                ) from None
             if not math.isfinite(v):
                 raise ValueError(f"{p}: row {j + 2}, column {name}: {cell!r} is not finite")
             A[j, k] = v
@@ -152,10 +155,19 @@ def min_configs(n_params: int, n_channels: int, m: int, pose_rows: int) -> int:
 
 
 # ----------------------------------------------------------------------------- simulation
-def random_loads(spec: RobotSpec, n: int, seed: int = 0) -> list[dict]:
-    """n random loads for a tension-driven robot: 25 N on every tendon plus up to 300 N in a
-    random bending direction (shared by the tendons by cos of their angle), a tip force of up
-    to 10 N and a tip moment of up to 1 N m in random directions."""
+def random_loads(
+    spec: RobotSpec,
+    n: int,
+    seed: int = 0,
+    *,
+    tension: float = 300.0,
+    force: float = 10.0,
+    moment: float = 1.0,
+) -> list[dict]:
+    """n random loads for a tension-driven robot: 25 N on every tendon plus up to ``tension``
+    (N) in a random bending direction (shared by the tendons by cos of their angle), a tip
+    force of up to ``force`` (N) and a tip moment of up to ``moment`` (N m), each uniform in
+    a ball."""
     if spec.actuation.mode != "tension":
         raise ValueError(
             f"--simulate: {spec.name} is capstan-driven; random loads are implemented for "
@@ -166,7 +178,7 @@ def random_loads(spec: RobotSpec, n: int, seed: int = 0) -> list[dict]:
     ang = np.array([math.atan2(ln.path.ry, ln.path.rx) for ln in tendons])
     out = []
     for _ in range(n):
-        phi, f = rng.uniform(0, 2 * np.pi), rng.uniform(0, 300.0)
+        phi, f = rng.uniform(0, 2 * np.pi), rng.uniform(0, tension)
         t = 25.0 + f * np.maximum(0.0, np.cos(ang - phi))
         t = np.minimum(t, spec.actuation.max_tension)
 
@@ -174,7 +186,7 @@ def random_loads(spec: RobotSpec, n: int, seed: int = 0) -> list[dict]:
             v = rng.normal(size=3)
             return r * rng.uniform() ** (1 / 3) * v / np.linalg.norm(v)
 
-        out.append({"tensions": t, "force": ball(10.0), "moment": ball(1.0)})
+        out.append({"tensions": t, "force": ball(force), "moment": ball(moment)})
     return out
 
 
@@ -188,11 +200,13 @@ def simulate(
     tracker_angle_sigma: float = math.radians(0.1),
     noise: bool = True,
     progress: bool = False,
+    loads: dict | None = None,
 ) -> tuple[CalibrationData, list[np.ndarray]]:
     """Settle n random loads on the robot perturbed by ``offsets`` (the "true" robot) and
     record what a lab would: encoder readings (with the offsets' bias and gain) and the end
     disk pose from a tracker with Gaussian noise (per axis, m and rad).  Returns the data and
-    the true end-disk poses (4, 4).  Loads that do not settle are replaced by new draws."""
+    the true end-disk poses (4, 4).  Loads (``loads``: keywords of :func:`random_loads`) that
+    do not settle are replaced by new draws."""
     true_spec = perturbed_spec(spec, offsets)
     bias, scale = channel_encoder(spec, offsets)
     robot = VirtualRobot(true_spec, seed=seed)
@@ -201,7 +215,7 @@ def simulate(
     names = [ch.name for ch in spec.channels()]
     Y, P, Q, truth = [], [], [], []
     k, attempts = 0, 0
-    loads = random_loads(spec, 3 * n + 10, seed)
+    loads = random_loads(spec, 3 * n + 10, seed, **(loads or {}))
     n_disks = len(spec.disks)
     while len(Y) < n:
         if attempts >= len(loads):
@@ -244,9 +258,7 @@ def _so3_right_jacobian_inv(e: np.ndarray) -> np.ndarray:
     E = E - np.swapaxes(E, -1, -2)
     small = th < 1e-4
     ths = np.where(small, 1.0, th)
-    coef = np.where(
-        small, 1.0 / 12.0, 1.0 / ths**2 - (1 + np.cos(ths)) / (2 * ths * np.sin(ths))
-    )
+    coef = np.where(small, 1.0 / 12.0, 1.0 / ths**2 - (1 + np.cos(ths)) / (2 * ths * np.sin(ths)))
     return np.eye(3) + 0.5 * E + coef * (E @ E)
 
 
@@ -294,9 +306,7 @@ def calibrate(
     parameters that the data cannot determine."""
     names_ch = [ch.name for ch in spec.channels()]
     if list(data.names) != names_ch:
-        raise ValueError(
-            f"data: channels {list(data.names)} do not match the robot's {names_ch}"
-        )
+        raise ValueError(f"data: channels {list(data.names)} do not match the robot's {names_ch}")
     base = layout_for(spec, routing, names=[])
     selected = select_parameters(base.nominal, params if params else list(DEFAULT_KINDS))
     if routing == "discrete":
@@ -385,10 +395,29 @@ def calibrate(
         return J.toarray() if dense else J
 
     x0 = np.concatenate([layout.zeros(), C0.reshape(-1)])
+    # Refuse before fitting when the data cannot determine some parameters at the start
+    # (the fit would wander along the unobserved direction), then fit within bounds of a
+    # manufacturing-sized error (5 mm, 0.5 rad, 50 %), far outside any tolerance.
+    _, A0, B0 = evaluate(x0)
+    pre = identifiability(layout, A0, B0, 1.0)
+    if pre["undetermined"]:
+        raise CalibrationRefused(
+            "calibrate: the data cannot determine " + ", ".join(pre["undetermined"]) + "; leave "
+            "them out with --params, or add configurations that move them",
+            pre,
+        )
+    lim = np.array([BOUNDS[p.unit] for p in layout.params])
+    low = -lim.copy()
+    for i, p in enumerate(layout.params):
+        if p.kind == "radius":  # a helix keeps a positive radius
+            low[i] = max(low[i], -0.9 * model0.lines[p.index].path.radius)
+    lo = np.concatenate([low, np.full(N * m, -np.inf)])
+    hi = np.concatenate([lim, np.full(N * m, np.inf)])
     sol = least_squares(
         lambda x: evaluate(x)[0],
         x0,
         jac=jac,
+        bounds=(lo, hi),
         method="trf",
         x_scale="jac",
         tr_solver="exact" if dense else "lsmr",
@@ -402,6 +431,9 @@ def calibrate(
     chi2 = float(r @ r / dof) if dof > 0 else float("nan")
     ident = identifiability(layout, A, Bc, chi2)
     g = sol.x[:k]
+    for i in np.flatnonzero((g >= 0.999 * lim) | (g <= 0.999 * low)):
+        if layout.names[i] not in ident["undetermined"]:
+            ident["undetermined"].append(layout.names[i])  # stopped at its bound
     res = r.reshape(N, rows)
     resid = {
         "channels_m": _rms_max(res[:, :n] * sy),
@@ -561,7 +593,11 @@ def result_text(res: CalibrationResult, truth: dict[str, float] | None = None) -
     )
     rr = res.residuals
     rows = [
-        ["channels, um", f"{1e6 * rr['channels_m']['rms']:.3g}", f"{1e6 * rr['channels_m']['max']:.3g}"],
+        [
+            "channels, um",
+            f"{1e6 * rr['channels_m']['rms']:.3g}",
+            f"{1e6 * rr['channels_m']['max']:.3g}",
+        ],
         [
             "tip position, mm",
             f"{1e3 * rr['tip_position_m']['rms']:.3g}",
@@ -570,7 +606,9 @@ def result_text(res: CalibrationResult, truth: dict[str, float] | None = None) -
     ]
     if "tip_angle_rad" in rr:
         a = rr["tip_angle_rad"]
-        rows.append(["tip angle, deg", f"{math.degrees(a['rms']):.3g}", f"{math.degrees(a['max']):.3g}"])
+        rows.append(
+            ["tip angle, deg", f"{math.degrees(a['rms']):.3g}", f"{math.degrees(a['max']):.3g}"]
+        )
     t2 = format_table(["fit residual", "rms", "max"], rows)
     return "\n\n".join([t1, t2, identifiability_text(res)])
 
@@ -647,7 +685,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--channel-sigma", default=None, help="encoder std (default: from the robot's encoder)"
     )
-    p.add_argument("--simulate", default=None, help=f"write a data set from a preset {sorted(PRESETS)}")
+    p.add_argument(
+        "--simulate", default=None, help=f"write a data set from a preset {sorted(PRESETS)}"
+    )
     p.add_argument("--perturb", default=None, help="with --simulate: mismatch TOML or 'default'")
     p.add_argument("--configs", type=int, default=20, help="with --simulate: configurations")
     p.add_argument("--seed", type=int, default=0, help="with --simulate: load and noise seed")
@@ -698,7 +738,9 @@ def run(args: argparse.Namespace) -> int:
     if args.simulate is not None:
         return _run_simulate(args)
     if args.robot is None or args.data is None:
-        raise ValueError("calibrate: give ROBOT.toml DATA.csv --out CALIBRATED.toml (or --simulate)")
+        raise ValueError(
+            "calibrate: give ROBOT.toml DATA.csv --out CALIBRATED.toml (or --simulate)"
+        )
     if args.out is None or args.out.suffix != ".toml":
         raise ValueError(f"--out: the calibrated robot is a .toml file, got {args.out}")
     spec = _robot(args.robot)
@@ -719,7 +761,9 @@ def run(args: argparse.Namespace) -> int:
         sigma_position=parse_quantity("--tracker-sigma", args.tracker_sigma, "length"),
         sigma_angle=parse_quantity("--tracker-angle-sigma", args.tracker_angle_sigma, "angle"),
     )
-    cal = perturbed_spec(spec, {n: v for n, v in res.offsets().items() if not n.endswith(".anchor")})
+    cal = perturbed_spec(
+        spec, {n: v for n, v in res.offsets().items() if not n.endswith(".anchor")}
+    )
     cal = cal.replace(description=(cal.description + " (calibrated)").strip())
     side = sidecar_path(args.out)
     text_side = calibration_toml(res)
@@ -765,3 +809,120 @@ def tip_errors(
         p = model.frames(r.c, np.array([model.length]))[0, :3, 3]
         out.append(np.linalg.norm(p - T[:3, 3]))
     return np.array(out)
+
+
+# ----------------------------------------------------------------------------- benchmark
+BENCH_PERTURBATION = """
+seed = 1
+radius = { offset = "0.3 mm" }
+phase = { offset = "2 deg" }
+bias = { offset = "100 um", random_sign = true }
+"""
+
+
+def bench_calibration(repeats: int = 1, quick: bool = False, seeds=None) -> dict:
+    """The issue's acceptance run: soft_helical perturbed by radius +0.3 mm, phase +2 deg and
+    bias +-100 um (seeded); 20 calibration configurations with 0.1 mm / 0.1 deg tracker noise
+    (one set per calibration seed, five by default); the end-disk error on 100 other random loads with the exact, the
+    calibrated and the nominal geometry, for both length models.  ``quick``: 12 and 8.
+    Timing: the fit's wall time against one nominal solve of the same configurations."""
+    import time
+
+    spec = preset("soft_helical")
+    truth = Mismatch.from_toml(BENCH_PERTURBATION, "acceptance").offsets(spec)
+    n_cal, n_eval = (12, 8) if quick else (20, 100)
+    if seeds is None:  # the spread over calibration sets is part of the answer
+        seeds = (3,) if quick else (0, 1, 2, 3, 4)
+    t0 = time.perf_counter()
+    ev, poses = simulate(spec, truth, n_eval, seed=1000)
+    sim_s = time.perf_counter() - t0
+    exact = {r: tip_errors(spec, truth, ev, poses, r) for r in ("continuous", "discrete")}
+    nominal = {r: tip_errors(spec, {}, ev, poses, r) for r in ("continuous", "discrete")}
+    runs = []
+    for seed in seeds:
+        data, _ = simulate(spec, truth, n_cal, seed=seed)
+        model = layout_for(spec, "discrete", names=[]).nominal
+        t0 = time.perf_counter()
+        c = None
+        for y in data.Y:
+            c = model.solve(y, c0=c).c
+        base_s = time.perf_counter() - t0
+        t0 = time.perf_counter()
+        try:
+            res = calibrate(spec, data)
+        except CalibrationRefused as exc:
+            runs.append({"seed": seed, "refused": exc.report["undetermined"]})
+            continue
+        fit_s = time.perf_counter() - t0
+        z = (res.g - np.array([truth.get(n, 0.0) for n in res.names])) / res.std
+        cal = {r: tip_errors(spec, res.offsets(), ev, poses, r) for r in ("continuous", "discrete")}
+        runs.append(
+            {
+                "seed": seed,
+                "max_abs_z": float(np.abs(z).max()),
+                "z": dict(zip(res.names, z.tolist(), strict=True)),
+                "chi2_reduced": res.chi2_reduced,
+                "calibrated_mm": {r: _mm(v) for r, v in cal.items()},
+                "ratio_to_exact": {
+                    r: float(cal[r].mean() / exact[r].mean()) for r in ("continuous", "discrete")
+                },
+                "fit_s": fit_s,
+                "fit_over_nominal_solves": fit_s / base_s,
+                "identifiability": {
+                    k: v for k, v in res.identifiability.items() if k != "hard_to_separate"
+                },
+            }
+        )
+    return {
+        "suite": "calibration",
+        "calibration_configurations": n_cal,
+        "evaluation_configurations": n_eval,
+        "simulate_s_per_configuration": sim_s / n_eval,
+        "exact_mm": {r: _mm(v) for r, v in exact.items()},
+        "nominal_mm": {r: _mm(v) for r, v in nominal.items()},
+        "runs": runs,
+    }
+
+
+def _mm(v: np.ndarray) -> dict:
+    return {"mean": float(1e3 * v.mean()), "max": float(1e3 * v.max())}
+
+
+def bench_calibration_text(doc: dict) -> str:
+    rows = []
+    for r in ("continuous", "discrete"):
+        row = [r, _mmtext(doc["exact_mm"][r]), _mmtext(doc["nominal_mm"][r])]
+        for run in doc["runs"]:
+            if "refused" in run:
+                row.append("refused")
+            else:
+                row.append(
+                    f"{_mmtext(run['calibrated_mm'][r])} = {run['ratio_to_exact'][r]:.2f}x exact"
+                )
+        rows.append(row)
+    heads = ["length model", "exact geometry", "nominal geometry"]
+    heads += [f"calibrated (seed {run['seed']})" for run in doc["runs"]]
+    parts = [
+        format_table(
+            heads,
+            rows,
+            title=f"bench calibration: end-disk error mm mean (max) on "
+            f"{doc['evaluation_configurations']} random loads; "
+            f"{doc['calibration_configurations']} calibration configurations",
+        )
+    ]
+    for run in doc["runs"]:
+        if "refused" in run:
+            parts.append(f"seed {run['seed']}: refused, undetermined {run['refused']}")
+            continue
+        parts.append(
+            f"seed {run['seed']}: max |est - true| / std = {run['max_abs_z']:.2f} over "
+            f"{len(run['z'])} parameters; chi2_red {run['chi2_reduced']:.3g}; fit "
+            f"{run['fit_s']:.2f} s = {run['fit_over_nominal_solves']:.0f}x one nominal solve "
+            "of the same configurations"
+        )
+    return "\n".join(parts)
+
+
+def _mmtext(d: dict) -> str:
+    return f"{d['mean']:.3g} ({d['max']:.3g})"

@@ -98,7 +98,9 @@ class Mismatch:
                 raise ValueError(f"{label}: expected a table like {{ offset = ..., sigma = ... }}")
             bad = sorted(set(t) - {"offset", "random_sign", "sigma"})
             if bad:
-                raise ValueError(f"{label}: unknown key(s) {bad}; allowed: offset, random_sign, sigma")
+                raise ValueError(
+                    f"{label}: unknown key(s) {bad}; allowed: offset, random_sign, sigma"
+                )
             off = parse_quantity(f"{label}.offset", t.get("offset", 0.0), _DIM[kind])
             sig = parse_quantity(f"{label}.sigma", t.get("sigma", 0.0), _DIM[kind])
             rs = t.get("random_sign", False)
@@ -127,9 +129,7 @@ class Mismatch:
         the hole moves to polar(R + dR, a + da))."""
         model = spec.sensing_model()
         out: dict[str, float] = {p.name: 0.0 for p in all_parameters(model)}
-        targets = {
-            kind: [p for p in all_parameters(model) if p.kind == kind] for kind in KINDS
-        }
+        targets = {kind: [p for p in all_parameters(model) if p.kind == kind] for kind in KINDS}
         draws: dict[str, dict[int, float]] = {}
         for kind, km in self.kinds:
             rng = np.random.default_rng([self.seed, KINDS.index(kind)])
@@ -213,7 +213,9 @@ def perturbed_spec(spec: RobotSpec, offsets: dict[str, float]) -> RobotSpec:
         ps = ln.path
         d = {k: offsets.get(f"{ln.name}.{k}", 0.0) for k in ("radius", "phase", "rx", "ry")}
         if ps.kind == "helical":
-            ps = dataclasses.replace(ps, radius=ps.radius + d["radius"], phase=ps.phase + d["phase"])
+            ps = dataclasses.replace(
+                ps, radius=ps.radius + d["radius"], phase=ps.phase + d["phase"]
+            )
         else:
             ps = dataclasses.replace(ps, rx=ps.rx + d["rx"], ry=ps.ry + d["ry"])
         lines.append(dataclasses.replace(ln, path=PathSpec(**ps.to_dict())))
@@ -411,7 +413,10 @@ def mismatch_text(doc: dict) -> str:
         label = m.replace("s_k", f"s_{k}") + (" mm" if m.startswith("p") else " deg")
         rows.append(
             [label]
-            + [f"{doc['errors'][n][m]['mean']:.3g} ({doc['errors'][n][m]['max']:.3g})" for n in names]
+            + [
+                f"{doc['errors'][n][m]['mean']:.3g} ({doc['errors'][n][m]['max']:.3g})"
+                for n in names
+            ]
         )
     parts = [
         format_table(
@@ -431,13 +436,18 @@ def mismatch_text(doc: dict) -> str:
     labels = list(doc["sensitivity"])
     if labels:
         first = doc["sensitivity"][labels[0]]["per_parameter"]
-        per = {lb: {r["parameter"]: r for r in doc["sensitivity"][lb]["per_parameter"]} for lb in labels}
+        per = {
+            lb: {r["parameter"]: r for r in doc["sensitivity"][lb]["per_parameter"]}
+            for lb in labels
+        }
         rows = []
         for r in first:
             row = [r["parameter"], r["per"]]
             for lb in labels:
                 x = per[lb].get(r["parameter"])
-                row.append("-" if x is None else f"{x['p_e_mm']['mean']:.3g} ({x['p_e_mm']['max']:.3g})")
+                row.append(
+                    "-" if x is None else f"{x['p_e_mm']['mean']:.3g} ({x['p_e_mm']['max']:.3g})"
+                )
             rows.append(row)
         parts.append(
             format_table(
@@ -446,7 +456,9 @@ def mismatch_text(doc: dict) -> str:
                 title="first-order sensitivity: end-disk error per unit of each parameter",
             )
         )
-        kinds = sorted({kd for lb in labels for kd in doc["sensitivity"][lb]["this_mismatch_by_kind"]})
+        kinds = sorted(
+            {kd for lb in labels for kd in doc["sensitivity"][lb]["this_mismatch_by_kind"]}
+        )
         rows = []
         for kd in kinds:
             row = [kd]

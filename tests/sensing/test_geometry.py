@@ -27,12 +27,19 @@ L = 0.293
 def _lines():
     lines = [
         String(ConstantPitch.polar(0.03, a), s, name=f"tendon{i + 1}", role="tendon")
-        for i, (a, s) in enumerate(zip((0, np.pi / 2, np.pi, 1.5 * np.pi), (L, L, 0.7 * L, 0.7 * L)))
+        for i, (a, s) in enumerate(
+            zip((0, np.pi / 2, np.pi, 1.5 * np.pi), (L, L, 0.7 * L, 0.7 * L), strict=True)
+        )
     ]
     lines += [
         String(Helical(0.03, 13.4, a), s, name=f"string{i + 1}", mount=mnt)
         for i, (a, s, mnt) in enumerate(
-            zip(np.deg2rad([45, 135, 225, 315]), (0.12, 0.15, L, 0.1), ("base",) * 3 + ("end",))
+            zip(
+                np.deg2rad([45, 135, 225, 315]),
+                (0.12, 0.15, L, 0.1),
+                ("base",) * 3 + ("end",),
+                strict=True,
+            )
         )
     ]
     return lines
@@ -43,8 +50,9 @@ def _model(routing="continuous", channels=None):
     holes = np.linspace(L / 10, L, 10) if routing == "discrete" else None
     if routing == "discrete":  # anchors on holes
         lines = [
-            String(ln.path, float(holes[np.argmin(abs(holes - ln.anchor))]), ln.mount, ln.name,
-                   ln.role)
+            String(
+                ln.path, float(holes[np.argmin(abs(holes - ln.anchor))]), ln.mount, ln.name, ln.role
+            )
             for ln in _lines()
         ]
     else:
@@ -70,15 +78,17 @@ def test_channel_jacobians_match_central_differences(routing, rng):
     names = [p.name for p in all_parameters(model) if routing == "continuous" or p.kind != "anchor"]
     lay = GeometryLayout(model, names)
     kinds = {p.kind for p in lay.params}
-    assert kinds == ({"radius", "phase", "rx", "ry", "bias", "scale"} | (
-        {"anchor"} if routing == "continuous" else set()))
+    assert kinds == (
+        {"radius", "phase", "rx", "ry", "bias", "scale"}
+        | ({"anchor"} if routing == "continuous" else set())
+    )
     for _ in range(3):
         c = rng.normal(size=model.m) * 2.0
         g = _offsets(lay, rng)
         y, Jc, Jg = lay.jacobians(c, g)
         np.testing.assert_allclose(y, lay.measure(c, g), atol=1e-15)
-        fd_g = _fd(lambda x: lay.measure(c, x), g, 1e-6)
-        fd_c = _fd(lambda x: lay.measure(x, g), c, 1e-6)
+        fd_g = _fd(lambda x, c=c: lay.measure(c, x), g, 1e-6)
+        fd_c = _fd(lambda x, g=g: lay.measure(x, g), c, 1e-6)
         assert np.abs(Jg - fd_g).max() < 1e-8 * max(1.0, np.abs(Jg).max())
         assert np.abs(Jc - fd_c).max() < 1e-8
         # each parameter has an effect: an all-zero column would hide a wiring error
@@ -89,9 +99,9 @@ def test_batched_jacobians_equal_single_ones(rng):
     lay = GeometryLayout(_model())
     C = rng.normal(size=(4, lay.nominal.m))
     g = _offsets(lay, rng)
-    y, Jc, Jg = lay.jacobians(C, g)
+    y, _Jc, Jg = lay.jacobians(C, g)
     for j in range(4):
-        yj, Jcj, Jgj = lay.jacobians(C[j], g)
+        yj, _Jcj, Jgj = lay.jacobians(C[j], g)
         np.testing.assert_allclose(Jg[j], Jgj, atol=1e-13)
         np.testing.assert_allclose(y[j], yj, atol=1e-15)
 
@@ -137,7 +147,11 @@ def test_perturbed_model_moves_only_what_g_names():
     model = _model()
     lay = GeometryLayout(model, select_parameters(model, ["string2.*", "tendon1.rx"]))
     assert lay.names == [
-        "tendon1.rx", "string2.radius", "string2.phase", "string2.anchor", "string2.bias",
+        "tendon1.rx",
+        "string2.radius",
+        "string2.phase",
+        "string2.anchor",
+        "string2.bias",
         "string2.scale",
     ]
     assert lay.model(lay.zeros()) is model
@@ -178,7 +192,7 @@ def test_first_order_sensitivity_matches_the_estimate_displacement(routing, rng)
         est = wrong.solve(lay.correct(y, g), c0=c)
         assert est.converged, est.message
         moved = wrong.frames(est.c, [L])[0, :3, 3] - model.frames(c, [L])[0, :3, 3]
-        dp, dth = tip_sensitivity(lay, c, lay.zeros(), L)
+        dp, _dth = tip_sensitivity(lay, c, lay.zeros(), L)
         pred = dp @ g
         assert np.linalg.norm(moved - pred) < 0.2 * np.linalg.norm(pred)
         assert np.linalg.norm(pred) > 0
