@@ -20,6 +20,12 @@ from .conditioning import (
     noise_amplification,
     task_jacobian,
 )
+from .geometry import (
+    GeometryLayout,
+    GeometryParameter,
+    line_geometry_jacobian,
+    tip_sensitivity,
+)
 from .metrics import (
     angle_error,
     normalized_error,
@@ -44,6 +50,8 @@ __all__ = [
     "ConstantCurvatureBasis",
     "ConstantPitch",
     "CustomPath",
+    "GeometryLayout",
+    "GeometryParameter",
     "Helical",
     "LegendreBasis",
     "ModalBasis",
@@ -57,6 +65,7 @@ __all__ = [
     "disk_collision_radius",
     "global_noise_amplification",
     "line_channel",
+    "line_geometry_jacobian",
     "make_basis",
     "noise_amplification",
     "normalized_error",
@@ -64,4 +73,5 @@ __all__ = [
     "position_error_percent",
     "summarize",
     "task_jacobian",
+    "tip_sensitivity",
 ]

@@ -222,7 +222,7 @@ class GeometryLayout:
         if not np.any(g[line_mask]):
             m = self.nominal
         else:
-            m = dataclasses.replace(self.nominal, lines=self.lines(g))
+            m = _with_lines(self.nominal, self.lines(g))
         self._model_cache = (key, m)
         return m
 
@@ -284,6 +284,15 @@ class GeometryLayout:
             elif p.kind == "scale":
                 Jg[..., p.index, j] = ybar[..., p.index] - y0[p.index]
         return ybar + scale * (ybar - y0) + bias, Jc, Jg
+
+
+def _with_lines(model: SensingModel, lines: list[String]) -> SensingModel:
+    """The same model (basis, channels, quadrature, Magnus, routing, holes) on other lines."""
+    if dataclasses.is_dataclass(model):
+        return dataclasses.replace(model, lines=lines)
+    keys = ("length", "channels", "quadrature", "panels", "nodes", "magnus_order", "steps")
+    kwargs = {k: getattr(model, k) for k in (*keys, "routing", "holes") if hasattr(model, k)}
+    return SensingModel(model.basis, lines, **kwargs)
 
 
 def _channel_matrix(model: SensingModel) -> tuple[np.ndarray, np.ndarray]:

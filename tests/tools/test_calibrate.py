@@ -226,3 +226,32 @@ def test_first_order_sensitivity_agrees_with_mujoco_runs(capsys):
     rows = doc["sensitivity"]["continuous"]["per_parameter"]
     assert {r["parameter"] for r in rows} >= {"string1.radius", "tendon1.rx", "string1.scale"}
     assert all(r["p_e_mm"]["mean"] >= 0 for r in rows)
+
+
+def test_cli_simulate_writes_the_documented_columns(tmp_path, spec, capsys):
+    pert = tmp_path / "p.toml"
+    pert.write_text(ACCEPTANCE)
+    out = tmp_path / "d.csv"
+    args = ["calibrate", "--simulate", "soft_helical", "--perturb", str(pert), "--configs", "3"]
+    assert main([*args, "--out", str(tmp_path / "d.txt")]) == 2  # not a .csv: nothing written
+    assert main([*args, "--out", str(out), "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["true_offsets"]["string1.radius"] == pytest.approx(3e-4)
+    header = out.read_text().splitlines()[0].split(",")
+    assert header == [ch.name for ch in spec.channels()] + [
+        "tip_x", "tip_y", "tip_z", "tip_qw", "tip_qx", "tip_qy", "tip_qz",
+    ]  # fmt: skip
+    data = read_data(out, header[:-7], position_only=False)
+    assert data.n_configs == 3
+    assert np.all(np.abs(data.P[:, 2]) > 0.2)  # the tip is about L above the base
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["d.csv", "p.toml"]
+
+
+def test_scenario_mismatch_prints_both_tables(capsys):
+    args = ["scenario", "soft-helical-loads", "--routing", "end disk", "--limit", "1"]
+    assert main([*args, "--mismatch", "default", "--quiet"]) == 0
+    text = capsys.readouterr().out
+    assert "continuous, exact" in text and "continuous, mismatch" in text
+    assert "hole-to-hole, mismatch" in text and "first-order sensitivity" in text
+    assert main([*args, "--mismatch", "nosuch.toml"]) == 2
+    assert "nosuch.toml" in capsys.readouterr().err
