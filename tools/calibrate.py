@@ -377,7 +377,11 @@ def calibrate(
         return out
 
     n_x = k + N * m
-    dense = n_x <= 800
+    # The exact trust-region solve (an SVD per iteration) converges in ~10 iterations here;
+    # LSMR on the sparse matrix did not converge in 200 evaluations on 120 configurations
+    # (the joint problem's condition is ~1e3 to 1e4), so the block matrix is handed over
+    # dense up to a few thousand columns.
+    dense = n_x <= 4000
     ri = np.arange(N * rows).reshape(N, rows)
     rows_g = np.repeat(ri[:, :, None], k, axis=2).reshape(-1)
     cols_g = np.tile(np.arange(k), N * rows)

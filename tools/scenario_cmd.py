@@ -141,7 +141,7 @@ def run(args: argparse.Namespace) -> int:
         if spec.actuation.mode != sc.spec.actuation.mode or len(spec.lines) != len(sc.spec.lines):
             raise ValueError(f"--preset: {args.preset} is not actuated like {sc.spec.name}")
         sc.spec = spec
-    if args.mismatch is not None:  # calibration issue 13: a self-contained side-by-side run
+    if getattr(args, "mismatch", None) is not None:  # issue 13: a side-by-side mismatch run
         from .mismatch import Mismatch, mismatch_text, run_mismatch
 
         mm = Mismatch.load(args.mismatch)
