@@ -770,10 +770,9 @@ def run(args: argparse.Namespace) -> int:
     )
     cal = cal.replace(description=(cal.description + " (calibrated)").strip())
     side = sidecar_path(args.out)
-    text_side = calibration_toml(res)
-    text_spec = cal.to_toml()
+    text_side = calibration_toml(res)  # formed before anything is written
     atomic_write(side, text_side)
-    atomic_write(args.out, text_spec)
+    cal.save(args.out)
     doc = result_doc(res)
     doc["files"] = [str(args.out), str(side)]
     emit(doc, result_text(res) + f"\n\nwrote {args.out}, {side}", args.json)
