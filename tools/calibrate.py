@@ -826,9 +826,10 @@ bias = { offset = "100 um", random_sign = true }
 def bench_calibration(repeats: int = 1, quick: bool = False, seeds=None) -> dict:
     """The issue's acceptance run: soft_helical perturbed by radius +0.3 mm, phase +2 deg and
     bias +-100 um (seeded); 20 calibration configurations with 0.1 mm / 0.1 deg tracker noise
-    (one set per calibration seed, five by default); the end-disk error on 100 other random loads with the exact, the
-    calibrated and the nominal geometry, for both length models.  ``quick``: 12 and 8.
-    Timing: the fit's wall time against one nominal solve of the same configurations."""
+    (one set per calibration seed, five by default); the end-disk error on 100 other random
+    loads with the exact, the calibrated and the nominal geometry, for both length models.
+    ``quick``: 12 and 8 configurations, one seed.  Timing: the fit's wall time against one
+    nominal solve of the same configurations."""
     import time
 
     spec = preset("soft_helical")

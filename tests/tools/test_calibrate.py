@@ -255,3 +255,18 @@ def test_scenario_mismatch_prints_both_tables(capsys):
     assert "hole-to-hole, mismatch" in text and "first-order sensitivity" in text
     assert main([*args, "--mismatch", "nosuch.toml"]) == 2
     assert "nosuch.toml" in capsys.readouterr().err
+
+
+def test_bench_calibration_is_a_registered_suite(capsys):
+    from tools.bench import SUITES
+
+    assert "calibration" in SUITES
+    assert main(["bench", "calibration", "--quick", "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["calibration_configurations"] == 12 and doc["evaluation_configurations"] == 8
+    (run,) = doc["runs"]
+    for r in ("continuous", "discrete"):
+        assert doc["nominal_mm"][r]["mean"] > 5 * doc["exact_mm"][r]["mean"]
+        assert (
+            0 < run["ratio_to_exact"][r] < 3
+        )  # 12 configurations: looser than the 20 of the issue
