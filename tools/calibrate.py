@@ -40,7 +40,7 @@ from models.units import parse_quantity
 from sensing.geometry import DEFAULT_KINDS, GeometryLayout, select_parameters
 
 from .mismatch import Mismatch, channel_encoder, layout_for, perturbed_spec
-from .output import emit, format_table, to_json
+from .output import emit, format_table
 
 POSE_COLUMNS = ("tip_x", "tip_y", "tip_z", "tip_qw", "tip_qx", "tip_qy", "tip_qz")
 #: a parameter whose standard deviation exceeds this is reported as not determined
@@ -784,9 +784,9 @@ __all__ = [
     "CalibrationRefused",
     "CalibrationResult",
     "calibrate",
+    "load_calibration",
     "read_data",
     "simulate",
-    "to_json",
 ]
 
 
