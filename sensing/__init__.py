@@ -27,6 +27,12 @@ from .conditioning import (
     task_jacobian,
 )
 from .estimation import BatchSolveResult, SolveResult, SolveStatus
+from .geometry import (
+    GeometryLayout,
+    GeometryParameter,
+    line_geometry_jacobian,
+    tip_sensitivity,
+)
 from .metrics import (
     angle_error,
     normalized_error,
@@ -47,6 +53,8 @@ __all__ = [
     "ConstantCurvatureBasis",
     "ConstantPitch",
     "CustomPath",
+    "GeometryLayout",
+    "GeometryParameter",
     "Helical",
     "LayoutChannel",
     "LegendreBasis",
@@ -62,6 +70,7 @@ __all__ = [
     "disk_collision_radius",
     "global_noise_amplification",
     "line_channel",
+    "line_geometry_jacobian",
     "make_basis",
     "noise_amplification",
     "normalized_error",
@@ -69,4 +78,5 @@ __all__ = [
     "position_error_percent",
     "summarize",
     "task_jacobian",
+    "tip_sensitivity",
 ]

@@ -737,6 +737,21 @@ def suite(name: str, text: Callable[[dict], str] | None = None):
     return register
 
 
+def _bench_calibration(repeats: int = 7, quick: bool = False) -> dict:
+    from .calibrate import bench_calibration
+
+    return bench_calibration(repeats, quick)
+
+
+def _calibration_text(doc: dict) -> str:
+    from .calibrate import bench_calibration_text
+
+    return bench_calibration_text(doc)
+
+
+SUITES["calibration"] = Suite(_bench_calibration, _calibration_text)  # issue 13
+
+
 def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("suite", help="which benchmark suite to run: " + ", ".join(sorted(SUITES)))
     p.add_argument("--repeats", type=int, default=7, help="timed repeats; the median is reported")

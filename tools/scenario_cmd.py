@@ -61,6 +61,12 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--plot", action="store_true", help="also write error histograms (PNG)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.add_argument("--json", action="store_true", help="print one JSON document instead")
+    p.add_argument(
+        "--mismatch",
+        default=None,
+        help="estimate also on a perturbed geometry: a mismatch TOML file or 'default' "
+        "(see tools/mismatch.py); prints exact and mismatched tables side by side",
+    )
 
 
 ROUTINGS = {
@@ -219,6 +225,25 @@ def run(args: argparse.Namespace) -> int:
     if save not in (None, IN_RUN_FOLDER) and Path(save).suffix != ".rrd":
         raise ValueError(f"--save: a rerun recording ends in .rrd, got {save}")
     variants, sweep = _variants(args)
+    if getattr(args, "mismatch", None) is not None:  # issue 13: a side-by-side mismatch run
+        from .mismatch import Mismatch, mismatch_text, run_mismatch
+
+        mm = Mismatch.load(args.mismatch)
+        docs = [
+            run_mismatch(
+                sc,
+                mm,
+                noise=not args.no_noise,
+                noise_std=args.noise,
+                seed=noise_seed(sc, args),
+                limit=args.limit,
+                progress=not args.quiet and not args.json,
+            )
+            for _, sc, _ in variants
+        ]
+        out_doc = docs[0] if len(docs) == 1 else {"runs": docs}
+        emit(out_doc, "\n\n".join(mismatch_text(d) for d in docs), args.json)
+        return 0
     target = args.out or default_out(args)
     version = code_version()
     run_id = _run_id(variants, args, version)
