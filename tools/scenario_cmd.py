@@ -183,9 +183,7 @@ def provenance(sc, routing: str | None, args, version: str) -> dict:
             "std_m": noise_std if not args.no_noise else 0.0,
             "quantisation_m": spec.encoder.resolution,
             "seed": noise_seed(sc, args),
-            "repeatable": noise_seed(sc, args) is not None
-            or args.no_noise
-            or noise_std == 0,
+            "repeatable": noise_seed(sc, args) is not None or args.no_noise or noise_std == 0,
         },
         "robot_source": robot,
         "selection": {"every": args.every, "limit": args.limit},

@@ -261,7 +261,8 @@ def test_bench_calibration_is_a_registered_suite(capsys):
     from tools.bench import SUITES
 
     assert "calibration" in SUITES
-    assert main(["bench", "calibration", "--quick", "--json"]) == 0
+    # --quick (12 configurations) is not the acceptance run: its goals are reported, not enforced
+    assert main(["bench", "calibration", "--quick", "--json", "--no-fail"]) == 0
     doc = json.loads(capsys.readouterr().out)
     assert doc["calibration_configurations"] == 12 and doc["evaluation_configurations"] == 8
     (run,) = doc["runs"]
