@@ -74,6 +74,12 @@ class VirtualRobot:
             raise ValueError(f"timestep: must be a number of seconds > 0, got {timestep!r}")
         if not (math.isfinite(timestep) and timestep > 0):
             raise ValueError(f"timestep: must be finite and > 0 s, got {timestep!r}")
+        if seed is not None and (
+            isinstance(seed, bool) or not isinstance(seed, numbers.Integral) or seed < 0
+        ):
+            raise ValueError(f"seed: must be an integer >= 0 or None, got {seed!r}")
+        if not isinstance(spec, RobotSpec):
+            raise ValueError(f"spec: expected a RobotSpec, got {type(spec).__name__}")
         self.spec = spec
         self.model, self.info = build_model(spec, float(timestep))
         self.data = mujoco.MjData(self.model)

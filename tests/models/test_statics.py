@@ -290,3 +290,14 @@ def test_actuate_checks_everything_before_applying_anything():
     with pytest.raises(ValueError, match="pull only"):
         r.actuate(tensions={"tendon1": 100.0, "tendon2": -5.0})
     assert np.array_equal(r.ctrl, before)
+
+
+@pytest.mark.parametrize("seed", [-1, 2.5, "abc", True])
+def test_robot_seed_is_checked_by_name(seed):
+    with pytest.raises(ValueError, match="seed: must be an integer >= 0"):
+        VirtualRobot(preset("planar"), seed=seed)
+
+
+def test_robot_refuses_a_spec_of_the_wrong_type():
+    with pytest.raises(ValueError, match="spec: expected a RobotSpec"):
+        VirtualRobot({"name": "x"})
