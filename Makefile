@@ -6,7 +6,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.stringsense-installed
 UV := $(shell command -v uv 2>/dev/null)
 
-.PHONY: demo demo-full test lint bench venv clean
+.PHONY: demo test lint bench venv clean
 
 $(STAMP): pyproject.toml
 ifneq ($(UV),)
@@ -21,12 +21,9 @@ endif
 
 venv: $(STAMP)
 
-# every 8th of the 480 configurations per routing (all directions and wrenches); demo-full: all
+# Section VI on soft_helical, both routings, all 480 configurations each, with recordings
 demo: $(STAMP)
 	$(BIN)/stringsense demo
-
-demo-full: $(STAMP)
-	$(BIN)/stringsense demo --full
 
 test: $(STAMP)
 	$(BIN)/python -m pytest -q

@@ -1,10 +1,11 @@
 """``stringsense demo``: the default job, Section VI's ``soft-helical-loads`` scenario on the
 ``soft_helical`` preset, both routings, with rerun recordings in the run folder.
 
-By default it runs every 8th of the 480 configurations (60 per routing: all 8 bend
-directions and all 12 tip wrenches), so a newcomer waits well under a minute; ``--full``
-runs all 480.  It is ``stringsense scenario soft-helical-loads --every 8 --save --out
-out/demo``; see :mod:`tools.scenario_cmd` for the tables it prints.
+It runs all 480 configurations per routing (about 16 s on the 2-core development machine:
+the statics of ``models.statics`` settle one in a few ms); ``--quick`` runs every 8th (60 per
+routing: all 8 bend directions and all 12 tip wrenches).  It is ``stringsense scenario
+soft-helical-loads --save --out out/demo``; see :mod:`tools.scenario_cmd` for the tables it
+prints.
 """
 
 from __future__ import annotations
@@ -14,13 +15,14 @@ from pathlib import Path
 
 from . import scenario_cmd
 
-DEFAULT_EVERY = 8
+DEFAULT_EVERY = 8  # --quick
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument(
-        "--full", action="store_true", help="all 480 configurations (default: every 8th)"
+        "--quick", action="store_true", help="every 8th configuration (default: all 480)"
     )
+    p.add_argument("--full", action="store_true", help=argparse.SUPPRESS)  # the old default
     p.add_argument("--limit", type=int, default=None, help="only the first N configurations")
     p.add_argument("--out", type=Path, default=Path("out") / "demo", help="run folder")
     p.add_argument("--no-save", action="store_true", help="no rerun recordings")
@@ -36,7 +38,7 @@ def run(args: argparse.Namespace) -> int:
         strings=None,
         noise=None,
         no_noise=False,
-        every=1 if args.full else DEFAULT_EVERY,
+        every=DEFAULT_EVERY if args.quick and not args.full else 1,
         limit=args.limit,
         seed=0,
         save=None if args.no_save else scenario_cmd.IN_RUN_FOLDER,

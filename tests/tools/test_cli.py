@@ -40,7 +40,7 @@ def test_every_subcommand_help_shows_defaults(name, capsys):
 
 def test_demo_json_is_one_document(capsys, tmp_path):
     out = tmp_path / "demo"
-    assert main(["demo", "--limit", "12", "--json", "--out", str(out)]) == 0
+    assert main(["demo", "--quick", "--limit", "12", "--json", "--out", str(out)]) == 0
     both = json.loads(capsys.readouterr().out)
     assert len(both["runs"]) == 2  # the end-disk and the fourth-disk routing
     doc = both["runs"][0]
