@@ -11,11 +11,11 @@ UV := $(shell command -v uv 2>/dev/null)
 $(STAMP): pyproject.toml
 ifneq ($(UV),)
 	$(UV) venv --quiet --allow-existing --python $(PYTHON) $(VENV)
-	$(UV) pip install --quiet --python $(BIN)/python -e '.[test,plot]'
+	$(UV) pip install --quiet --python $(BIN)/python -e '.[test,plot,cluster]'
 else
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -e '.[test,plot]'
+	$(BIN)/python -m pip install --quiet -e '.[test,plot,cluster]'
 endif
 	touch $(STAMP)
 

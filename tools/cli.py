@@ -12,6 +12,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "demo": ("tools.demo", "run the default job on the default preset and print its table"),
     "scenario": ("tools.scenario_cmd", "run a shape-sensing scenario and print the paper's tables"),
     "bench": ("tools.bench", "run a benchmark suite and print medians beside their baselines"),
+    "design": ("tools.design", "rank string routings by noise amplification and aliasing (eq. 27)"),
     "export-models": ("tools.export_models", "write the presets' MuJoCo folders (models/<preset>)"),
 }
 

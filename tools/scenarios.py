@@ -14,13 +14,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
-from scipy.optimize import minimize
 
 from models.presets import PRESETS, preset
 from models.spec import BasisSpec, LineSpec, PathSpec, RobotSpec
-from sensing import ConstantPitch, String, noise_amplification
-from sensing.basis import ChebyshevBasis
-from sensing.model import SensingModel
+from sensing.design import planar_design  # eq. 36; moved to the design tool, re-exported
 
 DEG = math.pi / 180
 
@@ -158,36 +155,6 @@ def bellows_sweep(routing: str = "end disk", samples: int = 10, weight: float = 
 
 
 # ----------------------------------------------------------------------------- Section IV
-def planar_design(p: int, length: float = 0.3, disks: int = 30) -> list[tuple[float, float]]:
-    """Eq. 36: maximise aleph(J_lc) over pitch radii and anchors of lines 2..p, line 1 the
-    tendon at r = 0.25 L, s_a = L; anchors rounded to the nearest of ``disks`` disks.
-    Returns [(r_x, s_a)] in metres (scipy's SLSQP from evenly spaced anchors)."""
-    L = 1.0
-    lo, hi = 0.02, 0.25
-
-    def aleph(x):
-        r = np.r_[0.25, x[: p - 1]]
-        s = np.r_[1.0, x[p - 1 :]]
-        lines = [String(ConstantPitch(ri, 0.0), si) for ri, si in zip(r, s, strict=True)]
-        m = SensingModel(ChebyshevBasis(length=L, orders=(0, p, 0)), lines)
-        return noise_amplification(m.length_jacobian(np.zeros(p)))
-
-    if p == 1:
-        return [(0.25 * length, length)]
-    sgn = np.array([(-1) ** (i + 1) for i in range(p - 1)])
-    x0 = np.r_[sgn * 0.2, (np.arange(1, p) / p)]
-    bounds = [(-hi, hi)] * (p - 1) + [(0.02, 0.98)] * (p - 1)
-    best = max(
-        (minimize(lambda x: -aleph(x), x0 * f, bounds=bounds, method="SLSQP") for f in (1.0, 0.8)),
-        key=lambda r: -r.fun,
-    )
-    x = best.x
-    radii = np.r_[0.25, np.sign(x[: p - 1]) * np.clip(np.abs(x[: p - 1]), lo, hi)] * length
-    spacing = length / disks
-    anchors = np.r_[
-        length, np.clip(np.round(x[p - 1 :] * length / spacing), 1, disks - 1) * spacing
-    ]
-    return [(float(r), float(a)) for r, a in zip(radii, anchors, strict=True)]
 
 
 def planar_spec(p: int) -> RobotSpec:
