@@ -17,6 +17,7 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import io
+import itertools
 import math
 import sys
 from dataclasses import dataclass, field
@@ -328,7 +329,7 @@ def pick_steps(steps: list, n: int) -> list:
 
 
 def simulate_shapes(
-    spec: RobotSpec, steps: list, targets: tuple[int, ...], progress=None
+    spec: RobotSpec, steps: list, targets: tuple[int, ...], progress=None, strict: bool = True
 ) -> Shapes:
     """Settle the robot under each step in turn (each from the previous equilibrium)."""
     robot = VirtualRobot(spec)
@@ -346,9 +347,17 @@ def simulate_shapes(
             labels.append(st.label)
         if progress is not None:
             progress()
-    if not us:
+    if not us and strict:
         raise RuntimeError("aliasing: no load step settled; no shapes to score on")
-    return Shapes(np.asarray(robot.info.boundaries), np.array(us), np.array(truth), labels, skipped)
+    k = len(targets)
+    E = len(robot.info.boundaries) - 1
+    return Shapes(
+        np.asarray(robot.info.boundaries),
+        np.array(us).reshape(-1, E, 3),
+        np.array(truth).reshape(-1, k, 4, 4),
+        labels,
+        skipped,
+    )
 
 
 # ----------------------------------------------------------------------------- the sweep
@@ -421,8 +430,11 @@ def run_sweep(
     order = ok[np.argsort(-np.nan_to_num(noise.aleph_g_Jlxi[ok, 0], nan=-1), kind="stable")]
     chosen = order if alias_top <= 0 else order[:alias_top]
     extra = [d for d in reference_designs(problem).values() if d is not None]
+    for j in range(len(problem.targets)):  # the best design for every target disk
+        v = np.where(noise.singular, -np.inf, np.nan_to_num(noise.aleph_g_Jlxi[:, j], nan=-1))
+        extra.append(int(np.argmax(v)))
     chosen = np.unique(np.r_[chosen, [d for d in extra if not noise.singular[d]]]).astype(int)
-    sh = load_shapes(problem, shapes, loads, progress)
+    sh = load_shapes(problem, shapes, loads, progress, map_fn)
     bank = alias_bank(sp, sh.boundaries, sh.u, sh.truth, problem.s)
     n_chunks = math.ceil(chosen.size / 100)
     bar = _bar(n_chunks, "aliasing", progress)
@@ -450,7 +462,11 @@ def alias_bank_for(problem: DesignProblem, shapes: Shapes) -> AliasBank:
 
 
 def load_shapes(
-    problem: DesignProblem, shapes: int | None, loads: str | None, progress: bool
+    problem: DesignProblem,
+    shapes: int | None,
+    loads: str | None,
+    progress: bool,
+    map_fn=None,
 ) -> Shapes:
     from .scenarios import get_scenario
 
@@ -465,10 +481,50 @@ def load_shapes(
     if not (isinstance(n, int) and n >= 1):
         raise ValueError(f"--shapes: must be an integer >= 1, got {n!r}")
     steps = pick_steps(sc.steps, n)
-    bar = _bar(len(steps), "settling shapes", progress)
-    sh = simulate_shapes(problem.spec, steps, problem.targets, bar.update)
+    return settle_chunks(problem.spec, steps, problem.targets, map_fn, progress=progress)
+
+
+SHAPE_CHUNKS = 4  # fixed, so that serial and parallel runs settle the same chunks
+
+
+class _ShapeTask:
+    """Picklable: settles one chunk of steps on a fresh robot."""
+
+    def __init__(self, spec: RobotSpec, targets: tuple[int, ...]):
+        self.spec, self.targets = spec, targets
+
+    def __call__(self, steps: list) -> Shapes:
+        return simulate_shapes(self.spec, steps, self.targets, strict=False)
+
+
+def settle_chunks(
+    spec: RobotSpec,
+    steps: list,
+    targets: tuple[int, ...],
+    map_fn=None,
+    chunks: int = SHAPE_CHUNKS,
+    progress: bool = True,
+) -> Shapes:
+    """The shapes of ``steps`` settled in ``chunks`` independent runs (each from the unloaded
+    robot, steps in order within a chunk), merged in order: identical serially or mapped."""
+    from .distributed import serial_map
+
+    k = max(1, min(chunks, len(steps)))
+    bounds = [round(i * len(steps) / k) for i in range(k + 1)]
+    parts = [steps[a:b] for a, b in itertools.pairwise(bounds) if b > a]
+    bar = _bar(len(parts), "settling shapes", progress)
+    res = (map_fn or serial_map)(_ShapeTask(spec, targets), parts, bar.update)
     bar.close()
-    return sh
+    ok = [r for r in res if r.labels]
+    if not ok:
+        raise RuntimeError("aliasing: no load step settled; no shapes to score on")
+    return Shapes(
+        ok[0].boundaries,
+        np.concatenate([r.u for r in ok]),
+        np.concatenate([r.truth for r in ok]),
+        [lb for r in ok for lb in r.labels],
+        [s for r in res for s in r.skipped],
+    )
 
 
 def design_columns(problem: DesignProblem, noise: NoiseScores) -> dict[str, np.ndarray]:
@@ -1118,6 +1174,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     )
     p.add_argument("--workers", type=int, default=None, help="a local dask cluster of N processes")
     p.add_argument("--scheduler", default=None, help="address of a dask.distributed scheduler")
+    p.add_argument(
+        "--connect-timeout", type=float, default=10.0, help="seconds to reach --scheduler"
+    )
     p.add_argument("--no-progress", action="store_true", help="no progress bars")
     p.add_argument("--json", action="store_true", help="print one JSON document instead")
 
@@ -1142,7 +1201,7 @@ def run(args: argparse.Namespace) -> int:
     )
     out = args.out or Path("out") / f"design-{spec.name}"
     progress = not args.no_progress
-    with executor(args.workers, args.scheduler) as map_fn:
+    with executor(args.workers, args.scheduler, args.connect_timeout) as map_fn:
         res = run_sweep(
             problem,
             args.score,
