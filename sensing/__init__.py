@@ -20,6 +20,12 @@ from .conditioning import (
     noise_amplification,
     task_jacobian,
 )
+from .design import (
+    DesignSpace,
+    RoutingFamily,
+    score_aliasing,
+    score_noise,
+)
 from .metrics import (
     angle_error,
     normalized_error,
@@ -44,11 +50,13 @@ __all__ = [
     "ConstantCurvatureBasis",
     "ConstantPitch",
     "CustomPath",
+    "DesignSpace",
     "Helical",
     "LegendreBasis",
     "ModalBasis",
     "MonomialBasis",
     "Path",
+    "RoutingFamily",
     "SensingModel",
     "SolveResult",
     "String",
@@ -62,6 +70,8 @@ __all__ = [
     "normalized_error",
     "position_error",
     "position_error_percent",
+    "score_aliasing",
+    "score_noise",
     "summarize",
     "task_jacobian",
 ]

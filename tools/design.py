@@ -971,6 +971,7 @@ def validate(
     limit: int | None = None,
     scenario: str | None = None,
     progress: bool = True,
+    configs: int | None = None,
 ) -> tuple[str, dict]:
     """Run the matching scenario with the best, the worst non-singular and the reference
     routings (and the aliasing-best, when scored); measured pose errors beside the scores."""
@@ -999,6 +1000,8 @@ def validate(
         sc = dataclasses.replace(
             sc0, spec=spec, compare_basis=None, variants=[], intermediate_disk=t
         )
+        if configs:
+            sc = dataclasses.replace(sc, steps=pick_steps(sc.steps, configs))
         if limit:
             sc = dataclasses.replace(sc, steps=sc.steps[:limit])
         jobs.append(sc)
@@ -1172,6 +1175,12 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--limit", type=int, default=None, help="--validate: first N configurations only"
     )
+    p.add_argument(
+        "--validate-configs",
+        type=int,
+        default=None,
+        help="--validate: N configurations spread over the scenario (ends of each stride)",
+    )
     p.add_argument("--workers", type=int, default=None, help="a local dask cluster of N processes")
     p.add_argument("--scheduler", default=None, help="address of a dask.distributed scheduler")
     p.add_argument(
@@ -1214,7 +1223,12 @@ def run(args: argparse.Namespace) -> int:
         val_text, val_doc = ("", None)
         if args.validate:
             val_text, val_doc = validate(
-                res, map_fn, args.limit, args.validate_scenario, progress=progress
+                res,
+                map_fn,
+                args.limit,
+                args.validate_scenario,
+                progress=progress,
+                configs=args.validate_configs,
             )
     files = write_tables(res, out)
     ptext, pdoc = paper_table(res)

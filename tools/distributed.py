@@ -48,6 +48,7 @@ def client_map(client) -> MapFn:
                 progress()
         return client.gather(futures)
 
+    run.client = client  # for callers that need the cluster itself (tests, dashboards)
     return run
 
 

@@ -202,7 +202,7 @@ def test_piecewise_lengths_against_quad_and_fit_is_exact_in_basis():
         wp = np.cross(u[e], r) + dr + np.array([0, 0, 1.0])
         return np.linalg.norm(wp)
 
-    exact = sum(quad(integrand, a, min(c, 0.2))[0] for a, c in zip(b[:-1], b[1:]) if a < 0.2)
+    exact = sum(quad(integrand, a, min(c, 0.2))[0] for a, c in itertools.pairwise(b) if a < 0.2)
     got = piecewise_lengths([ln], b, u, L_H)
     assert got.shape == (1,)
     assert abs(got[0] - exact) < 1e-12
@@ -252,7 +252,7 @@ def test_pareto_front():
 def test_planar_closed_form_equals_sensing_model():
     r = np.array([0.1, -0.2, 0.25])
     s = np.array([0.3, 0.8, 1.0])
-    lines = [String(ConstantPitch(ri, 0.0), si) for ri, si in zip(r, s)]
+    lines = [String(ConstantPitch(ri, 0.0), si) for ri, si in zip(r, s, strict=True)]
     m = SensingModel(ChebyshevBasis(1.0, (0, 3, 0)), lines)
     assert np.allclose(planar_jacobian(r, s), m.length_jacobian(np.zeros(3)), atol=1e-14)
 

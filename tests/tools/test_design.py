@@ -167,46 +167,34 @@ def test_validate_reports_scores_beside_measured_errors(capsys, tmp_path):
 
 
 # ----------------------------------------------------------------------------- dask
-def test_sweep_and_scenario_on_a_local_cluster_equal_serial():
-    spec = preset("soft_helical")
-    problem = build_problem(spec, "soft_helical", samples=8, anchor_disks=(2, 4, 6, 8, 10))
-    serial = run_sweep(problem, "noise", chunk_size=100, progress=False)
-    sc = get_scenario("soft-helical-loads")
+def test_local_cluster_equals_serial_and_survives_a_killed_worker():
+    """One LocalCluster of 2 processes (``--workers 2``): a sweep and a scenario equal the
+    serial run; then a worker is killed mid-sweep and dask's retries still complete the sweep
+    with the same results."""
     import dataclasses
-
-    sc = dataclasses.replace(sc, steps=sc.steps[:2] + sc.steps[5:7], compare_basis=None)
-    ref = run_scenario_chunks(sc, lambda f, xs, cb=None: [f(x) for x in xs], 2, noise=True)
-    with executor(workers=2) as map_fn:
-        par = run_sweep(problem, "noise", map_fn, chunk_size=100, progress=False)
-        got = run_scenario_chunks(sc, map_fn, 2, noise=True)
-    for k, v in serial.columns.items():
-        assert np.array_equal(v, par.columns[k], equal_nan=True), k
-    assert len(got.rows) == len(ref.rows) == 4
-    # The same chunks settle to the same shapes; dask's workers run BLAS single-threaded
-    # (OMP_NUM_THREADS=1), which changes LAPACK's summation order: equal to the last bits.
-    for a, b in zip(ref.rows, got.rows, strict=True):
-        assert a["index"] == b["index"] and a["label"] == b["label"]
-        assert a["errors"].keys() == b["errors"].keys()
-        for k in a["errors"]:
-            assert np.allclose(a["errors"][k], b["errors"][k], rtol=1e-9, atol=1e-12), k
-        assert np.allclose(a["measured"], b["measured"], rtol=0, atol=1e-12)
-
-
-def test_killing_a_worker_mid_sweep_still_completes_with_the_same_results():
-    from dask.distributed import Client, LocalCluster
-
-    from tools.distributed import client_map
 
     spec = preset("soft_helical")
     problem = build_problem(spec, "soft_helical", samples=8, anchor_disks=(2, 4, 6, 8, 10))
     serial = run_sweep(problem, "noise", chunk_size=50, progress=False)  # 25 chunks
-    cluster = LocalCluster(
-        n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
-    )
-    client = Client(cluster)
-    try:
-        pids = client.run(os.getpid)
-        cmap = client_map(client)
+    sc = get_scenario("soft-helical-loads")
+    sc = dataclasses.replace(sc, steps=sc.steps[:2] + sc.steps[5:7], compare_basis=None)
+    ref = run_scenario_chunks(sc, lambda f, xs, cb=None: [f(x) for x in xs], 2, noise=True)
+    with executor(workers=2) as map_fn:
+        par = run_sweep(problem, "noise", map_fn, chunk_size=50, progress=False)
+        got = run_scenario_chunks(sc, map_fn, 2, noise=True)
+        for k, v in serial.columns.items():
+            assert np.array_equal(v, par.columns[k], equal_nan=True), k
+        assert len(got.rows) == len(ref.rows) == 4
+        # The same chunks settle to the same shapes; dask's workers run BLAS single-threaded
+        # (OMP_NUM_THREADS=1), which changes LAPACK's summation order: equal to the last bits.
+        for a, b in zip(ref.rows, got.rows, strict=True):
+            assert a["index"] == b["index"] and a["label"] == b["label"]
+            assert a["errors"].keys() == b["errors"].keys()
+            for k in a["errors"]:
+                assert np.allclose(a["errors"][k], b["errors"][k], rtol=1e-9, atol=1e-12), k
+            assert np.allclose(a["measured"], b["measured"], rtol=0, atol=1e-12)
+
+        pids = map_fn.client.run(os.getpid)
 
         def slow(fn):
             def run(x):  # a chunk takes 0.2 s, so the kill lands mid-sweep
@@ -226,16 +214,13 @@ def test_killing_a_worker_mid_sweep_still_completes_with_the_same_results():
         th = threading.Thread(target=kill_soon)
         th.start()
         t0 = time.perf_counter()
-        par = run_sweep(
-            problem, "noise", lambda f, xs, cb=None: cmap(slow(f), xs, cb), 50, progress=False
+        again = run_sweep(
+            problem, "noise", lambda f, xs, cb=None: map_fn(slow(f), xs, cb), 50, progress=False
         )
         th.join()
         assert killed and time.perf_counter() - t0 > 1.0, "the kill did not land mid-sweep"
-        assert np.array_equal(serial.noise.aleph_g_Jlxi, par.noise.aleph_g_Jlxi, equal_nan=True)
-        assert np.array_equal(serial.noise.singular, par.noise.singular)
-    finally:
-        client.close()
-        cluster.close()
+        assert np.array_equal(serial.noise.aleph_g_Jlxi, again.noise.aleph_g_Jlxi, equal_nan=True)
+        assert np.array_equal(serial.noise.singular, again.noise.singular)
 
 
 def test_apply_design_round_trips_through_toml(tmp_path):
@@ -251,3 +236,14 @@ def test_apply_design_round_trips_through_toml(tmp_path):
     assert back.basis.orders == (3, 3, 2)
     with pytest.raises(ValueError, match="--apply"):
         apply_design(problem, 10**6)
+
+
+def test_bench_design_quick_reports_both_rates():
+    from tools.bench import SUITES
+
+    fn, text = SUITES["design"]
+    doc = fn(repeats=1, quick=True)
+    assert doc["designs"] == 20000 and doc["configurations"] == 32
+    assert doc["fast_designs_per_s"] > 0 and doc["loop_designs_per_s"] > 0
+    assert np.isfinite(doc["speedup"]) and doc["speedup"] > 0
+    assert "SensingModel per design" in text(doc)
