@@ -786,12 +786,13 @@ def sorted_index_figure(res: DesignResult, path: Path) -> Path:
 PLANAR_RADII = [(0.1, -0.1), (0.1, -0.2), (0.2, -0.1), (0.2, -0.2)]
 
 
-def planar_configs(samples: int, seed: int, limit: float = 4.0) -> tuple[np.ndarray, str]:
+def planar_configs(samples: int, seed: int, limit: float = 2.0) -> tuple[np.ndarray, str]:
     """Planar admissible set at L = 1 (eq. 29), sampled by rejection: |u_y(s)| L <= limit.
 
-    Two constraints bound u: 5 % strain of the 4 mm rod on L = 0.3 m (|u| <= 25 1/m, i.e.
-    |u| L <= 7.5, eq. 30) and no cusp on the tendon at r = 0.25 L (1 - r u > 0, eq. 14:
-    |u| L < 4).  The tendon is in every design, so the tighter, 4, is the default.
+    The paper's constraints allow more: 5 % strain of the 4 mm rod on L = 0.3 m is |u| L <=
+    7.5 (eq. 30), and the tendon at r = 0.25 L has no cusp (eq. 14) while |u| L < 4.  Neither
+    reproduces Table II; |u| L <= 2, the default, puts its maxima at the paper's anchors
+    (not its values), so this is the convention chosen (see the README).
     """
     basis = ChebyshevBasis(1.0, (0, 3, 0))
     rng = np.random.default_rng(seed)
@@ -804,8 +805,9 @@ def planar_configs(samples: int, seed: int, limit: float = 4.0) -> tuple[np.ndar
         total += len(ok)
     C = np.concatenate(out)[:samples]
     return C, (
-        f"|u| L <= {limit:g} (no cusp on the 0.25 L tendon, eq. 14; the 5 % strain of eq. 30 "
-        f"allows 7.5); {samples} samples, seed {seed}"
+        f"|u| L <= {limit:g} (the convention that puts Table II's maxima at the paper's "
+        f"anchors; eq. 14's no-cusp bound is 4, eq. 30's 5 % strain 7.5); {samples} samples, "
+        f"seed {seed}"
     )
 
 
@@ -832,7 +834,7 @@ def planar_global(
 
 
 def planar_study(
-    grid: int = 101, samples: int = 67, seed: int = 0, char_length: float = 0.25, limit=4.0
+    grid: int = 101, samples: int = 67, seed: int = 0, char_length: float = 0.25, limit=2.0
 ) -> dict:
     """Table I and II and the Fig. 8 landscapes (L = 1); c_l = 0.25 L, the tendon's radius."""
     C, how = planar_configs(samples, seed, limit)
