@@ -200,6 +200,11 @@ def test_local_cluster_equals_serial_and_survives_a_killed_worker():
                 assert np.allclose(a["errors"][k], b["errors"][k], rtol=1e-9, atol=1e-12), k
             assert np.allclose(a["measured"], b["measured"], rtol=0, atol=1e-12)
 
+        # the same cluster reached by address, as --scheduler ADDRESS does
+        with executor(scheduler=map_fn.client.scheduler.address) as by_address:
+            via = run_sweep(problem, "noise", by_address, chunk_size=50, progress=False)
+        assert np.array_equal(serial.noise.aleph_g_Jlxi, via.noise.aleph_g_Jlxi, equal_nan=True)
+
         pids = map_fn.client.run(os.getpid)
 
         def slow(fn):
