@@ -26,6 +26,12 @@ from .conditioning import (
     noise_amplification,
     task_jacobian,
 )
+from .design import (
+    DesignSpace,
+    RoutingFamily,
+    score_aliasing,
+    score_noise,
+)
 from .estimation import BatchSolveResult, SolveResult, SolveStatus
 from .geometry import (
     GeometryLayout,
@@ -53,6 +59,7 @@ __all__ = [
     "ConstantCurvatureBasis",
     "ConstantPitch",
     "CustomPath",
+    "DesignSpace",
     "GeometryLayout",
     "GeometryParameter",
     "Helical",
@@ -61,6 +68,7 @@ __all__ = [
     "ModalBasis",
     "MonomialBasis",
     "Path",
+    "RoutingFamily",
     "SensingModel",
     "SolveResult",
     "SolveStatus",
@@ -76,6 +84,8 @@ __all__ = [
     "normalized_error",
     "position_error",
     "position_error_percent",
+    "score_aliasing",
+    "score_noise",
     "summarize",
     "task_jacobian",
     "tip_sensitivity",
