@@ -1,6 +1,7 @@
 """`stringsense design`: the CLI, its files, the aliasing score against the scenario runner,
 and the dask scale-out against the serial run."""
 
+import dataclasses
 import json
 import os
 import signal
@@ -84,7 +85,11 @@ def test_bad_input_names_the_option(args, match, capsys):
 
 def test_no_candidates_is_refused(tmp_path, capsys):
     spec = preset("bellows")
-    spec = spec.replace(lines=tuple(ln for ln in spec.lines if ln.role != "string"))
+    # no strings to route; one mode per remaining (capstan) channel so the spec itself is valid
+    spec = spec.replace(
+        lines=tuple(ln for ln in spec.lines if ln.role != "string"),
+        basis=dataclasses.replace(spec.basis, orders=(1, 1, 0)),
+    )
     path = spec.save(tmp_path / "no_strings.toml")
     assert main(["design", str(path), "--no-progress"]) == 2
     assert "no candidates" in capsys.readouterr().err
