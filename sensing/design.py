@@ -30,7 +30,12 @@ import numpy as np
 from scipy.optimize import minimize
 
 from .basis import ChebyshevBasis, ModalBasis
-from .conditioning import noise_amplification, task_jacobian
+from .conditioning import (
+    noise_amplification,
+    noise_amplification_from_singular_values,
+    task_jacobian,
+)
+from .estimation import SolveStatus, jacobian_rank, levenberg_marquardt
 from .lie import hat3
 from .metrics import angle_error, position_error
 from .model import Channel, SensingModel, line_channel
@@ -304,9 +309,8 @@ def score_noise_chunk(bank: NoiseBank, line_idx: np.ndarray) -> dict[str, np.nda
     # one SVD serves aleph(J_lc) (noise_amplification's sigma_min^2 / sigma_max, eq. 23) and
     # the rank test; calling noise_amplification too would repeat the costliest step
     sv = np.linalg.svd(J, compute_uv=False)
-    smax = np.where(sv[..., 0] > 0, sv[..., 0], 1.0)
-    a_lc = np.where(sv[..., 0] > 0, sv[..., -1] ** 2 / smax, 0.0)  # (D, j)
-    full = sv[..., -1] > sv[..., 0] * 1e-12
+    a_lc = noise_amplification_from_singular_values(sv)  # (D, j)
+    full = jacobian_rank(J, sv) == m
     out_lxi = np.full((D, j, k), np.nan)
     if n == m:
         # J_lxi = (Jx J_lc^-1)^+ (eq. 25).  Its singular values are the reciprocals of those of
@@ -317,7 +321,8 @@ def score_noise_chunk(bank: NoiseBank, line_idx: np.ndarray) -> dict[str, np.nda
         X = np.broadcast_to(bank.Jxi[None], (D, j, k, 6, m))[full].reshape(-1, k * 6, m)
         A = np.swapaxes(np.linalg.solve(np.swapaxes(Jok, -1, -2), np.swapaxes(X, -1, -2)), -1, -2)
         svA = np.linalg.svd(A.reshape(-1, k, 6, m), compute_uv=False)
-        out_lxi[full] = svA[..., -1] / svA[..., 0] ** 2
+        with np.errstate(divide="ignore"):  # sigma(A) = 0: J_lxi unbounded, aleph 0
+            out_lxi[full] = noise_amplification_from_singular_values(1.0 / svA[..., ::-1])
     else:
         Jl = task_jacobian(bank.Jxi[None] / _angular_scale(bank), J[:, :, None], bank.char_length)
         out_lxi = np.where(full[..., None], noise_amplification(Jl), np.nan)
@@ -580,10 +585,12 @@ def solve_designs(bank: AliasBank, line_idx: np.ndarray) -> tuple[np.ndarray, np
     ell = np.moveaxis(ell, 0, 1)  # (D, B, n_l)
     y = ell @ bank.C.T  # (D, B, n)
     B = ell.shape[1]
-    c = np.broadcast_to(bank.c0, (D, B, m)).copy()
-    conv = np.zeros((D, B), dtype=bool)
-    square = bank.C.shape[0] == m
-    for _ in range(bank.iterations):
+    n = bank.C.shape[0]
+
+    def evaluate(cf: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Channels (D B, n) and their Jacobian (D B, n, m) of every design at c (D B, m):
+        eq. 12 and 18 with each design's own rows, one batched product per design."""
+        c = cf.reshape(D, B, m)
         wp = (Mf @ np.swapaxes(c, 1, 2)).reshape(D, n_l, Q3, B) + b[..., None]
         wp = wp.reshape(D, n_l, Q3 // 3, 3, B)
         nrm = np.linalg.norm(wp, axis=3)  # (D, n_l, Q, B)
@@ -591,19 +598,23 @@ def solve_designs(bank: AliasBank, line_idx: np.ndarray) -> tuple[np.ndarray, np
         g = (wp * (w[..., None] / nrm)[:, :, :, None, :]).reshape(D, n_l, Q3, B)
         Jl = np.swapaxes(g, 2, 3) @ M  # (D, n_l, B, m)
         J = np.einsum("cl,dlbm->dbcm", bank.C, Jl)
-        r = lens @ bank.C.T - y
-        conv |= np.einsum("dbi,dbi->db", r, r) <= bank.tol**2
-        if conv.all():
-            break
-        if square:
-            dc = np.linalg.solve(J, r[..., None])[..., 0]
-        else:
-            Jt = np.swapaxes(J, -1, -2)
-            dc = np.linalg.solve(Jt @ J, (Jt @ r[..., None]))[..., 0]
-        dc = np.where(conv[..., None], 0.0, dc)
-        c = c - dc
-        conv |= np.einsum("dbm,dbm->db", dc, dc) <= 1e-22 * (1 + np.einsum("dbm,dbm->db", c, c))
-    return c, conv
+        return (lens @ bank.C.T).reshape(D * B, n), J.reshape(D * B, n, m)
+
+    # the estimator's one Gauss-Newton / Levenberg-Marquardt iteration (sensing.estimation),
+    # over all designs x shapes; every row has its design's model, so it evaluates whole
+    c0 = np.broadcast_to(bank.c0, (D, B, m)).reshape(D * B, m).copy()
+    c, _, _, _, status = levenberg_marquardt(
+        evaluate,
+        y.reshape(D * B, n),
+        c0,
+        None,
+        xtol=1e-11,
+        ftol=bank.tol,
+        max_iter=bank.iterations,
+        whole_batch=True,
+    )
+    ok = np.isin(status, (SolveStatus.FTOL, SolveStatus.XTOL))
+    return c.reshape(D, B, m), ok.reshape(D, B)
 
 
 def score_aliasing_chunk(bank: AliasBank, line_idx: np.ndarray) -> dict[str, np.ndarray]:

@@ -280,15 +280,18 @@ def levenberg_marquardt(
     xtol: float,
     ftol: float,
     max_iter: int,
+    whole_batch: bool = False,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """Gauss-Newton with Levenberg-Marquardt damping for B problems at once (eq. 16).
 
     evaluate: C (k, m) -> F (k, n), J (k, n, m), the values to match to Y (B, n); C (B, m) the
-    starts; sw (n,) square roots of the channel weights or None.  Each problem has its own
-    damping: zero (plain Gauss-Newton on the normal equations) until a step fails to lower
-    the residual.  A problem stops at a weighted
-    residual norm below ftol (FTOL), an accepted step below xtol relative to c and below
-    1e3 xtol absolutely (XTOL), damping past 1e12 (NO_DESCENT), or max_iter (MAX_ITER).
+    starts; sw (n,) square roots of the channel weights or None.  ``whole_batch``: evaluate
+    always gets all B rows (trial rows in place), for problems whose model differs from row
+    to row (the design tool's routings); otherwise only the rows being stepped.  Each problem
+    has its own damping: zero (plain Gauss-Newton on the normal equations) until a step fails
+    to lower the residual.  A problem stops at a weighted residual norm below ftol (FTOL), an
+    accepted step below xtol relative to c and below 1e3 xtol absolutely (XTOL), damping past
+    1e12 (NO_DESCENT), or max_iter (MAX_ITER).
 
     Returns C (B, m), R (B, n) residual F - Y, J (B, n, m) (both unweighted), iterations
     (B,), status (B,) object array of :class:`SolveStatus`.
@@ -327,7 +330,13 @@ def levenberg_marquardt(
         if idx.size:
             Ci = C[idx]
             Cn = Ci - dc
-            Fn, Jn = evaluate(Cn)
+            if whole_batch:
+                trial = C.copy()
+                trial[idx] = Cn
+                Fn, Jn = evaluate(trial)
+                Fn, Jn = Fn[idx], Jn[idx]
+            else:
+                Fn, Jn = evaluate(Cn)
             Rn = Fn - Y[idx]
             if sw is not None:
                 Rn, Jn = Rn * sw, Jn * sw[:, None]

@@ -1012,9 +1012,9 @@ def validate(
     bar.close()
     rows, doc = [], {}
     for (label, d), r in zip(picks.items(), runs, strict=True):
-        summ = r.summary()
+        summ = _display_units(r.summary())  # the runner's results are SI
         e = summ["strings"]
-        tr = summ.get("truncation only", {})
+        tr = summ.get("truncation_only", {})
         rec = {
             "design": d,
             "routing": routing_text(res, d),
@@ -1022,7 +1022,7 @@ def validate(
             "alias_score_mm": float(res.columns[ac][d]) if ac in res.columns else None,
             "measured": {k: e[k] for k in ("p_e(s_k)", "theta_e(s_k)", "p_e(L)", "theta_e(L)")},
             "truncation_only_p_e(s_k)": tr.get("p_e(s_k)"),
-            "configurations": len(r.rows),
+            "configurations": len(r.index),
             "skipped": len(r.skipped),
         }
         doc[label] = rec
@@ -1048,12 +1048,21 @@ def validate(
             "truncation only mm",
         ],
         rows,
-        title=f"--validate: {name} ({len(runs[0].rows)} configurations each, noise on) in the "
+        title=f"--validate: {name} ({len(runs[0].index)} configurations each, noise on) in the "
         f"{p.basis_spec.orders} {p.basis_spec.kind} basis"
         + (f" with jumps {p.basis_spec.jumps}" if p.basis_spec.jumps else ""),
     )
     text += "\n" + agreement(doc, t)
     return text, doc
+
+
+def _display_units(summary: dict) -> dict:
+    """The runner's SI summary (m, rad) in mm and deg, as the validation table prints it."""
+    scale = {"p_e(L)": 1e3, "p_e(s_k)": 1e3, "theta_e(L)": 180 / np.pi, "theta_e(s_k)": 180 / np.pi}
+    return {
+        key: {m: {k: v * scale[m] for k, v in d.items()} for m, d in ms.items() if m in scale}
+        for key, ms in summary.items()
+    }
 
 
 def agreement(doc: dict, t: int) -> str:

@@ -134,15 +134,25 @@ def run_scenario_chunks(sc, map_fn: MapFn, n_chunks: int, noise: bool = True, se
     """Run a scenario as independent chunks of step groups (each settles from the unloaded
     robot and warm-starts its estimators afresh) and merge them into one RunResult; the
     same chunks give the same result serially or on a cluster."""
+    import dataclasses
+
+    import numpy as np
+
     parts = split_scenario(sc, n_chunks)
     res = map_fn(_ScenarioTask(noise, seed), list(enumerate(parts)))
-    out = res[0]
-    offset = len(parts[0].steps)
-    for part, r in zip(parts[1:], res[1:], strict=True):
-        for row in r.rows:
-            out.rows.append({**row, "index": row["index"] + offset})
-        for sk in r.skipped:
-            out.skipped.append({**sk, "index": sk["index"] + offset})
-        out.solve_ms.extend(r.solve_ms)
-        offset += len(part.steps)
-    return out
+    offsets = np.cumsum([0] + [len(part.steps) for part in parts[:-1]])
+    return dataclasses.replace(
+        res[0],
+        index=np.concatenate([r.index + o for r, o in zip(res, offsets, strict=True)]),
+        labels=[x for r in res for x in r.labels],
+        groups=[x for r in res for x in r.groups],
+        errors=np.concatenate([r.errors for r in res]),
+        converged=np.concatenate([r.converged for r in res]),
+        measured=np.concatenate([r.measured for r in res]),
+        skipped=[
+            {**sk, "index": sk["index"] + int(o)}
+            for r, o in zip(res, offsets, strict=True)
+            for sk in r.skipped
+        ],
+        solve_s=np.concatenate([r.solve_s for r in res]),
+    )

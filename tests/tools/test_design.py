@@ -126,7 +126,7 @@ def test_aliasing_score_equals_the_runners_truncation_only_error():
     run = run_scenario(
         dataclasses.replace(sc, steps=steps, compare_basis=None), noise=False, progress=False
     )
-    E = run.errors("truncation only")  # p_e(L), p_e(s_4), ...
+    E = 1e3 * run.errors_of("truncation_only")  # p_e(L), p_e(s_4) in mm (the runner is SI)
     assert np.isclose(res.columns["alias_p_mean_disk10_mm"][d], E[:, 0].mean(), rtol=1e-3)
     assert np.isclose(res.columns["alias_p_mean_disk4_mm"][d], E[:, 1].mean(), rtol=1e-3)
     assert res.columns["alias_converged"][d]
@@ -195,15 +195,13 @@ def test_local_cluster_equals_serial_and_survives_a_killed_worker():
         got = run_scenario_chunks(sc, map_fn, 2, noise=True)
         for k, v in serial.columns.items():
             assert np.array_equal(v, par.columns[k], equal_nan=True), k
-        assert len(got.rows) == len(ref.rows) == 4
+        assert len(got.index) == len(ref.index) == 4
         # The same chunks settle to the same shapes; dask's workers run BLAS single-threaded
         # (OMP_NUM_THREADS=1), which changes LAPACK's summation order: equal to the last bits.
-        for a, b in zip(ref.rows, got.rows, strict=True):
-            assert a["index"] == b["index"] and a["label"] == b["label"]
-            assert a["errors"].keys() == b["errors"].keys()
-            for k in a["errors"]:
-                assert np.allclose(a["errors"][k], b["errors"][k], rtol=1e-9, atol=1e-12), k
-            assert np.allclose(a["measured"], b["measured"], rtol=0, atol=1e-12)
+        assert np.array_equal(ref.index, got.index) and ref.labels == got.labels
+        assert ref.keys == got.keys
+        assert np.allclose(ref.errors, got.errors, rtol=1e-9, atol=1e-15)
+        assert np.allclose(ref.measured, got.measured, rtol=0, atol=1e-12)
 
         # the same cluster reached by address, as --scheduler ADDRESS does
         with executor(scheduler=map_fn.client.scheduler.address) as by_address:
@@ -257,8 +255,9 @@ def test_apply_design_round_trips_through_toml(tmp_path):
 def test_bench_design_quick_reports_both_rates():
     from tools.bench import SUITES
 
-    fn, text = SUITES["design"]
+    fn, text = SUITES["design"].fn, SUITES["design"].text
     doc = fn(repeats=1, quick=True)
+    assert any("SensingModel per design" in g.name for g in doc["goals"])
     assert doc["designs"] == 20000 and doc["configurations"] == 32
     assert doc["fast_designs_per_s"] > 0 and doc["loop_designs_per_s"] > 0
     assert np.isfinite(doc["speedup"]) and doc["speedup"] > 0
