@@ -1,0 +1,125 @@
+"""Option checking and the one builder both front ends use: ``build(task, **options)`` ->
+(physics, task, n_sub_steps)."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from models import PRESETS, RobotSpec, preset
+
+from .physics import DYNAMICS, MODELS, RobotPhysics, make_robot, model_choice
+from .tasks import OBSERVATIONS, RobotTask, ShapeTrack, TipReach
+
+TASKS: dict[str, type[RobotTask]] = {"TipReach": TipReach, "ShapeTrack": ShapeTrack}
+
+
+def resolve_spec(preset_or_spec) -> RobotSpec:
+    """A preset name, a RobotSpec, or a path to a RobotSpec TOML file."""
+    if isinstance(preset_or_spec, RobotSpec):
+        return preset_or_spec
+    if isinstance(preset_or_spec, str | Path):
+        name = str(preset_or_spec)
+        if name in PRESETS:
+            return preset(name)
+        if name.endswith(".toml"):
+            p = Path(name)
+            if not p.is_file():
+                raise ValueError(f"preset: no such TOML file {name!r}")
+            return RobotSpec.load(p)
+    raise ValueError(
+        f"preset: must be one of {sorted(PRESETS)}, a RobotSpec or a path to a .toml file, "
+        f"got {preset_or_spec!r}"
+    )
+
+
+@dataclass(frozen=True)
+class EnvOptions:
+    """The constructor options shared by every env (checked here, named in errors)."""
+
+    preset: object = "soft_helical"
+    observation: str = "sensors"
+    control_hz: float = 50.0
+    noise: float | None = None
+    disturbance: float = 2.0
+    dynamics: str = "dynamic"
+    model: str = "reduced"
+    info_estimate: bool | None = None
+
+    def check(self, spec: RobotSpec) -> int:
+        """Validate; return the MuJoCo steps per control step."""
+        if self.observation not in OBSERVATIONS:
+            raise ValueError(
+                f"observation: must be one of {list(OBSERVATIONS)}, got {self.observation!r}"
+            )
+        if self.dynamics not in DYNAMICS:
+            raise ValueError(f"dynamics: must be one of {list(DYNAMICS)}, got {self.dynamics!r}")
+        if self.model not in MODELS:
+            raise ValueError(f"model: must be one of {list(MODELS)}, got {self.model!r}")
+        if self.noise is not None and not (
+            isinstance(self.noise, int | float) and math.isfinite(self.noise) and self.noise >= 0
+        ):
+            raise ValueError(f"noise: must be None (the spec's) or >= 0 m, got {self.noise!r}")
+        if not (
+            isinstance(self.disturbance, int | float)
+            and math.isfinite(self.disturbance)
+            and self.disturbance >= 0
+        ):
+            raise ValueError(f"disturbance: must be a number >= 0 N, got {self.disturbance!r}")
+        if self.info_estimate not in (None, True, False):
+            raise ValueError(f"info_estimate: must be None, True or False, got {self.info_estimate}")
+        dt = model_choice(spec, self.model).timestep
+        top = 1.0 / dt
+        hz = self.control_hz
+        ok = isinstance(hz, int | float) and math.isfinite(hz) and 0 < hz <= top
+        n = round(top / hz) if ok else 0
+        if not ok or abs(n * dt * hz - 1.0) > 1e-9:
+            valid = [top / k for k in (1, 2, 4, 5, 10, 20, 25, 50, 100) if top / k >= 1]
+            raise ValueError(
+                f"control_hz: must divide the {top:g} Hz physics rate of model={self.model!r} "
+                f"(e.g. {', '.join(f'{v:g}' for v in valid)}), got {hz!r}"
+            )
+        return n
+
+
+def build(task: str, seed: int | None = None, **options) -> tuple[RobotPhysics, RobotTask, int]:
+    """The physics (settled at its start command), the task and the MuJoCo steps per action.
+
+    ``task``: "TipReach" or "ShapeTrack"; options: see :class:`EnvOptions`."""
+    if task not in TASKS:
+        raise ValueError(f"task: must be one of {sorted(TASKS)}, got {task!r}")
+    names = {f.name for f in dataclasses.fields(EnvOptions)}
+    unknown = sorted(set(options) - names)
+    if unknown:
+        raise ValueError(f"unknown option(s) {unknown}; valid options: {sorted(names)}")
+    opt = EnvOptions(**options)
+    spec = resolve_spec(opt.preset)
+    n_sub = opt.check(spec)
+    if opt.noise is not None:
+        spec = spec.replace(encoder=dataclasses.replace(spec.encoder, noise=float(opt.noise)))
+    robot = make_robot(spec, opt.model)
+    # start state: tendons at their preload (tension mode), capstans at 0; settled
+    if spec.actuation.mode == "tension":
+        pre = {ln.name: ln.preload for ln in spec.lines if ln.role == "tendon"}
+        robot.actuate(tensions=[pre[n] for n in robot.tendon_names])
+    robot.settle()
+    physics = RobotPhysics(robot, opt.dynamics)
+    physics.set_start_state()
+    t = TASKS[task](
+        spec,
+        robot.tendon_names,
+        observation=opt.observation,
+        disturbance=float(opt.disturbance),
+        seed=seed,
+        info_estimate=opt.info_estimate,
+    )
+    return physics, t, n_sub
+
+
+def flatten(obs: dict) -> np.ndarray:
+    """A dm observation dict -> the Gymnasium env's flat vector (the groups in order)."""
+    return np.concatenate([np.asarray(v, dtype=np.float64).reshape(-1) for v in obs.values()])

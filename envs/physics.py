@@ -1,0 +1,212 @@
+"""The dm_control ``Physics`` adapter around :class:`models.VirtualRobot`.
+
+:class:`RobotPhysics` wraps the robot's own ``MjModel``/``MjData`` (no XML round trip) and
+adds named read-outs in the segment's base frame: tip pose, disk poses, encoder channels,
+tendon tensions.  ``step(n)`` advances the dynamics n MuJoCo steps (``dynamics="dynamic"``) or
+settles to static equilibrium and advances the clock by the same time
+(``dynamics="quasistatic"``).  A divergence or a settle that fails never raises out of
+``step``: it is recorded in :attr:`RobotPhysics.failure` so the task can end the episode as
+truncated with the reason (MuJoCo resets ``mjData`` silently when it diverges).
+
+The env's default model is a reduced one built from the same ``RobotSpec`` (see
+:func:`env_spec`): fewer rigid elements per subsegment, a larger timestep and the
+``implicitfast`` integrator; ``bench envs`` and ``tests/envs/test_fidelity.py`` measure how
+far it is from the full-resolution preset.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+from dm_control.mujoco import engine
+from dm_control.mujoco.wrapper import core
+
+from models import RobotSpec, SettleError, VirtualRobot
+
+MODELS = ("reduced", "full")
+DYNAMICS = ("dynamic", "quasistatic")
+
+
+@dataclass(frozen=True)
+class ModelChoice:
+    """How the env simulates a spec: elements per subsegment, timestep (s), integrator."""
+
+    elements: int
+    timestep: float
+    integrator: str  # a mujoco.mjtIntegrator name without the mjINT_ prefix
+
+
+def model_choice(spec: RobotSpec, model: str) -> ModelChoice:
+    """``model="full"``: the spec as it is with VirtualRobot's defaults (1 ms, discrete).
+    ``"reduced"``: at most 2 elements per subsegment and implicitfast; 5 ms for tension-driven
+    robots, 1 ms where stiff position servos drive tendons (capstan mode: an explicit servo
+    spring of 5e5 N/m on the loop needs a step below ~1 ms)."""
+    if model not in MODELS:
+        raise ValueError(f"model: must be one of {list(MODELS)}, got {model!r}")
+    if model == "full":
+        return ModelChoice(spec.elements, 1e-3, "DISCRETE")
+    dt = 5e-3 if spec.actuation.mode == "tension" else 1e-3
+    return ModelChoice(min(spec.elements, 2), dt, "IMPLICITFAST")
+
+
+def env_spec(spec: RobotSpec, model: str) -> RobotSpec:
+    """The RobotSpec the env simulates (``RobotSpec.replace(elements=...)``)."""
+    return spec.replace(elements=model_choice(spec, model).elements)
+
+
+def make_robot(spec: RobotSpec, model: str = "reduced") -> VirtualRobot:
+    """A VirtualRobot of ``spec`` at the env's resolution (see :func:`model_choice`)."""
+    ch = model_choice(spec, model)
+    robot = VirtualRobot(spec.replace(elements=ch.elements), timestep=ch.timestep)
+    robot.model.opt.integrator = getattr(mujoco.mjtIntegrator, f"mjINT_{ch.integrator}")
+    return robot
+
+
+class RobotPhysics(engine.Physics):
+    """dm_control Physics over a VirtualRobot; read-outs are in the base frame T(0), SI units.
+
+    ``reset()`` restores the start state set by :meth:`set_start_state` (a settled shape with
+    its commands), not ``mj_resetData`` (which would zero the strings' preload motors)."""
+
+    def __init__(self, robot: VirtualRobot, dynamics: str = "dynamic"):
+        if dynamics not in DYNAMICS:
+            raise ValueError(f"dynamics: must be one of {list(DYNAMICS)}, got {dynamics!r}")
+        self.robot = robot
+        self.dynamics = dynamics
+        self.failure: str = ""  # why the last step failed ("" = fine)
+        self.tip_wrench = np.zeros(6)  # world-frame [force; moment] at the end disk, N, N m
+        m = robot.model
+        self._tip_body = int(robot.disk_body[-1])
+        self._start_qpos = robot.data.qpos.copy()
+        self._start_ctrl = robot.data.ctrl.copy()
+        self._start_caps = robot.capstan_angles.copy()
+        self._has_ball = bool(np.any(m.jnt_type == mujoco.mjtJoint.mjJNT_BALL))
+        self._tension_ids = np.array(list(robot._motor.values()), dtype=int)
+        super().__init__(core.MjData(robot.data))
+
+    # ------------------------------------------------------------------ state
+    def set_start_state(self) -> None:
+        """The current (settled) state and commands become what ``reset()`` restores."""
+        self._start_qpos = self.robot.data.qpos.copy()
+        self._start_ctrl = self.robot.data.ctrl.copy()
+        self._start_caps = self.robot.capstan_angles.copy()
+
+    def reset(self, keyframe_id=None) -> None:
+        d = self.robot.data
+        mujoco.mj_resetData(self.robot.model, d)
+        d.qpos[:] = self._start_qpos
+        d.ctrl[:] = self._start_ctrl
+        self.robot.capstan_angles = self._start_caps.copy()
+        self.failure = ""
+        self.set_tip_wrench(np.zeros(6))
+
+    def after_reset(self) -> None:
+        mujoco.mj_forward(self.robot.model, self.robot.data)
+
+    def set_tip_wrench(self, wrench: np.ndarray) -> None:
+        """A constant world-frame wrench [f; moment] (N, N m) at the end disk's centre: the
+        robot's load list (which settle() balances) and xfrc_applied (which mj_step uses;
+        the disk's centre of mass is its centre, so this is the same wrench)."""
+        w = np.asarray(wrench, dtype=float).reshape(6)
+        self.tip_wrench = w.copy()
+        r = self.robot
+        r.clear_loads()
+        r.data.xfrc_applied[:] = 0.0
+        if np.any(w):
+            r.apply_load(force=w[:3], moment=w[3:], disk=len(r.disk_body), name="disturbance")
+            r.data.xfrc_applied[self._tip_body] = w
+
+    # ------------------------------------------------------------------ stepping
+    def step(self, nstep: int = 1) -> None:
+        """Advance nstep MuJoCo steps, or settle (quasistatic) and advance the clock as far.
+
+        Never raises on a physics failure: :attr:`failure` names it and the state is left as
+        MuJoCo left it (the task ends the episode)."""
+        if self.failure:
+            return
+        r = self.robot
+        m, d = r.model, r.data
+        if self.dynamics == "quasistatic":
+            t = d.time
+            try:
+                res = r.settle(strict=False)
+            except (SettleError, np.linalg.LinAlgError, FloatingPointError) as exc:
+                self.failure = f"settle failed: {exc}"
+                return
+            if not res.converged:
+                self.failure = f"settle failed: {res.message}"
+                return
+            d.time = t + nstep * m.opt.timestep
+            return
+        warn = d.warning
+        for _ in range(int(nstep)):
+            # MuJoCo's ball spring is isotropic; the torsion difference (GJ - EI)/h comes from
+            # the robot (VirtualRobot.step does the same, with per-call overheads we avoid)
+            if self._has_ball:
+                d.qfrc_applied[:] = r.torsion_correction(d.qpos)
+            t = d.time
+            before = warn[mujoco.mjtWarning.mjWARN_BADQACC].number
+            mujoco.mj_step(m, d)
+            # on divergence MuJoCo resets mjData (time back to 0) and counts a warning; the
+            # counter is reset too, so look at the time as well as the counter
+            if not d.time > t or warn[mujoco.mjtWarning.mjWARN_BADQACC].number != before:
+                self.failure = f"simulation diverged at t = {t:.4g} s (MuJoCo reset its data)"
+                return
+        if not np.all(np.isfinite(d.qpos)):
+            self.failure = f"simulation diverged at t = {d.time:.4g} s (non-finite state)"
+
+    # ------------------------------------------------------------------ read-outs
+    def tip_position(self) -> np.ndarray:
+        """End-disk centre in the base frame (3,), m."""
+        return self.disk_positions()[-1]
+
+    def disk_positions(self) -> np.ndarray:
+        """(n, 3) disk centres in the base frame, m."""
+        d = self.robot.data
+        b = self.robot.mount_body
+        R = d.xmat[b].reshape(3, 3)
+        return (d.xpos[self.robot.disk_body] - d.xpos[b]) @ R
+
+    def disk_poses(self) -> np.ndarray:
+        """(n, 4, 4) disk frames in the base frame."""
+        return self.robot.disk_poses()
+
+    def disk_quaternions(self) -> np.ndarray:
+        """(n, 4) disk orientations w-x-y-z in the base frame (MuJoCo's convention)."""
+        T = self.robot.disk_poses()
+        out = np.empty((len(T), 4))
+        for k, Tk in enumerate(T):
+            mujoco.mju_mat2Quat(out[k], Tk[:3, :3].ravel())
+        return out
+
+    def channels(self, noise: bool = True) -> np.ndarray:
+        """Encoder channels (m) in ``RobotSpec.channels()`` order, through the encoder model."""
+        return self.robot.read(noise=noise).channels
+
+    def true_channels(self) -> np.ndarray:
+        """The channels without encoder effects (m)."""
+        return self.robot.true_channels()
+
+    def tensions(self) -> np.ndarray:
+        """Commanded tendon tensions (N), tension mode; empty otherwise."""
+        return self.robot.data.ctrl[self._tension_ids].copy()
+
+    def capstan_angles(self) -> np.ndarray:
+        """Commanded capstan angles (rad), capstan mode; empty otherwise."""
+        return self.robot.capstan_angles.copy()
+
+
+def check_finite_action(action: np.ndarray, size: int) -> np.ndarray:
+    """The action as a float (size,) array; NaN/inf or a wrong shape is a clear error."""
+    a = np.asarray(action, dtype=float)
+    if a.shape != (size,):
+        a = a.reshape(-1) if a.size == size else a
+        if a.shape != (size,):
+            raise ValueError(f"action: expected shape ({size},), got {np.shape(action)}")
+    if not np.all(np.isfinite(a)):
+        bad = [i for i in range(size) if not math.isfinite(a[i])]
+        raise ValueError(f"action: must be finite, got {a.tolist()} (non-finite at {bad})")
+    return a

@@ -1,0 +1,386 @@
+"""dm_control Tasks: reward, termination and observation logic, shared by both front ends.
+
+A task runs as ``dm_control.rl.control.Environment(physics, task)`` (see :mod:`envs.dm`) and
+inside the Gymnasium envs (:mod:`envs.gym_envs`), which call the same methods in the same
+order (``before_step``, ``physics.step``, ``after_step``, ``get_reward``,
+``get_observation``), so both give the same numbers for the same seed and actions.
+
+Randomness: one ``numpy.random.Generator`` per task (``seed``); each episode draws, in this
+order, the encoder-noise stream, the target, the disturbance.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import OrderedDict
+from dataclasses import dataclass
+
+import numpy as np
+from dm_control.rl import control
+from dm_control.utils import rewards
+from dm_env import specs
+
+from models import RobotSpec, SettleError
+
+from .physics import RobotPhysics, check_finite_action
+
+OBSERVATIONS = ("sensors", "estimate", "privileged")
+
+
+@dataclass(frozen=True)
+class Group:
+    """One named block of the flat observation: ``size`` entries in ``unit``."""
+
+    name: str
+    size: int
+    unit: str
+    low: float = -math.inf
+    high: float = math.inf
+
+
+class ActionMap:
+    """Normalised action a in [-1, 1]^k -> actuator commands.
+
+    Tension mode: tension_i = (a_i + 1) / 2 * max_tension (N), one per tendon motor.
+    Capstan mode: angle_i = a_i * max_angle_i (rad), one per capstan (a base joint, if any,
+    is held at 0)."""
+
+    def __init__(self, spec: RobotSpec, tendon_names: list[str]):
+        act = spec.actuation
+        self.mode = act.mode
+        if self.mode == "tension":
+            self.names = list(tendon_names)
+            self.scale = np.full(len(self.names), act.max_tension)
+            self.unit = "N"
+        else:
+            self.names = [c.name for c in act.capstans]
+            self.scale = np.array([c.max_angle for c in act.capstans])
+            self.unit = "rad"
+        self.size = len(self.names)
+
+    def commands(self, a: np.ndarray) -> np.ndarray:
+        if self.mode == "tension":
+            return (a + 1.0) * 0.5 * self.scale
+        return a * self.scale
+
+    def action(self, commands: np.ndarray) -> np.ndarray:
+        """The inverse map (commands -> normalised action)."""
+        c = np.asarray(commands, dtype=float)
+        if self.mode == "tension":
+            return 2.0 * c / self.scale - 1.0
+        return c / self.scale
+
+    def apply(self, physics: RobotPhysics, a: np.ndarray) -> None:
+        cmd = self.commands(a)
+        if self.mode == "tension":
+            physics.robot.actuate(tensions=np.clip(cmd, 0.0, self.scale))
+        else:
+            physics.robot.actuate(capstan_angles=np.clip(cmd, -self.scale, self.scale))
+
+
+class RobotTask(control.Task):
+    """Shared logic: the action map with clipping and counting, the observation modes, the
+    estimator warm-started each step, failure -> truncation.
+
+    observation: "sensors" (encoder channels, m, and the last action), "estimate" (modal
+    coefficients 1/m, estimated disk positions m, the coefficient covariance's diagonal
+    1/m^2, and the last action), "privileged" (true disk positions m and quaternions, and the
+    last action); the task appends its target.  disturbance: the largest random tip force
+    (N); the moment is up to disturbance * char_length (N m); both constant per episode.
+    info_estimate: run the estimator every step for ``info`` even when the observation does
+    not need it (default: only when it does).
+    """
+
+    success_radius = 0.002  # m
+
+    def __init__(
+        self,
+        spec: RobotSpec,
+        tendon_names: list[str],
+        observation: str = "sensors",
+        disturbance: float = 0.0,
+        seed: int | None = None,
+        info_estimate: bool | None = None,
+    ):
+        if observation not in OBSERVATIONS:
+            raise ValueError(
+                f"observation: must be one of {list(OBSERVATIONS)}, got {observation!r}"
+            )
+        if not (isinstance(disturbance, int | float) and math.isfinite(disturbance)):
+            raise ValueError(f"disturbance: must be a finite number >= 0 N, got {disturbance!r}")
+        if disturbance < 0:
+            raise ValueError(f"disturbance: must be >= 0 N, got {disturbance}")
+        super().__init__()
+        self.spec = spec
+        self.observation_mode = observation
+        self.disturbance = float(disturbance)
+        self.rng = np.random.default_rng(seed)
+        self.actions = ActionMap(spec, tendon_names)
+        self.sensing = spec.sensing_model()
+        self.n_disks = len(spec.disks)
+        self.disk_s = spec.disk_positions
+        self.info_estimate = observation == "estimate" if info_estimate is None else info_estimate
+        enc = spec.encoder
+        self.sigma = max(enc.noise, enc.resolution / math.sqrt(12) if enc.resolution else 0.0)
+        self.sigma = self.sigma or 1e-6
+        self._c: np.ndarray | None = None
+        self.last_action = np.zeros(self.actions.size)
+        self.clipped_steps = 0
+        self.clipped_this_step = False
+        self.cache: dict = {}
+
+    def seed(self, seed: int | None) -> None:
+        self.rng = np.random.default_rng(seed)
+
+    # ------------------------------------------------------------------ layout
+    @property
+    def needs_estimate(self) -> bool:
+        return self.observation_mode == "estimate" or self.info_estimate
+
+    def body_groups(self) -> list[Group]:
+        """The observation blocks before the task's own (target) blocks."""
+        a = Group("command", self.actions.size, "1", -1.0, 1.0)
+        m = self.sensing.m
+        if self.observation_mode == "sensors":
+            return [Group("channels", self.sensing.n_channels, "m"), a]
+        if self.observation_mode == "estimate":
+            return [
+                Group("coefficients", m, "1/m"),
+                Group("disk_positions", 3 * self.n_disks, "m"),
+                Group("coefficient_variance", m, "1/m^2", 0.0, math.inf),
+                a,
+            ]
+        return [
+            Group("disk_positions", 3 * self.n_disks, "m"),
+            Group("disk_quaternions", 4 * self.n_disks, "1", -1.0, 1.0),
+            a,
+        ]
+
+    def target_groups(self) -> list[Group]:
+        raise NotImplementedError
+
+    def groups(self) -> list[Group]:
+        return self.body_groups() + self.target_groups()
+
+    # ------------------------------------------------------------------ dm_control API
+    def action_spec(self, physics) -> specs.BoundedArray:
+        k = self.actions.size
+        return specs.BoundedArray((k,), np.float64, -np.ones(k), np.ones(k), name="action")
+
+    def observation_spec(self, physics) -> OrderedDict:
+        return OrderedDict(
+            (g.name, specs.Array((g.size,), np.float64, name=g.name)) for g in self.groups()
+        )
+
+    def initialize_episode(self, physics: RobotPhysics) -> None:
+        physics.after_reset()
+        # VirtualRobot draws encoder noise from its own generator: seed it from the task's
+        physics.robot._rng = np.random.default_rng(self.rng.integers(2**63))  # encoder noise
+        self.sample_target(physics)
+        physics.set_tip_wrench(self.sample_disturbance())
+        physics.after_reset()
+        self._c = None
+        self.last_action = self.actions.action(self.start_commands(physics))
+        self.clipped_steps = 0
+        self.clipped_this_step = False
+        self.update(physics)
+
+    def before_step(self, action, physics: RobotPhysics) -> None:
+        a = check_finite_action(action, self.actions.size)
+        clipped = np.clip(a, -1.0, 1.0)
+        self.clipped_this_step = bool(np.any(clipped != a))
+        self.clipped_steps += self.clipped_this_step
+        self.last_action = clipped
+        self.actions.apply(physics, clipped)
+
+    def after_step(self, physics: RobotPhysics) -> None:
+        self.update(physics)
+
+    def get_observation(self, physics) -> OrderedDict:
+        return OrderedDict((k, self.cache["obs"][k].copy()) for k in self.cache["obs"])
+
+    def get_reward(self, physics) -> float:
+        return float(self.cache["reward"])
+
+    def get_termination(self, physics: RobotPhysics):
+        # a physics failure ends the episode as a truncation (dm_env: LAST with discount 1)
+        return 1.0 if physics.failure else None
+
+    # ------------------------------------------------------------------ episode sampling
+    def start_commands(self, physics: RobotPhysics) -> np.ndarray:
+        if self.actions.mode == "tension":
+            return physics.tensions()
+        return physics.capstan_angles()
+
+    def sample_disturbance(self) -> np.ndarray:
+        """A constant tip wrench: force uniform in the ball of radius ``disturbance`` (N),
+        moment uniform in the ball of radius ``disturbance * char_length`` (N m)."""
+        d = self.disturbance
+
+        def ball(r):
+            v = self.rng.normal(size=3)
+            v /= np.linalg.norm(v)
+            return v * r * self.rng.uniform() ** (1 / 3)
+
+        return np.concatenate([ball(d), ball(d * self.spec.char_length)])
+
+    def settle_random(self, physics: RobotPhysics, tries: int = 10):
+        """Settle a random command (a ~ U[-1, 1]^k) from the start state without loads and
+        return (disk positions (n, 3), true channels); the start state is restored."""
+        r = physics.robot
+        for _ in range(tries):
+            a = self.rng.uniform(-1.0, 1.0, self.actions.size)
+            physics.reset()
+            self.actions.apply(physics, a)
+            try:
+                r.settle()
+            except SettleError:
+                continue
+            out = physics.disk_positions().copy(), physics.true_channels()
+            physics.reset()
+            physics.after_reset()
+            return out
+        raise RuntimeError(f"could not settle any of {tries} random commands")
+
+    def sample_target(self, physics: RobotPhysics) -> None:
+        raise NotImplementedError
+
+    # ------------------------------------------------------------------ per step
+    def estimate(self, channels: np.ndarray):
+        res = self.sensing.solve(channels, c0=self._c)
+        if np.all(np.isfinite(res.c)):
+            self._c = res.c
+        return res
+
+    def update(self, physics: RobotPhysics) -> None:
+        """Read the sensors, estimate if needed, and cache observation, reward and info."""
+        if physics.failure and self.cache:
+            # MuJoCo reset its data: keep the last valid observation, no reward
+            self.cache = dict(self.cache, reward=0.0, failure=physics.failure)
+            self.cache["info"] = dict(self.cache["info"], failure=physics.failure)
+            return
+        y = physics.channels()
+        disks = physics.disk_positions()
+        obs: OrderedDict = OrderedDict()
+        info: dict = {}
+        est_disks = None
+        if self.needs_estimate:
+            res = self.estimate(y)
+            T = self.sensing.frames(res.c, self.disk_s)
+            est_disks = T[:, :3, 3]
+            info["estimate_converged"] = bool(res.converged)
+            info["estimated_tip"] = est_disks[-1].copy()
+            info["estimation_error"] = float(np.linalg.norm(est_disks[-1] - disks[-1]))
+            info["estimation_error_disks"] = np.linalg.norm(est_disks - disks, axis=1)
+        mode = self.observation_mode
+        if mode == "sensors":
+            obs["channels"] = y
+        elif mode == "estimate":
+            obs["coefficients"] = self._c.copy() if self._c is not None else res.c.copy()
+            obs["disk_positions"] = est_disks.reshape(-1)
+            cov = self.sensing.coefficient_covariance(obs["coefficients"], self.sigma)
+            obs["coefficient_variance"] = np.diag(cov).copy()
+        else:
+            obs["disk_positions"] = disks.reshape(-1).copy()
+            obs["disk_quaternions"] = physics.disk_quaternions().reshape(-1)
+        obs["command"] = self.last_action.astype(float).copy()
+        terms = self.task_update(physics, disks, est_disks, obs, info)
+        info["reward_terms"] = terms
+        info["tip"] = disks[-1].copy()
+        info["clipped_steps"] = self.clipped_steps
+        info["action_clipped"] = self.clipped_this_step
+        info["failure"] = physics.failure
+        info["time"] = float(physics.robot.data.time)
+        self.cache = {"obs": obs, "reward": self.combine(terms), "info": info}
+
+    def task_update(self, physics, disks, est_disks, obs, info) -> dict:
+        raise NotImplementedError
+
+    def combine(self, terms: dict) -> float:
+        raise NotImplementedError
+
+
+def reach_reward(distance, radius: float, margin: float):
+    """tolerance(distance, bounds=(0, radius), margin, gaussian, 0.1): 1 inside the success
+    radius, 0.1 at radius + margin (dm_control.utils.rewards); vectorised over distance."""
+    return rewards.tolerance(distance, bounds=(0.0, radius), margin=margin, sigmoid="gaussian")
+
+
+class TipReach(RobotTask):
+    """Bring the end disk to a random reachable target (the tip of a settled random command)
+    under a random constant tip wrench.  Reward: reach_reward(|p_tip - p*|), one term."""
+
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        self.target = np.zeros(3)
+        self.margin = 0.25 * self.spec.length
+
+    def target_groups(self) -> list[Group]:
+        return [Group("target", 3, "m")]
+
+    def sample_target(self, physics: RobotPhysics) -> None:
+        disks, _ = self.settle_random(physics)
+        self.target = disks[-1].copy()
+
+    def task_update(self, physics, disks, est_disks, obs, info) -> dict:
+        obs["target"] = self.target.copy()
+        dist = float(np.linalg.norm(disks[-1] - self.target))
+        info["target"] = self.target.copy()
+        info["tip_error"] = dist
+        info["is_success"] = dist <= self.success_radius
+        if est_disks is not None:
+            info["estimated_tip_error"] = float(np.linalg.norm(est_disks[-1] - self.target))
+        return {"reach": float(reach_reward(dist, self.success_radius, self.margin))}
+
+    def combine(self, terms: dict) -> float:
+        return terms["reach"]
+
+
+class ShapeTrack(RobotTask):
+    """Follow a time-varying target shape: a smooth (cosine-blended) path in modal
+    coefficients through ``waypoints`` reachable shapes (settled random commands, fitted by
+    the estimator from their noise-free channels), one waypoint every ``segment`` seconds,
+    starting at the start shape.  Reward: the mean over disks of reach_reward(|p_k - p*_k|)."""
+
+    waypoints = 4
+    segment = 1.5  # s per waypoint
+
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        self.margin = 0.25 * self.spec.length
+        self.c_way = np.zeros((self.waypoints + 1, self.sensing.m))
+        self.target = np.zeros((self.n_disks, 3))
+
+    def target_groups(self) -> list[Group]:
+        return [Group("target_disk_positions", 3 * self.n_disks, "m")]
+
+    def sample_target(self, physics: RobotPhysics) -> None:
+        c0 = self.sensing.solve(physics.true_channels()).c
+        cs = [c0]
+        for _ in range(self.waypoints):
+            _, ch = self.settle_random(physics)
+            cs.append(self.sensing.solve(ch, c0=cs[-1]).c)
+        self.c_way = np.array(cs)
+
+    def target_coefficients(self, t: float) -> np.ndarray:
+        """c*(t): cosine blend between successive waypoints, held at the last one."""
+        u = t / self.segment
+        k = min(int(u), self.waypoints - 1)
+        f = min(u - k, 1.0)
+        w = 0.5 - 0.5 * math.cos(math.pi * f)
+        return (1 - w) * self.c_way[k] + w * self.c_way[k + 1]
+
+    def task_update(self, physics, disks, est_disks, obs, info) -> dict:
+        c = self.target_coefficients(float(physics.robot.data.time))
+        self.target = self.sensing.frames(c, self.disk_s)[:, :3, 3]
+        obs["target_disk_positions"] = self.target.reshape(-1).copy()
+        err = np.linalg.norm(disks - self.target, axis=1)
+        info["target"] = self.target.copy()
+        info["disk_errors"] = err
+        info["tip_error"] = float(err[-1])
+        info["is_success"] = bool(np.all(err <= self.success_radius))
+        shape = float(np.mean(reach_reward(err, self.success_radius, self.margin)))
+        return {"shape": shape}
+
+    def combine(self, terms: dict) -> float:
+        return terms["shape"]
