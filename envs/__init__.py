@@ -16,9 +16,9 @@ import os
 if "MUJOCO_GL" not in os.environ and not os.environ.get("DISPLAY"):
     os.environ["MUJOCO_GL"] = "egl"  # headless rendering (mujoco.Renderer), before mujoco loads
 
-import gymnasium as gym  # noqa: E402
+import gymnasium as gym
 
-from .dm import EPISODE_STEPS  # noqa: E402
+from .dm import EPISODE_STEPS
 
 ENV_IDS = {
     "stringsense/TipReach-v0": ("envs.gym_envs:TipReachEnv", EPISODE_STEPS["TipReach"]),

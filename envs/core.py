@@ -71,7 +71,9 @@ class EnvOptions:
         ):
             raise ValueError(f"disturbance: must be a number >= 0 N, got {self.disturbance!r}")
         if self.info_estimate not in (None, True, False):
-            raise ValueError(f"info_estimate: must be None, True or False, got {self.info_estimate}")
+            raise ValueError(
+                f"info_estimate: must be None, True or False, got {self.info_estimate}"
+            )
         dt = model_choice(spec, self.model).timestep
         top = 1.0 / dt
         hz = self.control_hz

@@ -15,15 +15,21 @@ from .core import TASKS, build
 EPISODE_STEPS = {"TipReach": 250, "ShapeTrack": 300}
 
 
-def load(task: str, seed: int | None = None, **options) -> control.Environment:
-    """A dm_env Environment of ``task`` ("TipReach" or "ShapeTrack"), options as the gym env."""
+def load(
+    task: str, seed: int | None = None, episode_steps: int | None = None, **options
+) -> control.Environment:
+    """A dm_env Environment of ``task`` ("TipReach" or "ShapeTrack"), options as the gym env;
+    ``episode_steps`` control steps per episode (default as the Gymnasium registration)."""
     if task not in TASKS:
         raise ValueError(f"task: must be one of {sorted(TASKS)}, got {task!r}")
+    steps = EPISODE_STEPS[task] if episode_steps is None else episode_steps
+    if isinstance(steps, bool) or not isinstance(steps, int) or steps < 1:
+        raise ValueError(f"episode_steps: must be an integer >= 1, got {episode_steps!r}")
     physics, t, n_sub = build(task, seed=seed, **options)
     dt = physics.robot.model.opt.timestep
     return control.Environment(
         physics,
         t,
-        time_limit=EPISODE_STEPS[task] * n_sub * dt * (1 - 1e-9),
+        time_limit=steps * n_sub * dt * (1 - 1e-9),
         n_sub_steps=n_sub,
     )

@@ -4,6 +4,8 @@ dm_control twins in :mod:`envs.dm`).  Each docstring follows Gymnasium's MuJoCo-
 
 from __future__ import annotations
 
+from typing import ClassVar
+
 import gymnasium as gym
 import mujoco
 import numpy as np
@@ -18,9 +20,11 @@ class StringSenseEnv(gym.Env):
     order, clipping and failure reporting in ``info``, ``rgb_array`` rendering."""
 
     task_name = "TipReach"
-    metadata = {"render_modes": ["rgb_array"], "render_fps": 50}
+    metadata: ClassVar[dict] = {"render_modes": ["rgb_array"], "render_fps": 50}
 
-    def __init__(self, render_mode: str | None = None, width: int = 320, height: int = 320, **options):
+    def __init__(
+        self, render_mode: str | None = None, width: int = 320, height: int = 320, **options
+    ):
         if render_mode not in (None, "rgb_array"):
             raise ValueError(f"render_mode: must be None or 'rgb_array', got {render_mode!r}")
         for name, v in (("width", width), ("height", height)):
@@ -87,7 +91,11 @@ class StringSenseEnv(gym.Env):
         return obs, reward, False, truncated, self._info()
 
     def _info(self) -> dict:
-        return dict(self.task.cache["info"])
+        """A fresh copy every call (callers keep infos)."""
+        return {
+            k: v.copy() if isinstance(v, np.ndarray | dict) else v
+            for k, v in self.task.cache["info"].items()
+        }
 
     def render(self):
         if self.render_mode != "rgb_array":
@@ -357,7 +365,9 @@ class TipReachGoalEnv(StringSenseEnv):
 
     task_name = "TipReach"
 
-    def __init__(self, render_mode: str | None = None, width: int = 320, height: int = 320, **options):
+    def __init__(
+        self, render_mode: str | None = None, width: int = 320, height: int = 320, **options
+    ):
         obs = options.get("observation", "sensors")
         if obs != "privileged":
             options.setdefault("info_estimate", True)

@@ -42,13 +42,14 @@ class ModelChoice:
 def model_choice(spec: RobotSpec, model: str) -> ModelChoice:
     """``model="full"``: the spec as it is with VirtualRobot's defaults (1 ms, discrete).
     ``"reduced"``: at most 2 elements per subsegment and implicitfast; 5 ms for tension-driven
-    robots, 1 ms where stiff position servos drive tendons (capstan mode: an explicit servo
-    spring of 5e5 N/m on the loop needs a step below ~1 ms)."""
+    robots, 0.5 ms where stiff position servos drive tendons (capstan mode: the servo spring
+    of 5e5 N/m on a loop is explicit in every integrator; at 1 ms the bellows diverged within
+    0.05 s of full-range random capstan commands, in the full model too)."""
     if model not in MODELS:
         raise ValueError(f"model: must be one of {list(MODELS)}, got {model!r}")
     if model == "full":
         return ModelChoice(spec.elements, 1e-3, "DISCRETE")
-    dt = 5e-3 if spec.actuation.mode == "tension" else 1e-3
+    dt = 5e-3 if spec.actuation.mode == "tension" else 5e-4
     return ModelChoice(min(spec.elements, 2), dt, "IMPLICITFAST")
 
 
@@ -83,7 +84,13 @@ class RobotPhysics(engine.Physics):
         self._start_qpos = robot.data.qpos.copy()
         self._start_ctrl = robot.data.ctrl.copy()
         self._start_caps = robot.capstan_angles.copy()
-        self._has_ball = bool(np.any(m.jnt_type == mujoco.mjtJoint.mjJNT_BALL))
+        ball = np.flatnonzero(m.jnt_type == mujoco.mjtJoint.mjJNT_BALL)
+        self._has_ball = ball.size > 0
+        self._ball_q = (m.jnt_qposadr[ball][:, None] + np.arange(4)).astype(int)
+        self._ball_d = (m.jnt_dofadr[ball][:, None] + np.arange(3)).astype(int).ravel()
+        delta = robot.info.torsion_delta
+        self._delta = np.zeros(ball.size) if delta is None else np.asarray(delta, dtype=float)
+        self._torsion = np.zeros(m.nv)
         self._tension_ids = np.array(list(robot._motor.values()), dtype=int)
         super().__init__(core.MjData(robot.data))
 
@@ -141,22 +148,58 @@ class RobotPhysics(engine.Physics):
                 return
             d.time = t + nstep * m.opt.timestep
             return
-        warn = d.warning
+        num = d.warning.number  # a live view of MuJoCo's warning counters
         for _ in range(int(nstep)):
             # MuJoCo's ball spring is isotropic; the torsion difference (GJ - EI)/h comes from
             # the robot (VirtualRobot.step does the same, with per-call overheads we avoid)
             if self._has_ball:
-                d.qfrc_applied[:] = r.torsion_correction(d.qpos)
+                d.qfrc_applied[:] = self.torsion_correction(d.qpos)
             t = d.time
-            before = warn[mujoco.mjtWarning.mjWARN_BADQACC].number
+            before = int(num.sum())
             mujoco.mj_step(m, d)
-            # on divergence MuJoCo resets mjData (time back to 0) and counts a warning; the
-            # counter is reset too, so look at the time as well as the counter
-            if not d.time > t or warn[mujoco.mjtWarning.mjWARN_BADQACC].number != before:
-                self.failure = f"simulation diverged at t = {t:.4g} s (MuJoCo reset its data)"
+            # on divergence MuJoCo resets mjData (time back to 0, counters zeroed) and counts
+            # the warning, then carries on: a changed count catches a divergence at t = 0, the
+            # time going back one after a previous divergence (when the count can repeat)
+            if not d.time > t or int(num.sum()) != before:
+                names = [mujoco.mjtWarning(i).name for i in np.flatnonzero(num)]
+                self.failure = (
+                    f"simulation diverged at t = {t:.4g} s (MuJoCo warnings {names}; it reset "
+                    "its data)"
+                )
                 return
         if not np.all(np.isfinite(d.qpos)):
             self.failure = f"simulation diverged at t = {d.time:.4g} s (non-finite state)"
+
+    def torsion_correction(self, qpos: np.ndarray) -> np.ndarray:
+        """VirtualRobot.torsion_correction in closed form, (nv,) generalised force.
+
+        The same energy (GJ - EI) / (2 h) phi_z^2 per ball joint and the same force
+        -J_r^-T(phi) dE/dphi; hand-written here because dE/dphi = (0, 0, g_z) lets both cross
+        products of the general formula be expanded (phi x (phi x g) = phi phi_z g_z -
+        g theta^2), which is 5x faster in the env's inner loop (np.cross dominated it).
+        tests/envs/test_physics.py checks it against the robot's own."""
+        quat = qpos[self._ball_q]
+        w, vx, vy, vz = quat[:, 0], quat[:, 1], quat[:, 2], quat[:, 3]
+        sv = np.sqrt(vx * vx + vy * vy + vz * vz)
+        theta = 2.0 * np.arctan2(sv, w)
+        big = sv > 1e-12
+        scale = np.where(big, theta / np.where(big, sv, 1.0), 2.0)
+        px, py, pz = vx * scale, vy * scale, vz * scale
+        gz = self._delta * pz
+        t2 = theta * theta
+        small = theta < 1e-3
+        ts = np.where(small, 1.0, theta)
+        cc = np.where(
+            small, 1 / 12 + t2 / 720, 1 / ts**2 - (1 + np.cos(ts)) / (2 * ts * np.sin(ts))
+        )
+        ccg = cc * gz
+        tau = np.empty((len(w), 3))
+        tau[:, 0] = -0.5 * py * gz + ccg * px * pz
+        tau[:, 1] = 0.5 * px * gz + ccg * py * pz
+        tau[:, 2] = gz + ccg * (pz * pz - t2)
+        out = self._torsion
+        out[self._ball_d] = -tau.ravel()
+        return out
 
     # ------------------------------------------------------------------ read-outs
     def tip_position(self) -> np.ndarray:

@@ -1,0 +1,293 @@
+"""The Gymnasium envs and their dm_control twins: API contracts, determinism, bad input."""
+
+from __future__ import annotations
+
+import unittest
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from dm_env import StepType, test_utils
+from gymnasium.utils.env_checker import check_env
+
+import envs
+from envs import dm, gym_envs
+
+IDS = list(envs.ENV_IDS)
+OBS = ["sensors", "estimate", "privileged"]
+
+
+@pytest.mark.filterwarnings("ignore:.*Box observation space m.* value is -?infinity")
+@pytest.mark.parametrize("obs", OBS)
+@pytest.mark.parametrize("env_id", IDS)
+def test_check_env(env_id, obs):
+    env = gym.make(env_id, observation=obs)
+    check_env(env.unwrapped, skip_render_check=True)
+    o, info = env.reset(seed=3)
+    assert env.observation_space.contains(o)
+    o, r, term, trunc, info = env.step(env.action_space.sample())
+    assert env.observation_space.contains(o)
+    assert np.isfinite(r) and 0.0 <= r <= 1.0
+    assert not term and not trunc
+    assert {"reward_terms", "tip", "clipped_steps", "failure"} <= set(info)
+    if obs == "estimate":
+        assert info["estimation_error"] < 0.01  # m: the estimator sees a settled-ish shape
+    env.close()
+
+
+def test_registration():
+    for env_id, (entry, steps) in envs.ENV_IDS.items():
+        spec = gym.spec(env_id)
+        assert spec.entry_point == entry and ":" in entry
+        assert spec.max_episode_steps == steps
+        assert env_id.endswith("-v0")
+
+
+class DmTwinTest(test_utils.EnvironmentTestMixin, unittest.TestCase):
+    """dm_env's own contract checks on the dm_control twin (episodes of 5 steps)."""
+
+    def make_object_under_test(self):
+        return dm.load("TipReach", seed=0, episode_steps=5)
+
+    def make_action_sequence(self):
+        rng = np.random.default_rng(0)
+        for _ in range(12):
+            yield rng.uniform(-1, 1, 4)
+
+
+@pytest.mark.parametrize(
+    "task,env_id,obs",
+    [
+        ("TipReach", "stringsense/TipReach-v0", "sensors"),
+        ("TipReach", "stringsense/TipReach-v0", "estimate"),
+        ("ShapeTrack", "stringsense/ShapeTrack-v0", "privileged"),
+    ],
+)
+def test_gym_and_dm_agree(task, env_id, obs):
+    g = gym.make(env_id, observation=obs, disturbance=5.0)
+    d = dm.load(task, seed=11, observation=obs, disturbance=5.0)
+    o, _ = g.reset(seed=11)
+    ts = d.reset()
+    assert ts.step_type == StepType.FIRST
+    np.testing.assert_array_equal(o, envs.core.flatten(ts.observation))
+    rng = np.random.default_rng(5)
+    for _ in range(6):
+        a = rng.uniform(-1, 1, 4)
+        o, r, *_ = g.step(a.astype(np.float32))
+        ts = d.step(a.astype(np.float32))
+        np.testing.assert_array_equal(o, envs.core.flatten(ts.observation))
+        assert r == ts.reward
+
+
+def _rollout(env, seed, actions):
+    o, info = env.reset(seed=seed)
+    out = [o]
+    for a in actions:
+        o, r, *_, info = env.step(a)
+        out.append(np.append(o, [r, *info["tip"]]))
+    return out, info
+
+
+def test_same_seed_same_trajectory_bit_for_bit():
+    actions = np.random.default_rng(1).uniform(-1, 1, (8, 4)).astype(np.float32)
+    a = gym.make("stringsense/TipReach-v0", disturbance=3.0)
+    b = gym.make("stringsense/TipReach-v0", disturbance=3.0)
+    ra, _ = _rollout(a, 7, actions)
+    rb, _ = _rollout(b, 7, actions)
+    for x, y in zip(ra, rb, strict=True):
+        np.testing.assert_array_equal(x, y)
+    # the same env again with the same seed: identical too (nothing leaks across episodes)
+    rc, _ = _rollout(a, 7, actions)
+    for x, y in zip(ra, rc, strict=True):
+        np.testing.assert_array_equal(x, y)
+
+
+def test_seed_determines_target_noise_and_disturbance():
+    env = gym.make("stringsense/TipReach-v0", disturbance=5.0).unwrapped
+    draws = {}
+    for seed in (1, 2, 1):
+        _o, info = env.reset(seed=seed)
+        wrench = env.physics.tip_wrench.copy()
+        noise = env.physics.channels() - env.physics.true_channels()
+        draws.setdefault(seed, []).append((info["target"], wrench, noise))
+    (t1, w1, n1), (t1b, w1b, n1b) = draws[1]
+    (t2, w2, n2) = draws[2][0]
+    np.testing.assert_array_equal(t1, t1b)
+    np.testing.assert_array_equal(w1, w1b)
+    np.testing.assert_array_equal(n1, n1b)
+    assert not np.allclose(t1, t2)
+    assert not np.allclose(w1, w2)
+    assert not np.allclose(n1, n2)
+    assert 0 < np.linalg.norm(w1[:3]) <= 5.0
+
+
+def test_no_disturbance_means_no_wrench():
+    env = gym.make("stringsense/TipReach-v0", disturbance=0.0).unwrapped
+    env.reset(seed=0)
+    assert not np.any(env.physics.tip_wrench)
+    assert not np.any(env.physics.robot.data.xfrc_applied)
+
+
+def test_out_of_range_actions_are_clipped_and_counted():
+    env = gym.make("stringsense/TipReach-v0")
+    env.reset(seed=0)
+    _, _, _, _, info = env.step(np.array([0.0, 0.2, -0.1, 0.5], dtype=np.float32))
+    assert info["clipped_steps"] == 0 and not info["action_clipped"]
+    o, _, _, _, info = env.step(np.array([3.0, -2.0, 0.0, 0.0], dtype=np.float32))
+    assert info["clipped_steps"] == 1 and info["action_clipped"]
+    np.testing.assert_array_equal(o[8:12], [1.0, -1.0, 0.0, 0.0])  # the command block
+    u = env.unwrapped
+    np.testing.assert_allclose(u.physics.tensions(), [400.0, 0.0, 200.0, 200.0])
+    env.step(np.array([1.5, 0, 0, 0], dtype=np.float32))
+    _, _, _, _, info = env.step(np.zeros(4, dtype=np.float32))
+    assert info["clipped_steps"] == 2 and not info["action_clipped"]
+
+
+@pytest.mark.parametrize("bad", [np.nan, np.inf])
+def test_non_finite_action_raises(bad):
+    env = gym.make("stringsense/TipReach-v0")
+    env.reset(seed=0)
+    with pytest.raises(ValueError, match="action: must be finite"):
+        env.step(np.array([0.0, bad, 0.0, 0.0]))
+    with pytest.raises(ValueError, match=r"action: expected shape \(4,\)"):
+        env.step(np.zeros(3))
+
+
+def test_divergence_truncates_with_reason():
+    env = gym.make("stringsense/TipReach-v0")
+    env.reset(seed=0)
+    u = env.unwrapped
+    env.step(np.zeros(4, dtype=np.float32))
+    o_before = u._observation()
+    u.physics.robot.data.qvel[:] = 1e12  # MuJoCo will find a bad qacc and reset its data
+    o, r, term, trunc, info = env.step(np.zeros(4, dtype=np.float32))
+    assert trunc and not term
+    assert "diverged" in info["failure"]
+    assert r == 0.0
+    np.testing.assert_array_equal(o, o_before)  # the last valid observation, not qpos0's
+    with pytest.raises(RuntimeError, match="episode has ended"):
+        env.step(np.zeros(4, dtype=np.float32))
+    o, info = env.reset(seed=0)  # a reset recovers
+    assert info["failure"] == ""
+    _, _, _, trunc, info = env.step(np.zeros(4, dtype=np.float32))
+    assert not trunc
+
+
+def test_divergence_ends_dm_episode_as_truncation():
+    d = dm.load("TipReach", seed=0)
+    d.reset()
+    d.physics.robot.data.qvel[:] = 1e12
+    ts = d.step(np.zeros(4))
+    assert ts.step_type == StepType.LAST and ts.discount == 1.0
+    assert "diverged" in d.physics.failure
+
+
+def test_second_divergence_is_caught_too():
+    """MuJoCo's warning counter resets with the data: the time check catches the repeat."""
+    env = gym.make("stringsense/TipReach-v0").unwrapped
+    for _ in range(2):
+        env.reset(seed=0)
+        env.step(np.zeros(4, dtype=np.float32))
+        env.physics.robot.data.qvel[:] = 1e12
+        *_, trunc, info = env.step(np.zeros(4, dtype=np.float32))
+        assert trunc and "diverged" in info["failure"]
+
+
+@pytest.mark.parametrize(
+    "kwargs,match",
+    [
+        ({"preset": "nope"}, r"preset: must be one of \['bellows', 'planar', 'soft_helical'\]"),
+        ({"observation": "camera"}, r"observation: must be one of \['sensors', 'estimate'"),
+        ({"control_hz": 33.0}, r"control_hz: must divide the 200 Hz physics rate .*50"),
+        ({"control_hz": -1}, r"control_hz: must divide"),
+        ({"dynamics": "fast"}, r"dynamics: must be one of \['dynamic', 'quasistatic'\]"),
+        ({"model": "tiny"}, r"model: must be one of \['reduced', 'full'\]"),
+        ({"disturbance": -1.0}, r"disturbance: must be a number >= 0 N"),
+        ({"noise": -1e-3}, r"noise: must be None \(the spec's\) or >= 0 m"),
+        ({"colour": "red"}, r"unknown option\(s\) \['colour'\]; valid options"),
+        ({"preset": "missing.toml"}, r"preset: no such TOML file"),
+    ],
+)
+def test_bad_options_name_the_option(kwargs, match):
+    with pytest.raises(ValueError, match=match):
+        gym.make("stringsense/TipReach-v0", **kwargs)
+
+
+def test_bad_render_mode():
+    with pytest.raises(ValueError, match=r"render_mode: must be None or 'rgb_array'"):
+        gym_envs.TipReachEnv(render_mode="human")
+    with pytest.raises(ValueError, match=r"width: must be an integer pixel count"):
+        gym_envs.TipReachEnv(width=0)
+
+
+def test_dm_bad_task():
+    with pytest.raises(ValueError, match=r"task: must be one of \['ShapeTrack', 'TipReach'\]"):
+        dm.load("Reach")
+
+
+def test_quasistatic_steps_settle():
+    env = gym.make("stringsense/TipReach-v0", dynamics="quasistatic", disturbance=3.0)
+    env.reset(seed=4)
+    u = env.unwrapped
+    a = np.array([0.5, -0.5, -0.8, 0.1], dtype=np.float32)
+    _, _, _, _, i1 = env.step(a)
+    _, _, _, _, i2 = env.step(a)
+    assert i1["time"] == pytest.approx(0.02) and i2["time"] == pytest.approx(0.04)
+    # settled: the same command again leaves the shape where it was
+    np.testing.assert_allclose(i1["tip"], i2["tip"], atol=1e-9)
+    assert not np.any(u.physics.robot.data.qvel)
+    # and it is an equilibrium of the dynamic model too: a few MuJoCo steps barely move it
+    tip = u.physics.tip_position().copy()
+    u.physics.dynamics = "dynamic"
+    u.physics.step(20)
+    assert np.linalg.norm(u.physics.tip_position() - tip) < 2e-4
+
+
+def test_other_presets_and_toml(tmp_path):
+    from models import preset
+
+    path = tmp_path / "planar.toml"
+    preset("planar").save(path)
+    for kw in ({"preset": "bellows"}, {"preset": str(path)}, {"preset": preset("planar")}):
+        env = gym.make("stringsense/TipReach-v0", control_hz=50, **kw)
+        o, _ = env.reset(seed=0)
+        for _ in range(3):
+            o, _r, _term, trunc, info = env.step(env.action_space.sample())
+        assert env.observation_space.contains(o) and not trunc, info["failure"]
+    # bellows: capstan mode, one action per capstan
+    assert gym.make("stringsense/TipReach-v0", preset="bellows").action_space.shape == (2,)
+
+
+def test_goal_env_compute_reward_is_vectorised_and_matches_step():
+    env = gym.make("stringsense/TipReachGoal-v0")
+    o, _ = env.reset(seed=2)
+    u = env.unwrapped
+    for _ in range(3):
+        o, r, _, _, info = env.step(env.action_space.sample())
+        assert r == pytest.approx(
+            float(u.compute_reward(o["achieved_goal"], o["desired_goal"], info))
+        )
+        # achieved_goal is the estimated tip (sensors), not the true one
+        np.testing.assert_array_equal(o["achieved_goal"], info["estimated_tip"])
+    # hindsight relabelling: a batch of goals at once
+    goals = o["desired_goal"] + np.random.default_rng(0).normal(scale=0.01, size=(5, 7, 3))
+    rb = u.compute_reward(np.broadcast_to(o["achieved_goal"], goals.shape), goals, None)
+    assert rb.shape == (5, 7)
+    assert u.compute_reward(o["achieved_goal"], o["achieved_goal"], None) == 1.0
+    priv = gym.make("stringsense/TipReachGoal-v0", observation="privileged")
+    o, _ = priv.reset(seed=2)
+    o, r, *_, info = priv.step(priv.action_space.sample())
+    np.testing.assert_array_equal(o["achieved_goal"], info["tip"])
+
+
+def test_shape_track_target_moves_smoothly():
+    env = gym.make("stringsense/ShapeTrack-v0", disturbance=0.0)
+    _, info = env.reset(seed=0)
+    targets = [info["target"]]
+    for _ in range(100):
+        *_, info = env.step(np.zeros(4, dtype=np.float32))
+        targets.append(info["target"])
+    T = np.array(targets)
+    jumps = np.linalg.norm(np.diff(T, axis=0), axis=-1).max()
+    assert jumps < 0.01  # m per 20 ms step: a smooth path
+    assert np.linalg.norm(T[-1] - T[0], axis=-1).max() > 0.005  # but it does move
