@@ -179,24 +179,28 @@ class RobotPhysics(engine.Physics):
         g theta^2), which is 5x faster in the env's inner loop (np.cross dominated it).
         tests/envs/test_physics.py checks it against the robot's own."""
         quat = qpos[self._ball_q]
-        w, vx, vy, vz = quat[:, 0], quat[:, 1], quat[:, 2], quat[:, 3]
-        sv = np.sqrt(vx * vx + vy * vy + vz * vz)
-        theta = 2.0 * np.arctan2(sv, w)
-        big = sv > 1e-12
-        scale = np.where(big, theta / np.where(big, sv, 1.0), 2.0)
-        px, py, pz = vx * scale, vy * scale, vz * scale
-        gz = self._delta * pz
+        v = quat[:, 1:]
+        sv = np.sqrt(np.einsum("ij,ij->i", v, v))
+        theta = 2.0 * np.arctan2(sv, quat[:, 0])
+        phi = v * (theta / np.maximum(sv, 1e-300))[:, None]  # rotation vectors (v = 0: 0)
         t2 = theta * theta
-        small = theta < 1e-3
-        ts = np.where(small, 1.0, theta)
-        cc = np.where(
-            small, 1 / 12 + t2 / 720, 1 / ts**2 - (1 + np.cos(ts)) / (2 * ts * np.sin(ts))
-        )
+        if theta.max() < 0.2:
+            # 1/t^2 - (1 + cos t) / (2 t sin t) by its series; the next term, t^6 / 1209600,
+            # is below 1e-9 of the first here
+            cc = 1 / 12 + t2 * (1 / 720 + t2 / 30240)
+        else:
+            small = theta < 1e-3
+            ts = np.where(small, 1.0, theta)
+            cc = np.where(
+                small, 1 / 12 + t2 / 720, 1 / ts**2 - (1 + np.cos(ts)) / (2 * ts * np.sin(ts))
+            )
+        pz = phi[:, 2]
+        gz = self._delta * pz
         ccg = cc * gz
-        tau = np.empty((len(w), 3))
-        tau[:, 0] = -0.5 * py * gz + ccg * px * pz
-        tau[:, 1] = 0.5 * px * gz + ccg * py * pz
-        tau[:, 2] = gz + ccg * (pz * pz - t2)
+        tau = phi * (ccg * pz)[:, None]  # cc phi (phi . g)
+        tau[:, 0] -= 0.5 * phi[:, 1] * gz  # - phi x g / 2
+        tau[:, 1] += 0.5 * phi[:, 0] * gz
+        tau[:, 2] += gz - ccg * t2  # g - cc g theta^2
         out = self._torsion
         out[self._ball_d] = -tau.ravel()
         return out

@@ -409,10 +409,23 @@ def _runner_text(doc: dict) -> str:
     )
 
 
+def _bench_envs(**kwargs) -> dict:  # imported on use: the envs suite needs gymnasium
+    from .bench_envs import bench_envs
+
+    return bench_envs(**kwargs)
+
+
+def _envs_text(doc: dict) -> str:
+    from .bench_envs import bench_envs_text
+
+    return bench_envs_text(doc)
+
+
 SUITES: dict[str, tuple[Callable[..., dict], Callable[[dict], str]]] = {
     "sensing": (bench_sensing, _sensing_text),
     "models": (bench_models, _models_text),
     "runner": (bench_runner, _runner_text),
+    "envs": (_bench_envs, _envs_text),
 }
 
 

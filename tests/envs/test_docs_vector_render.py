@@ -128,13 +128,13 @@ def test_fast_torsion_correction_equals_the_robots():
     p = env.physics
     q = p.robot.data.qpos.copy()
     rng = np.random.default_rng(0)
-    for scale in (1e-5, 0.3, 1.0):  # the small-angle branch and large rotations
+    for scale in (1e-9, 1e-5, 0.05, 0.3, 1.0):  # the small-angle branch and large rotations
         for k in range(len(p._ball_q)):
             v = rng.normal(size=4) * [1, scale, scale, scale]
             v[0] = abs(v[0]) + 1e-3
             q[p._ball_q[k]] = v / np.linalg.norm(v)
         np.testing.assert_allclose(
-            p.torsion_correction(q), p.robot.torsion_correction(q), rtol=1e-10, atol=1e-12
+            p.torsion_correction(q), p.robot.torsion_correction(q), rtol=1e-9, atol=1e-12
         )
 
 

@@ -1,0 +1,204 @@
+"""``stringsense bench envs``: env steps per second next to the raw ``mj_step`` cost of the
+same model in the same run (paired medians: the machine is shared), the estimate and
+quasistatic variants, the gymnasium.vector async speed-up, and the reduced model's fidelity
+against the full-resolution preset."""
+
+from __future__ import annotations
+
+import os
+import time
+
+import gymnasium as gym
+import mujoco
+import numpy as np
+
+import envs  # noqa: F401  (registers the ids)
+from envs import fidelity
+from envs.physics import make_robot
+from models import preset
+
+from .bench import median_rate
+from .output import format_table
+
+ENV_ID = "stringsense/TipReach-v0"
+
+
+def _env_stepper(env, n: int, seed: int = 0):
+    """A function doing n env steps with fixed random actions; returns n."""
+    actions = np.random.default_rng(seed).uniform(-1, 1, (n, *env.action_space.shape))
+    actions = actions.astype(np.float32)
+
+    def run():
+        for a in actions:
+            env.step(a)
+        return n
+
+    return run
+
+
+def _raw_stepper(model: mujoco.MjModel, n: int):
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+
+    def run():
+        for _ in range(n):
+            mujoco.mj_step(model, data)
+        return n
+
+    return run
+
+
+def _paired(fn, base, repeats: int, min_time: float):
+    a, b = [], []
+    for _ in range(repeats):
+        a.append(median_rate(fn, 1, min_time))
+        b.append(median_rate(base, 1, min_time))
+    return np.array(a), np.array(b)
+
+
+def bench_envs(repeats: int = 7, quick: bool = False) -> dict:
+    """The figures of issue 11's speed and fidelity acceptance (see the module docstring)."""
+    min_time = 0.05 if quick else 0.3
+    spec = preset("soft_helical")
+    doc: dict = {
+        "suite": "envs",
+        "repeats": repeats,
+        "load_average": list(os.getloadavg()),
+        "variants": [],
+    }
+    variants = [
+        ("TipReach-v0 defaults (sensors, dynamic)", {}),
+        ("observation='estimate'", {"observation": "estimate"}),
+        ("dynamics='quasistatic'", {"dynamics": "quasistatic"}),
+    ]
+    for label, kw in variants:
+        env = gym.make(ENV_ID, max_episode_steps=10**9, **kw)
+        env.reset(seed=0)
+        u = env.unwrapped
+        n_sub = u.n_sub_steps
+        model = u.physics.robot.model
+        env_rate, raw_rate = _paired(
+            _env_stepper(env, 10 if quick else 25), _raw_stepper(model, 100), repeats, min_time
+        )
+        # cost of one env step in units of one raw mj_step of the same (reduced) model
+        ratio = np.median(raw_rate / env_rate)
+        doc["variants"].append(
+            {
+                "variant": label,
+                "env_steps_per_s": float(np.median(env_rate)),
+                "raw_mj_steps_per_s": float(np.median(raw_rate)),
+                "mj_steps_per_env_step": n_sub,
+                "env_step_cost_in_raw_mj_steps": float(ratio),
+                "nv": int(model.nv),
+                "timestep_s": float(model.opt.timestep),
+            }
+        )
+        env.close()
+    # the full preset's raw mj_step, for scale: at 1 ms and 50 Hz an env step needs 20 of them
+    full = make_robot(spec, "full").model
+    red = make_robot(spec, "reduced").model
+    fr, rr = _paired(_raw_stepper(full, 20), _raw_stepper(red, 100), repeats, min_time)
+    doc["full_preset"] = {
+        "nv": int(full.nv),
+        "raw_mj_steps_per_s": float(np.median(fr)),
+        "reduced_raw_mj_steps_per_s": float(np.median(rr)),
+        "env_steps_per_s_upper_bound_at_50hz": float(np.median(fr)) / 20,
+    }
+    # gymnasium.vector: 2 async workers against one env in this process
+    n = 10 if quick else 50
+    vec = gym.make_vec(ENV_ID, num_envs=2, vectorization_mode="async")
+    vec.reset(seed=[0, 1])
+    acts = np.random.default_rng(0).uniform(-1, 1, (n, 2, 4)).astype(np.float32)
+
+    def vec_run():
+        for a in acts:
+            vec.step(a)
+        return 2 * n
+
+    single = gym.make(ENV_ID, max_episode_steps=10**9)
+    single.reset(seed=0)
+    va, sa = _paired(vec_run, _env_stepper(single, n), repeats, min_time)
+    vec.close()
+    doc["vector_async"] = {
+        "num_envs": 2,
+        "env_steps_per_s": float(np.median(va)),
+        "single_env_steps_per_s": float(np.median(sa)),
+        "speedup": float(np.median(va / sa)),
+        "cpu_count": os.cpu_count(),
+    }
+    # fidelity of the reduced model
+    L = spec.length
+    n_static = 3 if quick else 20
+    t0 = time.perf_counter()
+    st = fidelity.static_errors(spec, fidelity.random_tensions(spec, n_static, seed=0))
+    fid = {
+        "static_commands": n_static,
+        "static_max_mm": 1e3 * float(st.max()),
+        "static_max_pct_L": 100 * float(st.max()) / L,
+        "static_mean_mm": 1e3 * float(st.mean()),
+    }
+    if not quick:
+        for kind in ("smooth", "steps"):
+            e = fidelity.trajectory_errors(spec, kind)
+            fid[f"{kind}_max_mm"] = 1e3 * float(e.max())
+            fid[f"{kind}_max_pct_L"] = 100 * float(e.max()) / L
+            fid[f"{kind}_mean_mm"] = 1e3 * float(e.mean())
+            if kind == "steps":
+                fid["steps_held_max_mm"] = 1e3 * float(e[24::25].max())
+    fid["seconds"] = time.perf_counter() - t0
+    doc["fidelity"] = fid
+    doc["load_average_end"] = list(os.getloadavg())
+    return doc
+
+
+def bench_envs_text(doc: dict) -> str:
+    rows = [
+        (
+            v["variant"],
+            v["env_steps_per_s"],
+            v["raw_mj_steps_per_s"],
+            v["mj_steps_per_env_step"],
+            v["env_step_cost_in_raw_mj_steps"],
+        )
+        for v in doc["variants"]
+    ]
+    la = doc["load_average"]
+    out = [
+        format_table(
+            ["variant", "env steps/s", "raw mj_step/s", "mj_steps per env step", "cost (mj_steps)"],
+            rows,
+            title=(
+                f"bench envs: {ENV_ID}, soft_helical reduced model (median of {doc['repeats']} "
+                f"paired runs; load average {la[0]:.2f}; goal >= 1000 env steps/s)"
+            ),
+        )
+    ]
+    fp = doc["full_preset"]
+    out.append(
+        f"full preset (nv = {fp['nv']}): {fp['raw_mj_steps_per_s']:.0f} raw mj_step/s, at most "
+        f"{fp['env_steps_per_s_upper_bound_at_50hz']:.0f} env steps/s at 50 Hz; reduced model "
+        f"{fp['reduced_raw_mj_steps_per_s']:.0f} raw mj_step/s in the same run"
+    )
+    v = doc["vector_async"]
+    out.append(
+        f"gymnasium.vector async, {v['num_envs']} envs on {v['cpu_count']} cores: "
+        f"{v['env_steps_per_s']:.0f} env steps/s, {v['speedup']:.2f}x one env in-process"
+    )
+    f = doc["fidelity"]
+    lines = [
+        f"fidelity (reduced vs full preset): static shapes on {f['static_commands']} random "
+        f"commands max {f['static_max_mm']:.3f} mm ({f['static_max_pct_L']:.2f} % of L; goal 0.5 %)"
+    ]
+    for kind in ("smooth", "steps"):
+        if f"{kind}_max_mm" in f:
+            lines.append(
+                f"  5 s '{kind}' command sequence: tip max {f[f'{kind}_max_mm']:.2f} mm "
+                f"({f[f'{kind}_max_pct_L']:.2f} % of L; goal 1 %), "
+                f"mean {f[f'{kind}_mean_mm']:.2f} mm"
+            )
+    if "steps_held_max_mm" in f:
+        lines.append(
+            f"  'steps', at the end of each 0.5 s hold: max {f['steps_held_max_mm']:.3f} mm"
+        )
+    out.append("\n".join(lines))
+    return "\n\n".join(out)
