@@ -13,6 +13,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "scenario": ("tools.scenario_cmd", "run a shape-sensing scenario and print the paper's tables"),
     "bench": ("tools.bench", "run a benchmark suite and print medians beside their baselines"),
     "export-models": ("tools.export_models", "write the presets' MuJoCo folders (models/<preset>)"),
+    "control": ("tools.control", "closed-loop control of a stringsense env; success and tip error"),
 }
 
 

@@ -1,0 +1,305 @@
+"""``stringsense control``: closed-loop control of an env with an example controller.
+
+Policies:
+
+- ``estimate-rr``: resolved rate on the estimator's model, seeing only what the robot's
+  encoders report (``observation="estimate"``: the modal coefficients c the estimator fits,
+  eq. 16, warm-started each step).  The tip p(c) and the body Jacobian J_xi_c(L) (eq. 20)
+  give dp/dc = R(L) J_v(L); a linear modal-stiffness model gives dc/dtau = -K_c^-1 J_lt^T
+  (K_c = int Phi^T diag(EI, EI, GJ) Phi ds, J_lt the tendon rows of J_lc, eq. 18: pulling a
+  tendon does the work -tau dl).  The step is a damped least-squares solve of
+  dp/da da = gain (p* - p_hat) with a small pull towards the start command in the null space.
+- ``privileged-rr``: the same controller on the true tip (``observation="privileged"``), its
+  Jacobian at the coefficients fitted to the noise-free channels (privileged as well).
+- ``random``: uniform random actions.
+
+It prints the success rate (true tip within 2 mm at the episode's end), the final and mean
+true tip errors, with a progress bar; ``--save run.rrd`` records the episodes with rerun;
+``--table`` runs the disturbance/noise study.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+
+import gymnasium as gym
+import numpy as np
+
+import envs  # noqa: F401  (registers the ids)
+
+from .output import emit, format_table
+
+POLICIES = ("estimate-rr", "privileged-rr", "random")
+
+
+class ResolvedRate:
+    """Resolved-rate tip control in normalised tension commands (tension mode only)."""
+
+    def __init__(
+        self,
+        task,
+        gain: float = 0.5,
+        damping: float = 1e-4,
+        max_step: float = 0.2,
+        null_gain: float = 0.05,
+    ):
+        if task.actions.mode != "tension":
+            raise ValueError(
+                "policy: resolved rate needs a tension-mode robot (soft_helical, planar)"
+            )
+        self.task = task
+        self.model = task.sensing
+        self.gain, self.damping, self.max_step = gain, damping, max_step
+        self.null_gain = null_gain
+        spec = task.spec
+        names = [ch.name for ch in spec.channels()]
+        self.tendon_rows = np.array([names.index(t) for t in task.actions.names])
+        self.L = spec.length
+        # modal stiffness K_c = int_0^L Phi^T diag(EI, EI, GJ) Phi ds (Gauss-Legendre per
+        # subsegment between the basis' jumps, where Phi steps)
+        knots = np.unique(np.concatenate([[0.0], spec.disk_positions, [spec.length]]))
+        x, w = np.polynomial.legendre.leggauss(6)
+        s = (knots[:-1, None] + (knots[1:] - knots[:-1])[:, None] * (x + 1) / 2).ravel()
+        ws = ((knots[1:] - knots[:-1])[:, None] * w / 2).ravel()
+        Phi = self.model.basis.phi(s)  # (q, 3, m)
+        k = np.array([spec.bending_rigidity, spec.bending_rigidity, spec.torsional_rigidity])
+        self.Kc = np.einsum("q,qim,i,qin->mn", ws, Phi, k, Phi)
+        self.scale = task.actions.scale / 2.0  # N per unit of normalised action
+
+    def jacobian(self, c: np.ndarray) -> np.ndarray:
+        """(3, k) d tip / d normalised action at c, m."""
+        T = self.model.frames(c, np.array([self.L]))[0]
+        Jb = self.model.body_jacobian(c, self.L)  # (6, m), [omega; v] in T(L)
+        dp_dc = T[:3, :3] @ Jb[3:]
+        Jl = self.model.measurement_jacobian(c)[self.tendon_rows]  # (k, m)
+        dc_dtau = -np.linalg.solve(self.Kc, Jl.T)  # (m, k)
+        return dp_dc @ dc_dtau * self.scale
+
+    def tip(self, c: np.ndarray) -> np.ndarray:
+        return self.model.frames(c, np.array([self.L]))[0, :3, 3]
+
+    def action(self, c, tip, target, a_prev, a_rest) -> np.ndarray:
+        """The next normalised command: a damped least-squares step towards the target with
+        the actuators at a limit (pushed further into it) taken out of the solve, so the
+        others take over (an active set over the box [-1, 1]^k)."""
+        J = self.jacobian(c)
+        e = self.gain * (np.asarray(target) - np.asarray(tip))
+        k = len(a_prev)
+        free = np.ones(k, dtype=bool)
+        da = np.zeros(k)
+        for _ in range(k):
+            Jf = J[:, free]
+            JJt = Jf @ Jf.T
+            mu = self.damping * np.trace(JJt) / 3 + 1e-12
+            Jp = Jf.T @ np.linalg.inv(JJt + mu * np.eye(3))
+            null = np.eye(free.sum()) - Jp @ Jf
+            d = Jp @ e + self.null_gain * null @ (a_rest - a_prev)[free]
+            da[:] = 0.0
+            da[free] = d
+            out = free & (
+                ((a_prev >= 1.0 - 1e-9) & (da > 0)) | ((a_prev <= -1.0 + 1e-9) & (da < 0))
+            )
+            if not out.any():
+                break
+            free &= ~out
+            if not free.any():
+                break
+        big = np.max(np.abs(da))
+        if big > self.max_step:
+            da *= self.max_step / big
+        return np.clip(a_prev + da, -1.0, 1.0)
+
+
+def _blocks(env) -> dict[str, slice]:
+    out, i = {}, 0
+    for g in env.unwrapped.task.groups():
+        out[g.name] = slice(i, i + g.size)
+        i += g.size
+    return out
+
+
+def make_env(env_id: str, policy: str, **options):
+    if policy not in POLICIES:
+        raise ValueError(f"policy: must be one of {list(POLICIES)}, got {policy!r}")
+    if env_id not in envs.ENV_IDS or "Goal" in env_id or "ShapeTrack" in env_id:
+        if policy != "random":
+            raise ValueError(
+                f"env: the resolved-rate policies control stringsense/TipReach-v0, got {env_id!r}"
+            )
+    obs = {"estimate-rr": "estimate", "privileged-rr": "privileged"}.get(policy, "sensors")
+    options.setdefault("observation", obs)
+    return gym.make(env_id, **options)
+
+
+def run_episode(env, policy: str, seed: int, controller: ResolvedRate | None, recorder=None):
+    """One episode; returns (final true tip error, mean true tip error, clipped steps)."""
+    o, info = env.reset(seed=seed)
+    u = env.unwrapped
+    blocks = _blocks(env) if not isinstance(o, dict) else {}
+    a = np.asarray(o[blocks["command"]]) if blocks else np.zeros(env.action_space.shape)
+    a_rest = np.zeros_like(a)  # the null-space motion keeps tensions mid-range
+    errs = []
+    rng = np.random.default_rng(seed)
+    if recorder is not None:
+        recorder.start(u, seed)
+        recorder.log(u, info)
+    while True:
+        if policy == "random":
+            a = rng.uniform(-1, 1, env.action_space.shape)
+        else:
+            target = o[blocks["target"]]
+            if policy == "estimate-rr":
+                c = o[blocks["coefficients"]]
+                tip = controller.tip(c)
+            else:
+                tip = o[blocks["disk_positions"]][-3:]
+                c = u.task.sensing.solve(u.physics.true_channels(), c0=u.task._c).c
+                u.task._c = c
+            a = controller.action(c, tip, target, a, a_rest)
+        o, _r, term, trunc, info = env.step(a.astype(np.float32))
+        errs.append(info["tip_error"])
+        if recorder is not None:
+            recorder.log(u, info)
+        if term or trunc:
+            break
+    return float(errs[-1]), float(np.mean(errs)), int(info["clipped_steps"]), info["failure"]
+
+
+def evaluate(
+    env_id: str,
+    policy: str,
+    episodes: int,
+    seed: int = 0,
+    progress: bool = True,
+    recorder=None,
+    **options,
+) -> dict:
+    """Run ``episodes`` seeded episodes (seeds seed .. seed + episodes - 1)."""
+    env = make_env(env_id, policy, **options)
+    ctrl = None if policy == "random" else ResolvedRate(env.unwrapped.task)
+    radius = env.unwrapped.task.success_radius
+    final, mean, failures = [], [], []
+    it = range(seed, seed + episodes)
+    if progress:
+        from tqdm import tqdm
+
+        it = tqdm(it, desc=f"{policy} on {env_id}", unit="episode", file=sys.stderr)
+    for s in it:
+        f, m, _clip, fail = run_episode(env, policy, s, ctrl, recorder)
+        final.append(f)
+        mean.append(m)
+        if fail:
+            failures.append({"seed": s, "failure": fail})
+    env.close()
+    final, mean = np.array(final), np.array(mean)
+    return {
+        "env": env_id,
+        "policy": policy,
+        "episodes": episodes,
+        "options": {k: v for k, v in options.items() if k != "preset" or isinstance(v, str)},
+        "success_radius_m": radius,
+        "success_rate": float(np.mean(final <= radius)),
+        "final_error_mm_mean": 1e3 * float(final.mean()),
+        "final_error_mm_max": 1e3 * float(final.max()),
+        "final_error_mm_median": 1e3 * float(np.median(final)),
+        "mean_error_mm": 1e3 * float(mean.mean()),
+        "failures": failures,
+    }
+
+
+def study(env_id: str, episodes: int, seed: int = 0, progress: bool = True) -> list[dict]:
+    """Success and error against disturbance and noise; privileged-rr as the reference."""
+    rows = []
+    cases = [("privileged-rr", 0.0, None)]
+    cases += [("estimate-rr", d, None) for d in (0.0, 2.0, 5.0)]
+    cases += [("estimate-rr", 0.0, n) for n in (0.0, 3e-5, 1e-4)]
+    cases += [("privileged-rr", 5.0, None)]
+    for pol, dist, noise in cases:
+        r = evaluate(env_id, pol, episodes, seed, progress, disturbance=dist, noise=noise)
+        r["disturbance_N"], r["noise_m"] = dist, noise
+        rows.append(r)
+    return rows
+
+
+def _text(doc: dict) -> str:
+    if "study" in doc:
+        rows = [
+            (
+                r["policy"],
+                r["disturbance_N"],
+                "spec (10 um)" if r["noise_m"] is None else f"{1e6 * r['noise_m']:g} um",
+                f"{100 * r['success_rate']:.0f} %",
+                r["final_error_mm_mean"],
+                r["final_error_mm_max"],
+                r["mean_error_mm"],
+            )
+            for r in doc["study"]
+        ]
+        return format_table(
+            ["policy", "disturbance (N)", "noise", "success", "final mm", "final max", "mean mm"],
+            rows,
+            title=f"control study on {doc['env']}, {doc['episodes']} seeded episodes per row",
+        )
+    r = doc
+    lines = [
+        f"{r['policy']} on {r['env']}: {r['episodes']} episodes",
+        f"success (true tip within {1e3 * r['success_radius_m']:g} mm at the end): "
+        f"{100 * r['success_rate']:.0f} %",
+        f"final tip error: mean {r['final_error_mm_mean']:.3g} mm, median "
+        f"{r['final_error_mm_median']:.3g} mm, max {r['final_error_mm_max']:.3g} mm",
+        f"mean tip error over the episode: {r['mean_error_mm']:.3g} mm",
+    ]
+    if r["failures"]:
+        lines.append(f"physics failures (truncated): {r['failures']}")
+    return "\n".join(lines)
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--env", default="stringsense/TipReach-v0", help="registered env id")
+    p.add_argument("--policy", default="estimate-rr", choices=POLICIES, help="controller")
+    p.add_argument("--episodes", type=int, default=10, help="seeded episodes")
+    p.add_argument("--seed", type=int, default=0, help="first episode seed")
+    p.add_argument("--disturbance", type=float, default=None, help="largest tip force, N")
+    p.add_argument("--noise", type=float, default=None, help="encoder noise std, m")
+    p.add_argument("--dynamics", default="dynamic", choices=("dynamic", "quasistatic"))
+    p.add_argument("--save", default=None, help="write a rerun recording (.rrd)")
+    p.add_argument("--table", action="store_true", help="the disturbance/noise study")
+    p.add_argument("--json", action="store_true", help="print one JSON document")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+
+def run(args: argparse.Namespace) -> int:
+    if args.episodes < 1:
+        raise ValueError(f"--episodes: must be >= 1, got {args.episodes}")
+    progress = not args.no_progress
+    if args.table:
+        doc = {
+            "env": args.env,
+            "episodes": args.episodes,
+            "study": study(args.env, args.episodes, args.seed, progress),
+        }
+        emit(doc, _text(doc), args.json)
+        return 0
+    options = {"dynamics": args.dynamics}
+    if args.disturbance is not None:
+        options["disturbance"] = args.disturbance
+    if args.noise is not None:
+        options["noise"] = args.noise
+    recorder = None
+    if args.save:
+        from .env_recording import EnvRecorder
+
+        recorder = EnvRecorder(args.save)
+    try:
+        doc = evaluate(
+            args.env, args.policy, args.episodes, args.seed, progress, recorder, **options
+        )
+    finally:
+        if recorder is not None:
+            recorder.close()
+    if recorder is not None:
+        doc["recording"] = str(recorder.path)
+    emit(doc, _text(doc), args.json)
+    return 0 if math.isfinite(doc["final_error_mm_mean"]) else 1
