@@ -27,9 +27,10 @@ import sys
 import gymnasium as gym
 import numpy as np
 
-import envs  # noqa: F401  (registers the ids)
+import envs  # registers the ids
 
 from .output import emit, format_table
+from .recording import EST_RGB, TRUE_RGB, Recorder, slug
 
 POLICIES = ("estimate-rr", "privileged-rr", "random")
 
@@ -112,6 +113,81 @@ class ResolvedRate:
         return np.clip(a_prev + da, -1.0, 1.0)
 
 
+TARGET_RGB = [220, 40, 40]
+
+
+class RerunRecorder(gym.Wrapper):
+    """Records a stringsense env with rerun: the scenario recordings' entities (true disks,
+    backbone and lines, the estimate's disks, backbone and 2-sigma band when the env runs
+    the estimator, the tip load) plus the target, one step of the ``env_step`` timeline per
+    env step (continuing across episodes; ``episode`` is logged beside it).  The ``.rrd`` is
+    written whole on :meth:`close` (tools.recording.Recorder)."""
+
+    def __init__(self, env: gym.Env, path, samples: int = 30):
+        super().__init__(env)
+        self.recorder = Recorder(path, "env", samples=samples)
+        self.path = self.recorder.path
+        self._static = False
+        self._step = 0
+        self._episode = -1
+
+    def reset(self, **kwargs):
+        obs, info = self.env.reset(**kwargs)
+        self._episode += 1
+        self._log(info, 0.0)
+        return obs, info
+
+    def step(self, action):
+        obs, reward, term, trunc, info = self.env.step(action)
+        self._log(info, reward)
+        return obs, reward, term, trunc, info
+
+    def _log(self, info: dict, reward: float) -> None:
+        import rerun as rr
+
+        u = self.env.unwrapped
+        robot, task, rec = u.physics.robot, u.task, self.recorder.rec
+        R = self.recorder
+        if not self._static:
+            R.static(robot, task.sensing)
+            self._static = True
+        rr.set_time("env_step", sequence=self._step, recording=rec)
+        self._step += 1
+        R._log_disks("world/true/disks", robot.disk_poses(), TRUE_RGB)
+        R._log_backbone("world/true/backbone", robot.backbone_points(R._s), TRUE_RGB)
+        R._log_lines(robot)
+        R._log_loads(robot)
+        c = task._c
+        if task.needs_estimate and c is not None:
+            m = task.sensing
+            R._log_disks("world/estimate/strings/disks", m.frames(c, task.disk_s), EST_RGB)
+            R._log_backbone("world/estimate/strings/backbone", m.frames(c, R._s)[:, :3, 3], EST_RGB)
+            cov = m.position_covariance(c, R._s[1:], task.sigma)
+            sd = np.sqrt(np.clip(np.linalg.eigvalsh(cov)[:, -1], 0, None))
+            P = m.frames(c, R._s[1:])[:, :3, 3]
+            rr.log(
+                "world/estimate/uncertainty",
+                rr.Points3D(P, radii=2 * sd, colors=[[*EST_RGB, 60]]),
+                recording=rec,
+            )
+            rr.log(
+                "errors/position/estimate/end_disk",
+                rr.Scalars(1e3 * info["estimation_error"]),
+                recording=rec,
+            )
+        target = np.reshape(info["target"], (-1, 3))
+        rr.log("world/target", rr.Points3D(target, radii=0.004, colors=[TARGET_RGB]), recording=rec)
+        rr.log("errors/position/target/tip", rr.Scalars(1e3 * info["tip_error"]), recording=rec)
+        rr.log("reward", rr.Scalars(float(reward)), recording=rec)
+        rr.log("episode", rr.Scalars(float(self._episode)), recording=rec)
+        for name, v in info["reward_terms"].items():
+            rr.log(f"reward_terms/{slug(name)}", rr.Scalars(float(v)), recording=rec)
+
+    def close(self):
+        super().close()
+        self.recorder.close()
+
+
 def _blocks(env) -> dict[str, slice]:
     out, i = {}, 0
     for g in env.unwrapped.task.groups():
@@ -133,7 +209,7 @@ def make_env(env_id: str, policy: str, **options):
     return gym.make(env_id, **options)
 
 
-def run_episode(env, policy: str, seed: int, controller: ResolvedRate | None, recorder=None):
+def run_episode(env, policy: str, seed: int, controller: ResolvedRate | None):
     """One episode; returns (final true tip error, mean true tip error, clipped steps)."""
     o, info = env.reset(seed=seed)
     u = env.unwrapped
@@ -142,9 +218,6 @@ def run_episode(env, policy: str, seed: int, controller: ResolvedRate | None, re
     a_rest = np.zeros_like(a)  # the null-space motion keeps tensions mid-range
     errs = []
     rng = np.random.default_rng(seed)
-    if recorder is not None:
-        recorder.start(u, seed)
-        recorder.log(u, info)
     while True:
         if policy == "random":
             a = rng.uniform(-1, 1, env.action_space.shape)
@@ -160,8 +233,6 @@ def run_episode(env, policy: str, seed: int, controller: ResolvedRate | None, re
             a = controller.action(c, tip, target, a, a_rest)
         o, _r, term, trunc, info = env.step(a.astype(np.float32))
         errs.append(info["tip_error"])
-        if recorder is not None:
-            recorder.log(u, info)
         if term or trunc:
             break
     return float(errs[-1]), float(np.mean(errs)), int(info["clipped_steps"]), info["failure"]
@@ -173,11 +244,14 @@ def evaluate(
     episodes: int,
     seed: int = 0,
     progress: bool = True,
-    recorder=None,
+    save=None,
     **options,
 ) -> dict:
-    """Run ``episodes`` seeded episodes (seeds seed .. seed + episodes - 1)."""
+    """Run ``episodes`` seeded episodes (seeds seed .. seed + episodes - 1); ``save``: write
+    a rerun recording of them there."""
     env = make_env(env_id, policy, **options)
+    if save is not None:
+        env = RerunRecorder(env, save)
     ctrl = None if policy == "random" else ResolvedRate(env.unwrapped.task)
     radius = env.unwrapped.task.success_radius
     final, mean, failures = [], [], []
@@ -187,13 +261,14 @@ def evaluate(
 
         it = tqdm(it, desc=f"{policy} on {env_id}", unit="episode", file=sys.stderr)
     for s in it:
-        f, m, _clip, fail = run_episode(env, policy, s, ctrl, recorder)
+        f, m, _clip, fail = run_episode(env, policy, s, ctrl)
         final.append(f)
         mean.append(m)
         if fail:
             failures.append({"seed": s, "failure": fail})
     env.close()
     final, mean = np.array(final), np.array(mean)
+    extra = {"recording": str(env.path)} if save is not None else {}
     return {
         "env": env_id,
         "policy": policy,
@@ -206,6 +281,7 @@ def evaluate(
         "final_error_mm_median": 1e3 * float(np.median(final)),
         "mean_error_mm": 1e3 * float(mean.mean()),
         "failures": failures,
+        **extra,
     }
 
 
@@ -253,6 +329,8 @@ def _text(doc: dict) -> str:
     ]
     if r["failures"]:
         lines.append(f"physics failures (truncated): {r['failures']}")
+    if "recording" in r:
+        lines.append(f"recording: {r['recording']}  (rerun {r['recording']})")
     return "\n".join(lines)
 
 
@@ -287,19 +365,6 @@ def run(args: argparse.Namespace) -> int:
         options["disturbance"] = args.disturbance
     if args.noise is not None:
         options["noise"] = args.noise
-    recorder = None
-    if args.save:
-        from .env_recording import EnvRecorder
-
-        recorder = EnvRecorder(args.save)
-    try:
-        doc = evaluate(
-            args.env, args.policy, args.episodes, args.seed, progress, recorder, **options
-        )
-    finally:
-        if recorder is not None:
-            recorder.close()
-    if recorder is not None:
-        doc["recording"] = str(recorder.path)
+    doc = evaluate(args.env, args.policy, args.episodes, args.seed, progress, args.save, **options)
     emit(doc, _text(doc), args.json)
     return 0 if math.isfinite(doc["final_error_mm_mean"]) else 1
