@@ -339,9 +339,18 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--policy", default="estimate-rr", choices=POLICIES, help="controller")
     p.add_argument("--episodes", type=int, default=10, help="seeded episodes")
     p.add_argument("--seed", type=int, default=0, help="first episode seed")
-    p.add_argument("--disturbance", type=float, default=None, help="largest tip force, N")
-    p.add_argument("--noise", type=float, default=None, help="encoder noise std, m")
-    p.add_argument("--dynamics", default="dynamic", choices=("dynamic", "quasistatic"))
+    p.add_argument(
+        "--disturbance",
+        type=float,
+        default=None,
+        help="largest random tip force, N (None: the env's 2 N)",
+    )
+    p.add_argument(
+        "--noise", type=float, default=None, help="encoder noise std, m (None: the spec's)"
+    )
+    p.add_argument(
+        "--dynamics", default="dynamic", choices=("dynamic", "quasistatic"), help="env dynamics"
+    )
     p.add_argument("--save", default=None, help="write a rerun recording (.rrd)")
     p.add_argument("--table", action="store_true", help="the disturbance/noise study")
     p.add_argument("--json", action="store_true", help="print one JSON document")
