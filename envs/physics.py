@@ -149,18 +149,18 @@ class RobotPhysics(engine.Physics):
             d.time = t + nstep * m.opt.timestep
             return
         num = d.warning.number  # a live view of MuJoCo's warning counters
+        count = int(num.sum())
         for _ in range(int(nstep)):
             # MuJoCo's ball spring is isotropic; the torsion difference (GJ - EI)/h comes from
             # the robot (VirtualRobot.step does the same, with per-call overheads we avoid)
             if self._has_ball:
                 d.qfrc_applied[:] = self.torsion_correction(d.qpos)
             t = d.time
-            before = int(num.sum())
             mujoco.mj_step(m, d)
             # on divergence MuJoCo resets mjData (time back to 0, counters zeroed) and counts
             # the warning, then carries on: a changed count catches a divergence at t = 0, the
             # time going back one after a previous divergence (when the count can repeat)
-            if not d.time > t or int(num.sum()) != before:
+            if not d.time > t or int(num.sum()) != count:
                 names = [mujoco.mjtWarning(i).name for i in np.flatnonzero(num)]
                 self.failure = (
                     f"simulation diverged at t = {t:.4g} s (MuJoCo warnings {names}; it reset "
@@ -236,6 +236,12 @@ class RobotPhysics(engine.Physics):
     def true_channels(self) -> np.ndarray:
         """The channels without encoder effects (m)."""
         return self.robot.true_channels()
+
+    def set_tensions(self, tensions: np.ndarray) -> None:
+        """Tendon tensions (N) in ``robot.tendon_names`` order, already within [0, max]:
+        straight into ctrl (VirtualRobot.actuate checks each value by name, which costs
+        as much as a MuJoCo step here; the task clips before calling this)."""
+        self.robot.data.ctrl[self._tension_ids] = tensions
 
     def tensions(self) -> np.ndarray:
         """Commanded tendon tensions (N), tension mode; empty otherwise."""

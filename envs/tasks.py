@@ -73,7 +73,7 @@ class ActionMap:
     def apply(self, physics: RobotPhysics, a: np.ndarray) -> None:
         cmd = self.commands(a)
         if self.mode == "tension":
-            physics.robot.actuate(tensions=np.clip(cmd, 0.0, self.scale))
+            physics.set_tensions(np.clip(cmd, 0.0, self.scale))
         else:
             physics.robot.actuate(capstan_angles=np.clip(cmd, -self.scale, self.scale))
 
