@@ -4,6 +4,7 @@ dm_control twins in :mod:`envs.dm`).  Each docstring follows Gymnasium's MuJoCo-
 
 from __future__ import annotations
 
+import os
 from typing import ClassVar
 
 import gymnasium as gym
@@ -13,6 +14,27 @@ from gymnasium import spaces
 
 from .core import build, flatten
 from .tasks import RobotTask, reach_reward
+
+
+def _make_renderer(model: mujoco.MjModel, height: int, width: int) -> mujoco.Renderer:
+    """mujoco.Renderer, headless through EGL when MUJOCO_GL=egl.
+
+    MuJoCo picks its OpenGL backend when it is first imported; ``import envs`` sets
+    MUJOCO_GL=egl on a machine without a display, but if mujoco was imported before (by
+    ``models``, say) it chose GLFW, which fails without a display.  Then the EGL context class
+    is put in for this one construction (mujoco.Renderer looks it up at call time)."""
+    from mujoco.rendering.classic import gl_context
+
+    if os.environ.get("MUJOCO_GL", "").lower() != "egl" or os.environ.get("DISPLAY"):
+        return mujoco.Renderer(model, height, width)
+    from mujoco import egl
+
+    saved = getattr(gl_context, "GLContext", None)
+    gl_context.GLContext = egl.GLContext
+    try:
+        return mujoco.Renderer(model, height, width)
+    finally:
+        gl_context.GLContext = saved
 
 
 class StringSenseEnv(gym.Env):
@@ -102,7 +124,7 @@ class StringSenseEnv(gym.Env):
             return None
         if self._renderer is None:
             h, w = self._size
-            self._renderer = mujoco.Renderer(self.physics.robot.model, h, w)
+            self._renderer = _make_renderer(self.physics.robot.model, h, w)
             cam = mujoco.MjvCamera()
             L = self.task.spec.length
             cam.lookat[:] = [0.0, 0.0, 0.5 * L]

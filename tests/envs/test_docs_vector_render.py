@@ -148,3 +148,23 @@ def test_physics_readouts_in_base_frame():
     np.testing.assert_allclose(np.linalg.norm(q, axis=1), 1.0)
     assert p.channels().shape == (env.task.sensing.n_channels,)
     assert p.capstan_angles().shape == (2,) and p.tensions().shape == (0,)
+
+
+def test_render_headless_when_mujoco_was_imported_first():
+    """mujoco picks its GL backend on import; envs still renders through EGL afterwards."""
+    import os
+    import subprocess
+    import sys
+
+    code = (
+        "import mujoco, gymnasium as gym, envs\n"
+        "e = gym.make('stringsense/TipReach-v0', render_mode='rgb_array', width=32, height=32)\n"
+        "e.reset(seed=0)\n"
+        "print(e.render().shape)\n"
+    )
+    env = {k: v for k, v in os.environ.items() if k not in ("MUJOCO_GL", "DISPLAY")}
+    out = subprocess.run(
+        [sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=300
+    )
+    assert out.returncode == 0, out.stderr[-2000:]
+    assert out.stdout.strip() == "(32, 32, 3)"
