@@ -147,6 +147,37 @@ def bench_envs(repeats: int = 7, quick: bool = False) -> dict:
                 fid["steps_held_max_mm"] = 1e3 * float(e[24::25].max())
     fid["seconds"] = time.perf_counter() - t0
     doc["fidelity"] = fid
+    # issue 11's goals, as plain dicts (tools.bench turns them into Goal rows)
+    goals = [
+        {
+            "name": "TipReach-v0 env steps/s, defaults",
+            "value": doc["variants"][0]["env_steps_per_s"],
+            "target": 1000.0,
+            "op": ">=",
+            "unit": "/s",
+            "kind": "absolute",
+        },
+        {
+            "name": "reduced model: static shapes, max disk error",
+            "value": fid["static_max_pct_L"],
+            "target": 0.5,
+            "op": "<=",
+            "unit": "% of L",
+            "kind": "accuracy",
+        },
+    ]
+    if "smooth_max_pct_L" in fid:
+        goals.append(
+            {
+                "name": "reduced model: 5 s smooth command sequence, max tip error",
+                "value": fid["smooth_max_pct_L"],
+                "target": 1.0,
+                "op": "<=",
+                "unit": "% of L",
+                "kind": "accuracy",
+            }
+        )
+    doc["goals"] = goals
     doc["load_average_end"] = list(os.getloadavg())
     return doc
 

@@ -19,6 +19,11 @@ def test_bench_envs_quick(capsys):
         assert v["mj_steps_per_env_step"] == 4 and v["nv"] == 60 and v["timestep_s"] == 0.005
     assert doc["full_preset"]["nv"] == 150
     assert doc["vector_async"]["num_envs"] == 2 and doc["vector_async"]["speedup"] > 0
+    names = [g["name"] for g in doc["goals"]]
+    assert (
+        names[0].startswith("TipReach-v0 env steps/s") and len(names) == 2
+    )  # quick: no trajectories
+    assert all({"value", "target", "op", "unit", "kind"} <= set(g) for g in doc["goals"])
     f = doc["fidelity"]
     assert f["static_commands"] == 3 and 0 < f["static_max_pct_L"] <= 0.5
     text = bench_envs_text(doc)
