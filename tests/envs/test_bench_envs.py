@@ -33,7 +33,10 @@ def test_bench_envs_quick(capsys):
 def test_bench_envs_is_a_cli_suite(capsys, monkeypatch):
     import tools.bench_envs as be
 
-    monkeypatch.setattr(be, "bench_envs", lambda repeats, quick: {"suite": "envs", "stub": 1})
+    goal = {"name": "g", "value": 1.0, "target": 0.0, "op": ">=", "unit": "", "kind": "ratio"}
+    stub = {"suite": "envs", "stub": 1, "goals": [goal]}
+    monkeypatch.setattr(be, "bench_envs", lambda repeats, quick: dict(stub))
     monkeypatch.setattr(be, "bench_envs_text", lambda doc: "stub")
     assert main(["bench", "envs", "--json"]) == 0
-    assert json.loads(capsys.readouterr().out) == {"suite": "envs", "stub": 1}
+    out = json.loads(capsys.readouterr().out)
+    assert out["suite"] == "envs" and out["stub"] == 1
