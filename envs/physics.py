@@ -84,6 +84,7 @@ class RobotPhysics(engine.Physics):
         self._start_qpos = robot.data.qpos.copy()
         self._start_ctrl = robot.data.ctrl.copy()
         self._start_caps = robot.capstan_angles.copy()
+        self._start_settled = getattr(robot, "_settled", None)
         ball = np.flatnonzero(m.jnt_type == mujoco.mjtJoint.mjJNT_BALL)
         self._has_ball = ball.size > 0
         self._ball_q = (m.jnt_qposadr[ball][:, None] + np.arange(4)).astype(int)
@@ -100,6 +101,10 @@ class RobotPhysics(engine.Physics):
         self._start_qpos = self.robot.data.qpos.copy()
         self._start_ctrl = self.robot.data.ctrl.copy()
         self._start_caps = self.robot.capstan_angles.copy()
+        # a VirtualRobot that remembers its last equilibrium (and Newton's tangent there) for
+        # the next settle: keep the start state's memory, so that every episode's settles
+        # start from the same memory and reset(seed) gives the same episode bit for bit
+        self._start_settled = getattr(self.robot, "_settled", None)
 
     def reset(self, keyframe_id=None) -> None:
         d = self.robot.data
@@ -107,6 +112,8 @@ class RobotPhysics(engine.Physics):
         d.qpos[:] = self._start_qpos
         d.ctrl[:] = self._start_ctrl
         self.robot.capstan_angles = self._start_caps.copy()
+        if hasattr(self.robot, "_settled"):
+            self.robot._settled = self._start_settled
         self.failure = ""
         self.set_tip_wrench(np.zeros(6))
 
