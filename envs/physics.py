@@ -26,6 +26,11 @@ from dm_control.mujoco.wrapper import core
 
 from models import RobotSpec, SettleError, VirtualRobot
 
+# Importing dm_control routes MuJoCo's warnings to absl logging for the whole process; hand
+# them back to MuJoCo (which prints them and appends them to its log file, whose location the
+# project configures): the envs detect divergence from the state, not from the messages.
+mujoco.set_mju_user_warning(None)
+
 MODELS = ("reduced", "full")
 DYNAMICS = ("dynamic", "quasistatic")
 
