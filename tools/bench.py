@@ -725,6 +725,18 @@ def _runner_text(doc: dict) -> str:
     )
 
 
+def _bench_envs(**kwargs) -> dict:  # imported on use: the envs suite needs gymnasium
+    from .bench_envs import bench_envs
+
+    return bench_envs(**kwargs)
+
+
+def _envs_text(doc: dict) -> str:
+    from .bench_envs import bench_envs_text
+
+    return bench_envs_text(doc)
+
+
 def bench_design(repeats: int = 7, quick: bool = False) -> dict:
     """Section VI's noise sweep (20,000 designs, 32 configurations, 3 target disks): the whole
     sweep timed once, and designs/s of the fast path against a SensingModel per design, paired
@@ -801,6 +813,7 @@ SUITES: dict[str, Suite] = {
     "models": Suite(bench_models, _models_text),
     "runner": Suite(bench_runner, _runner_text),
     "design": Suite(bench_design, _design_text),
+    "envs": Suite(_bench_envs, _envs_text),
 }
 
 

@@ -29,6 +29,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
         "write the presets' (or a TOML robot's) MuJoCo folders (models/<preset>)",
     ),
     "render": ("tools.render", "render a preset or a TOML robot to a PNG (headless, offscreen)"),
+    "control": ("tools.control", "closed-loop control of a stringsense env; success and tip error"),
 }
 
 
