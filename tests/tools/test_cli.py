@@ -80,7 +80,7 @@ def test_readme_examples_run(tmp_path, monkeypatch):
     text = (pathlib.Path(__file__).resolve().parents[2] / "README.md").read_text()
     blocks = re.findall(r"```python\n(.*?)```", text, re.S)
     toml = re.findall(r"```toml\n(.*?)```", text, re.S)
-    assert len(blocks) == 3 and len(toml) == 2
+    assert len(blocks) == 4 and len(toml) == 2
     ns: dict = {}
     exec(blocks[0], ns)
     assert ns["est"].converged and abs(ns["est"].c - ns["c"]).max() < 1e-9
@@ -95,6 +95,10 @@ def test_readme_examples_run(tmp_path, monkeypatch):
     assert ns["spec"].length == 0.25 and robot.settle().converged
     (tmp_path / "my_run.toml").write_text(toml[1])
     assert main(["scenario", "my_run.toml", "--quiet", "--json", "--out", "o"]) == 0
+    ns = {}
+    exec(blocks[3], ns)  # the environments' example
+    assert ns["env"].observation_space.contains(ns["obs"]) and ns["info"]["tip"].shape == (3,)
+    ns["env"].close()
 
 
 def test_progress_goes_to_stderr_also_with_json(capsys, tmp_path):
