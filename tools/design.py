@@ -50,6 +50,7 @@ from sensing.model import Channel, SensingModel
 
 from .distributed import executor
 from .output import emit, format_table, to_json
+from .runner import apply_step
 
 # The paper's numbers beside ours.  Table III (Section V) and Table V (Section VI): designs
 # optimised for a disk (columns) and their aleph_g(J_lxi(s)) at each disk (rows).
@@ -286,27 +287,6 @@ def sample_workspace(
 
 
 # ----------------------------------------------------------------------------- shapes
-def _apply_step(robot: VirtualRobot, step) -> None:
-    """Commands and loads of one scenario step (as tools.runner applies them)."""
-    spec = robot.spec
-    robot.clear_loads()
-    n = len(spec.disks)
-    if step.tensions is not None:
-        t = np.zeros(len(robot.tendon_names))
-        k = min(len(step.tensions), t.size)
-        t[:k] = step.tensions[:k]
-        robot.actuate(tensions=t)
-    if step.capstan_deg is not None:
-        robot.actuate(capstan_angles=np.radians(step.capstan_deg))
-    if step.base_deg is not None:
-        robot.actuate(base_angle=np.radians(step.base_deg))
-    if any(step.force) or any(step.moment):
-        disk = step.load_disk if step.load_disk and step.load_disk <= n else n
-        robot.apply_load(step.force, step.moment, disk=disk, name="wrench")
-    if step.weight:
-        robot.hang_weight(step.weight, disk=n)
-
-
 @dataclass
 class Shapes:
     """Settled shapes: element boundaries (E + 1,) m, curvature (B, E, 3) 1/m, the target
@@ -336,7 +316,7 @@ def simulate_shapes(
     us, truth, labels, skipped = [], [], [], []
     idx = [k - 1 for k in targets]
     for st in steps:
-        _apply_step(robot, st)
+        apply_step(robot, st)
         try:
             robot.settle()
         except SettleError as exc:

@@ -147,9 +147,14 @@ def apply_step(robot: VirtualRobot, step: Step) -> None:
     robot.clear_loads()
     n = len(spec.disks)
     if step.tensions is not None:
-        t = np.zeros(len(robot.tendon_names))
-        t[: len(step.tensions)] = step.tensions
-        robot.actuate(tensions=t)
+        # one tension per tendon, always (Scenario.validate checks it; never pad with 0 N,
+        # which would drop a tendon below its preload)
+        if len(step.tensions) != len(robot.tendon_names):
+            raise ValueError(
+                f"tensions: {len(step.tensions)} given, the robot has "
+                f"{len(robot.tendon_names)} tendons {robot.tendon_names}"
+            )
+        robot.actuate(tensions=np.asarray(step.tensions, dtype=float))
     if step.capstan_deg is not None:
         robot.actuate(capstan_angles=np.radians(step.capstan_deg))
     if step.base_deg is not None:
