@@ -777,13 +777,35 @@ class RobotSpec(_Spec):
         ``channel_layout(use_strings).sensing_channels``)."""
         return self.channel_layout(use_strings).sensing_channels([ln.name for ln in self.lines])
 
+    def channel_noise(self, use_strings: bool = True) -> np.ndarray | None:
+        """Standard deviation of each channel's reading (n,), m, as ``VirtualRobot.read``
+        models it: Gaussian ``noise`` plus uniform quantisation (step^2 / 12) for strings and
+        tension-mode tendons; the motor encoder's quantisation through eq. 46 for capstans.
+        None when a channel is exact (no noise model to test a residual against)."""
+        enc = self.encoder
+        var = []
+        for ch in self.channel_layout(use_strings).channels:
+            if ch.kind == "capstan":
+                cap = next(c for c in self.actuation.capstans if c.name == ch.name)
+                step = 2 * math.pi / enc.motor_counts if enc.motor_counts else 0.0
+                var.append((float(cap.displacement(step)) * len(cap.haul)) ** 2 / 12)
+            else:
+                var.append(enc.noise**2 + enc.resolution**2 / 12)
+        sd = np.sqrt(np.array(var))
+        return sd if np.all(sd > 0) else None
+
     def sensing_model(self, use_strings: bool = True, basis=None, **kwargs) -> SensingModel:
-        """The estimator's model of this robot (continuous routing, the spec's modal basis)."""
+        """The estimator's model of this robot (continuous routing, the spec's modal basis).
+
+        Where it has more channels than modes, its ``noise`` defaults to the encoders'
+        (:meth:`channel_noise`), so every solve reports the chi-square consistency test of
+        its residual (and a reading the noise cannot explain is not ``converged``)."""
         if basis is None:
             basis = self.basis.make(self.length)
-        return SensingModel(
-            basis, self.sensing_lines(), channels=self.channels(use_strings), **kwargs
-        )
+        chans = self.channels(use_strings)
+        if "noise" not in kwargs and len(chans) > basis.m:
+            kwargs["noise"] = self.channel_noise(use_strings)
+        return SensingModel(basis, self.sensing_lines(), channels=chans, **kwargs)
 
     # ------------------------------------------------------------------ files
     def to_toml(self) -> str:
