@@ -35,3 +35,29 @@ def atomic_write(path: str | os.PathLike, data: bytes | str) -> Path:
             pass
         raise
     return path
+
+
+def check_target(path: str | os.PathLike, field: str) -> Path:
+    """Refuse, before any work is done, an output path that cannot be written as a file: a
+    directory, or a path below an existing file.  The error names ``field`` (the argument)."""
+    path = Path(path)
+    if path.is_dir():
+        raise ValueError(f"{field}: {path} is a directory; give a file name")
+    for parent in path.parents:
+        if parent.exists():
+            if not parent.is_dir():
+                raise ValueError(f"{field}: cannot write {path}: {parent} is not a directory")
+            if not os.access(parent, os.W_OK | os.X_OK):
+                raise ValueError(f"{field}: cannot write {path}: {parent} is not writable")
+            break
+    return path
+
+
+def check_folder(path: str | os.PathLike, field: str) -> Path:
+    """Like :func:`check_target` for an output folder: it may exist (as a folder) or not."""
+    path = Path(path)
+    if path.exists() and not path.is_dir():
+        raise ValueError(f"{field}: {path} exists and is not a directory")
+    if not path.exists():
+        check_target(path, field)
+    return path

@@ -97,6 +97,11 @@ def select_parameters(model: SensingModel, select: Sequence[str] | None = None) 
     params = all_parameters(model)
     if select is None:
         select = [k for k in DEFAULT_KINDS]
+    if isinstance(select, str):  # one name, not its characters
+        raise ValueError(f"params: expected a list of kinds, names or patterns, got {select!r}")
+    bad = [e for e in select if not isinstance(e, str)]
+    if bad:
+        raise ValueError(f"params: entries must be strings (kinds, names, patterns), got {bad}")
     names = []
     for entry in select:
         entry = entry.strip()
@@ -127,10 +132,15 @@ class GeometryLayout:
     """
 
     def __init__(self, model: SensingModel, names: Sequence[str] | None = None) -> None:
+        if not isinstance(model, SensingModel):
+            raise ValueError(f"model: expected a SensingModel, got {type(model).__name__}")
         self.nominal = model
         by_name = {p.name: p for p in all_parameters(model)}
         if names is None:
             names = list(by_name)
+        if isinstance(names, str):  # one name, not its characters
+            raise ValueError(f"names: expected a list of parameter names, got {names!r}")
+        names = list(names)
         unknown = [n for n in names if n not in by_name]
         if unknown:
             raise ValueError(f"params: unknown parameter(s) {unknown}; known: {sorted(by_name)}")
@@ -169,15 +179,22 @@ class GeometryLayout:
             raise ValueError(f"geometry: parameter(s) {unknown} not in this layout")
         g = self.zeros()
         for n, v in values.items():
-            g[idx[n]] = float(v)
-        return g
+            try:
+                g[idx[n]] = float(v)
+            except (TypeError, ValueError):
+                raise ValueError(f"geometry: {n}: offset must be a number, got {v!r}") from None
+        return self._check_g(g)
 
     def _check_g(self, g) -> np.ndarray:
         g = np.asarray(g, dtype=float)
         if g.shape != (len(self.params),):
             raise ValueError(f"g: expected shape ({len(self.params)},), got {g.shape}")
         if not np.all(np.isfinite(g)):
-            raise ValueError("g: geometry offsets must be finite")
+            bad = [p.name for p, v in zip(self.params, g, strict=True) if not np.isfinite(v)]
+            raise ValueError(f"g: geometry offsets must be finite; not finite: {bad}")
+        low = [p.name for p, v in zip(self.params, g, strict=True) if p.kind == "scale" and v <= -1]
+        if low:
+            raise ValueError(f"g: {low}: a relative gain error must be > -1")
         return g
 
     # ------------------------------------------------------------------ perturbed model
@@ -206,9 +223,16 @@ class GeometryLayout:
                     path = ConstantPitch(path.rx + off.get("rx", 0.0), path.ry + off.get("ry", 0.0))
             except ValueError as exc:
                 raise ValueError(f"g: line {_line_label(self.nominal, i)}: {exc}") from None
-            out.append(
-                dataclasses.replace(ln, path=path, anchor=ln.anchor + off.get("anchor", 0.0))
-            )
+            try:
+                ln = dataclasses.replace(ln, path=path, anchor=ln.anchor + off.get("anchor", 0.0))
+            except ValueError as exc:
+                raise ValueError(f"g: line {_line_label(self.nominal, i)}: {exc}") from None
+            if not 0.0 <= ln.anchor <= self.nominal.length:
+                raise ValueError(
+                    f"g: {_line_label(self.nominal, i)}.anchor: the anchor must stay on the "
+                    f"backbone, [0, {self.nominal.length:g}] m, got {ln.anchor:g} m"
+                )
+            out.append(ln)
         return out
 
     def model(self, g) -> SensingModel:

@@ -32,7 +32,7 @@ import scipy.sparse
 from scipy.optimize import least_squares
 from scipy.spatial.transform import Rotation
 
-from models.fileio import atomic_write
+from models.fileio import atomic_write, check_target
 from models.presets import PRESETS, preset
 from models.robot import SettleError, VirtualRobot
 from models.spec import RobotSpec
@@ -91,7 +91,11 @@ def read_data(path: str | Path, channel_names: list[str], position_only: bool) -
     p = Path(path)
     if not p.is_file():
         raise ValueError(f"{p}: data file does not exist")
-    rows = list(csv.reader(io.StringIO(p.read_text())))
+    try:
+        text = p.read_text(encoding="utf-8")
+    except UnicodeDecodeError as exc:
+        raise ValueError(f"data: {p} is not a UTF-8 text (CSV) file ({exc.reason})") from None
+    rows = list(csv.reader(io.StringIO(text)))
     if not rows:
         raise ValueError(f"{p}: empty file; expected a header row and one row per configuration")
     header = [h.strip() for h in rows[0]]
@@ -207,6 +211,14 @@ def simulate(
     disk pose from a tracker with Gaussian noise (per axis, m and rad).  Returns the data and
     the true end-disk poses (4, 4).  Loads (``loads``: keywords of :func:`random_loads`) that
     do not settle are replaced by new draws."""
+    for label, v, unit in (
+        ("tracker_sigma", tracker_sigma, "m"),
+        ("tracker_angle_sigma", tracker_angle_sigma, "rad"),
+    ):
+        if not (math.isfinite(v) and v >= 0):
+            raise ValueError(f"{label}: must be finite and >= 0 {unit}, got {v!r}")
+    if isinstance(n, bool) or not isinstance(n, int) or n < 1:
+        raise ValueError(f"n: the number of configurations must be an integer >= 1, got {n!r}")
     true_spec = perturbed_spec(spec, offsets)
     bias, scale = channel_encoder(spec, offsets)
     robot = VirtualRobot(true_spec, seed=seed)
@@ -698,13 +710,21 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--json", action="store_true", help="print one JSON document instead")
 
 
-def _robot(arg: str) -> RobotSpec:
+def _robot(arg: str, field: str = "robot") -> RobotSpec:
     if arg in PRESETS:
         return preset(arg)
     p = Path(arg)
     if not p.is_file():
-        raise ValueError(f"robot: {arg!r} is neither a preset {sorted(PRESETS)} nor a file")
+        raise ValueError(f"{field}: {arg!r} is neither a preset {sorted(PRESETS)} nor a file")
     return RobotSpec.load(p)
+
+
+def _std(flag: str, value: str, dimension: str) -> float:
+    """A standard deviation from the command line: finite and > 0, named by its flag."""
+    v = parse_quantity(flag, value, dimension)
+    if not (math.isfinite(v) and v > 0):
+        raise ValueError(f"{flag}: a standard deviation must be finite and > 0, got {value!r}")
+    return v
 
 
 def _run_simulate(args) -> int:
@@ -712,23 +732,29 @@ def _run_simulate(args) -> int:
         raise ValueError(f"--out: --simulate writes a .csv data set, got {args.out}")
     if args.configs < 1:
         raise ValueError(f"--configs: must be >= 1, got {args.configs}")
-    spec = _robot(args.simulate)
-    mm = Mismatch.load(args.perturb) if args.perturb else Mismatch()
+    if args.seed < 0:
+        raise ValueError(f"--seed: must be an integer >= 0, got {args.seed}")
+    check_target(args.out, "--out")
+    sigma_p = _std("--tracker-sigma", args.tracker_sigma, "length")
+    sigma_a = _std("--tracker-angle-sigma", args.tracker_angle_sigma, "angle")
+    spec = _robot(args.simulate, "--simulate")
+    mm = Mismatch.load(args.perturb, "--perturb") if args.perturb else Mismatch()
     offsets = mm.offsets(spec)
     data, _ = simulate(
         spec,
         offsets,
         args.configs,
         seed=args.seed,
-        tracker_sigma=parse_quantity("--tracker-sigma", args.tracker_sigma, "length"),
-        tracker_angle_sigma=parse_quantity(
-            "--tracker-angle-sigma", args.tracker_angle_sigma, "angle"
-        ),
+        tracker_sigma=sigma_p,
+        tracker_angle_sigma=sigma_a,
         progress=not args.json,
     )
     if args.position_only:
         data.Q = None
-    atomic_write(args.out, data_csv(data))
+    try:
+        atomic_write(args.out, data_csv(data))
+    except OSError as exc:
+        raise ValueError(f"--out: cannot write {args.out}: {exc.strerror or exc}") from None
     true = {n: v for n, v in offsets.items() if v}
     doc = {"out": str(args.out), "configurations": data.n_configs, "true_offsets": true}
     text = f"wrote {args.out}: {data.n_configs} configurations of {spec.name}\n" + format_table(
@@ -747,32 +773,45 @@ def run(args: argparse.Namespace) -> int:
         )
     if args.out is None or args.out.suffix != ".toml":
         raise ValueError(f"--out: the calibrated robot is a .toml file, got {args.out}")
+    side = sidecar_path(args.out)
+    check_target(args.out, "--out")  # before the fit: a failing write must not waste it
+    check_target(side, "--out (its .calibration.toml sidecar)")
+    sigma_p = _std("--tracker-sigma", args.tracker_sigma, "length")
+    sigma_a = _std("--tracker-angle-sigma", args.tracker_angle_sigma, "angle")
+    sy = None
+    if args.channel_sigma is not None:
+        sy = _std("--channel-sigma", args.channel_sigma, "length")
     spec = _robot(args.robot)
     names = [ch.name for ch in spec.channels()]
     data = read_data(args.data, names, args.position_only)
     if args.position_only:
         data.Q = None
     params = [s for s in args.params.split(",") if s.strip()]
-    sy = None
-    if args.channel_sigma is not None:
-        sy = parse_quantity("--channel-sigma", args.channel_sigma, "length")
+    if not params:
+        raise ValueError(f"--params: selects nothing ({args.params!r}); give kinds or names")
     res = calibrate(
         spec,
         data,
         params=params,
         routing=args.routing,
         sigma_channels=sy,
-        sigma_position=parse_quantity("--tracker-sigma", args.tracker_sigma, "length"),
-        sigma_angle=parse_quantity("--tracker-angle-sigma", args.tracker_angle_sigma, "angle"),
+        sigma_position=sigma_p,
+        sigma_angle=sigma_a,
     )
     cal = perturbed_spec(
         spec, {n: v for n, v in res.offsets().items() if not n.endswith(".anchor")}
     )
     cal = cal.replace(description=(cal.description + " (calibrated)").strip())
-    side = sidecar_path(args.out)
-    text_side = calibration_toml(res)  # formed before anything is written
-    atomic_write(side, text_side)
-    cal.save(args.out)
+    text_side, text_cal = calibration_toml(res), cal.to_toml()  # formed before any write
+    try:
+        atomic_write(args.out, text_cal)
+        try:
+            atomic_write(side, text_side)
+        except BaseException:
+            args.out.unlink(missing_ok=True)  # the pair is written as a unit
+            raise
+    except OSError as exc:
+        raise ValueError(f"--out: cannot write {args.out}: {exc.strerror or exc}") from None
     doc = result_doc(res)
     doc["files"] = [str(args.out), str(side)]
     emit(doc, result_text(res) + f"\n\nwrote {args.out}, {side}", args.json)

@@ -6,6 +6,8 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from models.fileio import check_folder
+from models.spec import RobotSpec
 from models.export import MODELS_DIR, export, export_robot, stale, stale_robot
 from models.presets import PRESETS
 
@@ -39,10 +41,25 @@ def run(args: argparse.Namespace) -> int:
     for r in args.robot or []:
         if r.suffix != ".toml" or not r.exists():
             raise ValueError(f"--robot: a RobotSpec .toml file that exists, got {r}")
+    if args.out is not None:
+        check_folder(args.out, "--out")
     if args.robot:
 
         def out_of(r: Path) -> Path:
             return args.out if args.out is not None else r.parent
+
+        # every robot is read before any folder is written: all or nothing
+        specs = [RobotSpec.load(r) for r in args.robot]
+        seen: dict[tuple[Path, str], Path] = {}
+        for r, spec in zip(args.robot, specs, strict=True):
+            key = (out_of(r).resolve(), spec.name)
+            if key in seen:
+                raise ValueError(
+                    f"--robot: {seen[key]} and {r} are both named {spec.name!r} and would write "
+                    f"the same folder {out_of(r) / spec.name}"
+                )
+            seen[key] = r
+            check_folder(out_of(r) / spec.name, "--out")
 
         if args.check:
             bad = [p for r in args.robot for p in stale_robot(r, out_of(r))]

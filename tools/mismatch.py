@@ -108,18 +108,29 @@ class Mismatch:
                 raise ValueError(f"{label}.random_sign: must be true or false, got {rs!r}")
             if not (math.isfinite(off) and math.isfinite(sig) and sig >= 0):
                 raise ValueError(f"{label}: offset must be finite and sigma finite and >= 0")
+            if kind == "scale" and (off <= -1 or (rs and abs(off) >= 1)):
+                # a relative gain error of -1 or below reads nothing (or negative lengths)
+                raise ValueError(
+                    f"{label}.offset: a gain error must be > -1 (|offset| < 1 with "
+                    f"random_sign), got {off}"
+                )
             kinds.append((kind, KindMismatch(off, rs, sig)))
         return cls(seed, tuple(kinds), where)
 
     @classmethod
-    def load(cls, arg: str | Path) -> Mismatch:
-        """A mismatch file, or the word ``default`` for :data:`DEFAULT_MISMATCH`."""
+    def load(cls, arg: str | Path, field: str = "--mismatch") -> Mismatch:
+        """A mismatch file, or the word ``default`` for :data:`DEFAULT_MISMATCH`; errors
+        name ``field`` (the argument that gave it) or the file."""
         if str(arg) == "default":
             return cls.from_toml(DEFAULT_MISMATCH, "default")
         p = Path(arg)
         if not p.is_file():
-            raise ValueError(f"--mismatch: {p} is not a file (or use 'default')")
-        return cls.from_toml(p.read_text(), p.name)
+            raise ValueError(f"{field}: {p} is not a file (or use 'default')")
+        try:
+            text = p.read_text(encoding="utf-8")
+        except UnicodeDecodeError as exc:
+            raise ValueError(f"{field}: {p.name} is not a UTF-8 TOML file ({exc.reason})") from None
+        return cls.from_toml(text, p.name)
 
     def offsets(self, spec: RobotSpec) -> dict[str, float]:
         """Offsets of every geometry parameter of the spec's estimator model ({name: SI}).
@@ -197,7 +208,9 @@ def mismatched_estimator(
                 f"mismatch: anchor offsets {bad} do not apply to the hole-to-hole model"
             )
         offsets = {n: v for n, v in offsets.items() if not n.endswith(".anchor")}
-    return layout, layout.vector(offsets)
+    g = layout.vector(offsets)
+    layout.model(g)  # builds the perturbed routing now: a radius below 0 is refused by name
+    return layout, g
 
 
 def perturbed_spec(spec: RobotSpec, offsets: dict[str, float]) -> RobotSpec:

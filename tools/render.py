@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import argparse
 import io
+import math
 import os
 from pathlib import Path
 
@@ -16,7 +17,7 @@ os.environ.setdefault("MUJOCO_GL", "egl")  # before mujoco creates a GL context
 
 import numpy as np
 
-from models.fileio import atomic_write
+from models.fileio import atomic_write, check_target
 from models.presets import PRESETS, preset
 from models.spec import RobotSpec
 
@@ -51,6 +52,10 @@ def render_pixels(
     for name, v, hi in (("width", width, 4096), ("height", height, 4096)):
         if not (isinstance(v, int) and 16 <= v <= hi):
             raise ValueError(f"--{name}: an integer in [16, {hi}] pixels, got {v!r}")
+    if not math.isfinite(azimuth):
+        raise ValueError(f"--azimuth: a finite angle in degrees, got {azimuth!r}")
+    if not (math.isfinite(elevation) and -90 <= elevation <= 90):
+        raise ValueError(f"--elevation: an angle in [-90, 90] degrees, got {elevation!r}")
     robot = VirtualRobot(spec)
     settled = False
     if settle:
@@ -83,7 +88,10 @@ def write_png(pixels: np.ndarray, path: str | os.PathLike) -> Path:
         raise RuntimeError("render: needs Pillow; pip install 'stringsense[plot]'") from None
     buf = io.BytesIO()
     Image.fromarray(pixels).save(buf, format="PNG")
-    return atomic_write(path, buf.getvalue())
+    try:
+        return atomic_write(path, buf.getvalue())
+    except OSError as exc:
+        raise ValueError(f"--out: cannot write {path}: {exc.strerror or exc}") from None
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -102,6 +110,7 @@ def run(args: argparse.Namespace) -> int:
     out = args.out or Path(f"{spec.name}.png")
     if out.suffix.lower() != ".png":
         raise ValueError(f"--out: a PNG file name ends in .png, got {out}")
+    check_target(out, "--out")  # before rendering
     pixels, settled = render_pixels(
         spec, args.width, args.height, args.azimuth, args.elevation, not args.no_settle
     )

@@ -8,9 +8,11 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import json
+import math
 import time
 from pathlib import Path
 
+from models.fileio import check_folder, check_target
 from models.presets import PRESETS, preset
 
 from .estimators import scenario_estimators, slug
@@ -118,6 +120,10 @@ def _variants(args) -> tuple[list[tuple[str, object, str | None]], bool]:
         kwargs["strings"] = args.strings
     sweep = args.name == "planar-wrenches" and args.strings is None
     routings = ROUTINGS.get(args.name) if args.routing is None else None
+    if kwargs and (args.name not in SCENARIOS or routings):
+        # a scenario file, or a both-routings scenario, would ignore them silently
+        flags = ", ".join(f"--{k}" for k in sorted(kwargs))
+        raise ValueError(f"{flags}: {args.name} does not take {flags}")
     if sweep:  # Fig. 7: the same wrenches with 1, 2, 3 and 4 strings
         out = [(f"p{p}", get_scenario(args.name, strings=p), None) for p in (1, 2, 3, 4)]
     elif routings:  # the paper's tables compare both optimised routings
@@ -130,6 +136,8 @@ def _variants(args) -> tuple[list[tuple[str, object, str | None]], bool]:
         stem = slug(args.routing) if args.routing else (f"p{args.strings}" if args.strings else "")
         out = [(stem or "results", sc, args.routing)]
     if args.preset is not None:
+        if args.preset not in PRESETS:
+            raise ValueError(f"--preset: unknown {args.preset!r}; valid: {sorted(PRESETS)}")
         spec = preset(args.preset)
         for _, sc, _ in out:
             if spec.actuation.mode != sc.spec.actuation.mode or len(spec.lines) != len(
@@ -219,9 +227,37 @@ def run(args: argparse.Namespace) -> int:
         raise ValueError(f"--limit: must be >= 1, got {args.limit}")
     if args.every < 1:
         raise ValueError(f"--every: must be >= 1, got {args.every}")
+    if args.noise is not None:
+        if not (math.isfinite(args.noise) and args.noise >= 0):
+            raise ValueError(
+                f"--noise: encoder noise std must be finite and >= 0 m, got {args.noise}"
+            )
+        if args.no_noise:
+            raise ValueError("--noise and --no-noise: give one or the other")
     save = args.save
     if save not in (None, IN_RUN_FOLDER) and Path(save).suffix != ".rrd":
         raise ValueError(f"--save: a rerun recording ends in .rrd, got {save}")
+    if save not in (None, IN_RUN_FOLDER):
+        check_target(save, "--save")
+    if args.out is not None:
+        check_folder(args.out, "--out")
+    if getattr(args, "mismatch", None) is not None:
+        # the side-by-side mismatch run prints tables only and selects by --limit
+        ignored = [
+            flag
+            for flag, on in (
+                ("--every", args.every != 1),
+                ("--save", save is not None),
+                ("--out", args.out is not None),
+                ("--plot", args.plot),
+            )
+            if on
+        ]
+        if ignored:
+            raise ValueError(
+                f"--mismatch: prints tables and writes no files; it does not take {ignored} "
+                "(use --limit to shorten it)"
+            )
     variants, sweep = _variants(args)
     if getattr(args, "mismatch", None) is not None:  # issue 13: a side-by-side mismatch run
         from .mismatch import Mismatch, mismatch_text, run_mismatch
