@@ -6,10 +6,10 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from models.fileio import check_folder
-from models.spec import RobotSpec
 from models.export import MODELS_DIR, export, export_robot, stale, stale_robot
+from models.fileio import check_folder
 from models.presets import PRESETS
+from models.spec import RobotSpec
 
 from .output import emit
 
