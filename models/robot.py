@@ -34,6 +34,34 @@ from .build import build_model
 from .spec import RobotSpec
 from .statics import Load, SettleError, SettleResult, Statics, settle
 
+
+def _real(field: str, value, unit: str) -> float:
+    """A plain real number (not a bool, a string or a sequence), named by ``field``."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise ValueError(f"{field}: expected a number in {unit}, got {value!r}")
+    return float(value)
+
+
+def _reals(field: str, value, unit: str, shape: tuple[int, ...] | None = None) -> np.ndarray:
+    """A float array from numbers only (no strings, bools or ragged lists), named by
+    ``field``; with ``shape``, exactly that shape.  (np.asarray alone would read "abc" as a
+    numpy error, [[1, 2], [3, 4]] as four values and True as 1.)"""
+    if isinstance(value, list | tuple) and any(isinstance(v, bool) for v in value):
+        raise ValueError(f"{field}: expected numbers in {unit}, got a bool in {value!r}")
+    try:
+        arr = np.asarray(value)
+    except ValueError:
+        raise ValueError(f"{field}: expected numbers in {unit}, got {value!r}") from None
+    if arr.dtype == bool or not (
+        np.issubdtype(arr.dtype, np.integer) or np.issubdtype(arr.dtype, np.floating)
+    ):
+        raise ValueError(f"{field}: expected numbers in {unit}, got {value!r}")
+    arr = arr.astype(float)
+    if shape is not None and arr.shape != shape:
+        raise ValueError(f"{field}: expected shape {shape} ({unit}), got {arr.shape}")
+    return arr
+
+
 __all__ = [
     "Load",
     "Reading",
@@ -194,7 +222,10 @@ class VirtualRobot:
             if spec.actuation.mode != "tension":
                 raise ValueError("tensions: this robot is displacement-controlled (capstan mode)")
             if not isinstance(tensions, dict):
-                vals = np.asarray(tensions, dtype=float).reshape(-1)
+                vals = _reals("tensions", tensions, "N")
+                if vals.ndim > 1:
+                    raise ValueError(f"tensions: expected a flat list, got shape {vals.shape}")
+                vals = vals.reshape(-1)
                 if vals.size != len(self._motor):
                     raise ValueError(
                         f"tensions: expected {len(self._motor)} values, got {vals.size}"
@@ -206,6 +237,7 @@ class VirtualRobot:
                     raise ValueError(
                         f"tensions: unknown tendon {name!r}; tendons: {list(self._motor)}"
                     )
+                t = _real(f"tensions[{name!r}]", t, "N")
                 if not (math.isfinite(t) and 0 <= t <= hi):
                     raise ValueError(
                         f"tensions[{name!r}]: must be in [0, {hi:g}] N (pull only), got {t}"
@@ -214,7 +246,10 @@ class VirtualRobot:
         ang = None
         if capstan_angles is not None:
             caps = spec.actuation.capstans
-            ang = np.asarray(capstan_angles, dtype=float).reshape(-1)
+            ang = _reals("capstan_angles", capstan_angles, "rad")
+            if ang.ndim > 1:
+                raise ValueError(f"capstan_angles: expected a flat list, got shape {ang.shape}")
+            ang = ang.reshape(-1)
             if ang.size != len(caps):
                 raise ValueError(f"capstan_angles: expected {len(caps)} values, got {ang.size}")
             for cap, a in zip(caps, ang, strict=True):
@@ -233,6 +268,7 @@ class VirtualRobot:
         if base_angle is not None:
             if self._base_act is None:
                 raise ValueError("base_angle: this robot has no base joint (actuation.base_joint)")
+            base_angle = _real("base_angle", base_angle, "rad")
             if not (math.isfinite(base_angle) and abs(base_angle) <= math.pi):
                 raise ValueError(f"base_angle: must be in [-pi, pi] rad, got {base_angle}")
             ctrl[self._base_act] = base_angle
@@ -246,6 +282,7 @@ class VirtualRobot:
     def body_at(self, s: float) -> tuple[int, float]:
         """(body id, offset along its z axis) of the backbone point at arc length s (m)."""
         L = self.spec.length
+        s = _real("s", s, "m")
         if not (0 <= s <= L * (1 + 1e-12)):
             raise ValueError(f"s: must lie on the backbone, [0, {L:g}] m, got {s}")
         js = self.info.joints_s
@@ -272,17 +309,21 @@ class VirtualRobot:
             raise ValueError(f"frame: must be 'world' or 'body', got {frame!r}")
         if (disk is None) == (s is None):
             raise ValueError("apply_load: give exactly one of disk= or s=")
-        f = np.asarray(force, dtype=float).reshape(3)
-        mo = np.asarray(moment, dtype=float).reshape(3)
-        pt = np.asarray(point, dtype=float).reshape(3)
+        f = _reals("force", force, "N", (3,))
+        mo = _reals("moment", moment, "N m", (3,))
+        pt = _reals("point", point, "m", (3,))
         if not (np.all(np.isfinite(f)) and np.all(np.isfinite(mo)) and np.all(np.isfinite(pt))):
             raise ValueError("apply_load: force, moment and point must be finite")
         if disk is not None:
             n = len(self.disk_body)
+            if isinstance(disk, bool) or not isinstance(disk, numbers.Integral):
+                raise ValueError(f"disk: must be an integer in [1, {n}], got {disk!r}")
             if not 1 <= disk <= n:
                 raise ValueError(f"disk: must be in [1, {n}], got {disk}")
             body = int(self.disk_body[disk - 1])
         else:
+            s = _real("s", s, "m")
+            self.body_at(s)  # on the backbone, or an error naming s
             js = self.info.joints_s
             j = int(np.argmin(np.abs(js - s)))
             if abs(js[j] - s) <= 1e-9 * self.spec.length:
@@ -304,8 +345,12 @@ class VirtualRobot:
 
     def hang_weight(self, mass: float, disk: int, g: float = 9.81) -> Load:
         """A weight of ``mass`` kg hanging from a disk's centre (world -z)."""
+        mass = _real("mass", mass, "kg")
         if not (math.isfinite(mass) and mass >= 0):
             raise ValueError(f"mass: must be >= 0 kg, got {mass}")
+        g = _real("g", g, "m/s^2")
+        if not math.isfinite(g):
+            raise ValueError(f"g: the gravitational acceleration must be finite, got {g}")
         return self.apply_load(force=(0, 0, -mass * g), disk=disk, name=f"weight {mass:g} kg")
 
     def clear_loads(self) -> None:
@@ -321,7 +366,7 @@ class VirtualRobot:
 
     def set_gravity(self, g) -> None:
         """World gravity vector (m/s^2)."""
-        g = np.asarray(g, dtype=float).reshape(3)
+        g = _reals("gravity", g, "m/s^2", (3,))
         if not np.all(np.isfinite(g)):
             raise ValueError("gravity: must be finite")
         self._g0 = g.copy()
@@ -510,6 +555,8 @@ class VirtualRobot:
         simulated backbone (the estimator's continuous-routing assumption), m: eq. 12
         (``sensing.paths.length_integrand``) with the element-wise curvature of
         :meth:`element_curvature`, Gauss-Legendre per element."""
+        if isinstance(nodes, bool) or not isinstance(nodes, numbers.Integral) or nodes < 1:
+            raise ValueError(f"nodes: an integer >= 1 of Gauss points per element, got {nodes!r}")
         spec = self.spec
         b = self.info.boundaries
         u = self.element_curvature()

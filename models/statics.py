@@ -52,6 +52,8 @@ one evaluation record (``_Eval``) and one tangent (``_Tangent``) and are used on
 
 from __future__ import annotations
 
+import math
+import numbers
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Literal
@@ -607,6 +609,19 @@ def _scaled(ld: Load, w: float) -> Load:
     return Load(ld.body, w * ld.force, w * ld.moment, ld.point, ld.frame, ld.name)
 
 
+def _finite_array(name: str, value, shape: tuple[int, ...]) -> np.ndarray:
+    """A finite float array of exactly ``shape``, or a ValueError naming ``name``."""
+    try:
+        arr = np.array(value, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name}: expected {shape} numbers, got {value!r}") from None
+    if arr.shape != shape:
+        raise ValueError(f"{name}: expected shape {shape}, got {arr.shape}")
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"{name}: must be finite")
+    return arr
+
+
 def settle(
     statics: Statics,
     data: mujoco.MjData,
@@ -641,9 +656,17 @@ def settle(
     if method not in ("newton", "smoothed"):
         raise ValueError(f"method: must be 'newton' or 'smoothed', got {method!r}")
     m, d = statics.model, data
-    ctrl = np.asarray(ctrl, dtype=float).reshape(m.nu).copy()
-    g = (m.opt.gravity if gravity is None else np.asarray(gravity, dtype=float)).copy()
-    q_prev = d.qpos.copy() if q0 is None else np.asarray(q0, dtype=float).copy()
+    ctrl = _finite_array("ctrl", ctrl, (m.nu,))
+    g = m.opt.gravity.copy() if gravity is None else _finite_array("gravity", gravity, (3,))
+    q_prev = d.qpos.copy() if q0 is None else _finite_array("q0", q0, (m.nq,))
+    for name, v in (("max_iter", max_iter), ("max_load_steps", max_load_steps)):
+        if isinstance(v, bool) or not isinstance(v, numbers.Integral) or v < 1:
+            raise ValueError(f"{name}: must be an integer >= 1, got {v!r}")
+    for name, v in (("tol", tol), ("stability_tol", stability_tol)):
+        if v is None and name == "tol":
+            continue
+        if isinstance(v, bool) or not isinstance(v, numbers.Real) or not (0 < v < math.inf):
+            raise ValueError(f"{name}: must be a finite number > 0, got {v!r}")
     if tol is None:
         tol = 1e-9 * max(1.0, float(np.max(m.jnt_stiffness, initial=0.0)))
     count = _Count()

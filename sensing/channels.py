@@ -101,20 +101,60 @@ class ChannelLayout:
         """lines: (name, role) per routed line, role "string" or "tendon", in the spec's
         order; capstans: None in tension mode (each tendon is a channel), else (name, hauled
         line names, paid-out line names) per capstan; use_strings=False leaves strings out."""
-        for i, (name, role) in enumerate(lines):
+        if isinstance(use_strings, bool) is False:
+            raise ValueError(f"use_strings: must be True or False, got {use_strings!r}")
+        if isinstance(lines, str):
+            raise ValueError(f"lines: expected (name, role) pairs, got {lines!r}")
+        for i, entry in enumerate(lines):
+            if isinstance(entry, str) or len(entry) != 2:
+                raise ValueError(f"lines[{i}]: expected a (name, role) pair, got {entry!r}")
+            name, role = entry
+            if not isinstance(name, str) or not name:
+                raise ValueError(f"lines[{i}]: the name must be a non-empty string, got {name!r}")
             if role not in ("string", "tendon"):
                 raise ValueError(f"lines[{i}] ({name}): role must be 'string' or 'tendon'")
-        names = {n for n, _ in lines}
+        all_names = [n for n, _ in lines]
+        dup = sorted({n for n in all_names if all_names.count(n) > 1})
+        if dup:
+            raise ValueError(f"lines: repeated line name(s) {dup}")
+        names = set(all_names)
         out = []
         if use_strings:
             out += [LayoutChannel(n, "string", (n,)) for n, role in lines if role == "string"]
         if capstans is None:
             out += [LayoutChannel(n, "tendon", (n,)) for n, role in lines if role == "tendon"]
         else:
-            for name, plus, minus in capstans:
+            used: dict[str, str] = {}
+            taken = {ch.name for ch in out}
+            for k, entry in enumerate(capstans):
+                if isinstance(entry, str) or len(entry) != 3:
+                    raise ValueError(
+                        f"capstans[{k}]: expected (name, hauled lines, paid-out lines), got "
+                        f"{entry!r}"
+                    )
+                name, plus, minus = entry
+                if not isinstance(name, str) or not name:
+                    raise ValueError(f"capstans[{k}]: the name must be a non-empty string")
+                if name in taken:
+                    raise ValueError(f"capstans ({name}): the channel name {name!r} is taken")
+                taken.add(name)
+                for label, group in (("plus (hauled)", plus), ("minus (paid out)", minus)):
+                    if isinstance(group, str):  # "loop5_6" is one line, not its letters
+                        raise ValueError(
+                            f"capstans ({name}): {label} must be a list of line names, got "
+                            f"{group!r}"
+                        )
+                if not plus and not minus:
+                    raise ValueError(f"capstans ({name}): measures no line")
                 for ln in (*plus, *minus):
                     if ln not in names:
                         raise ValueError(f"capstans ({name}): unknown line {ln!r}")
+                    if ln in used:
+                        raise ValueError(
+                            f"capstans ({name}): line {ln!r} is already on {used[ln]!r}; a "
+                            "line is hauled or paid out by one capstan, once"
+                        )
+                    used[ln] = name
                 out.append(LayoutChannel(name, "capstan", tuple(plus), tuple(minus)))
         return cls(tuple(out))
 
@@ -142,6 +182,8 @@ class ChannelLayout:
 
     def sensing_channels(self, line_names: Sequence[str]) -> list[Channel]:
         """The estimator's channel rows over a model whose lines are ``line_names``."""
+        if isinstance(line_names, str):
+            raise ValueError(f"line_names: expected a list of line names, got {line_names!r}")
         idx = {n: i for i, n in enumerate(line_names)}
         out = []
         for ch in self.channels:
@@ -163,14 +205,29 @@ class ChannelLayout:
     ) -> np.ndarray:
         """Channel values (n,) m from line lengths (m) by name; ``home`` are the lengths the
         relative (capstan) channels are zeroed at, needed when there are capstans."""
+
+        def get(table: Mapping[str, float], field: str, ln: str, ch: str) -> float:
+            # a KeyError or a NaN here would not say which length is missing or bad
+            if ln not in table:
+                raise ValueError(f"{field}: no length for line {ln!r} (channel {ch!r})")
+            v = table[ln]
+            if isinstance(v, bool) or not isinstance(v, int | float | np.floating | np.integer):
+                raise ValueError(f"{field}[{ln!r}]: expected a length in m, got {v!r}")
+            if not np.isfinite(v):
+                raise ValueError(f"{field}[{ln!r}]: must be finite, got {v}")
+            return float(v)
+
         out = np.empty(len(self.channels))
         for k, ch in enumerate(self.channels):
             if not ch.relative:
-                out[k] = lengths[ch.plus[0]]
+                out[k] = get(lengths, "lengths", ch.plus[0], ch.name)
                 continue
             if home is None:
                 raise ValueError(f"home: channel {ch.name!r} is relative and needs home lengths")
-            d = {ln: lengths[ln] - home[ln] for ln in ch.lines}
+            d = {
+                ln: get(lengths, "lengths", ln, ch.name) - get(home, "home", ln, ch.name)
+                for ln in ch.lines
+            }
             out[k] = 0.5 * (sum(d[ln] for ln in ch.plus) - sum(d[ln] for ln in ch.minus))
         return out
 

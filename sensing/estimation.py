@@ -417,9 +417,19 @@ def default_residual_limit(redundancy: int, length: float) -> float:
     return (SQUARE_RESIDUAL if redundancy == 0 else GROSS_RESIDUAL) * float(length)
 
 
+def _floats(name: str, value) -> np.ndarray:
+    """np.asarray(value, float), with a conversion failure named by the argument."""
+    try:
+        return np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name}: expected numbers, got {value!r}") from None
+
+
 def _residual_limit(model: SensingModel, max_residual: float | None) -> float:
     if max_residual is None:
         return model.residual_limit
+    if isinstance(max_residual, bool) or not isinstance(max_residual, int | float | np.floating):
+        raise ValueError(f"max_residual: must be a finite length > 0 m, got {max_residual!r}")
     if not (max_residual > 0 and math.isfinite(max_residual)):
         raise ValueError(f"max_residual: must be a finite length > 0 m, got {max_residual!r}")
     return float(max_residual)
@@ -427,7 +437,7 @@ def _residual_limit(model: SensingModel, max_residual: float | None) -> float:
 
 def noise_covariance(n: int, sigma) -> np.ndarray:
     """Channel noise covariance (n, n) m^2 from a scalar std, per-channel stds (n,) or (n, n)."""
-    s = np.asarray(sigma, dtype=float)
+    s = _floats("sigma", sigma)
     if s.ndim <= 1 and not np.all(s > 0):
         raise ValueError(f"sigma: noise stds must be finite and > 0 m, got {sigma!r}")
     if s.ndim == 0:
@@ -464,7 +474,7 @@ def consistency(R: np.ndarray, J: np.ndarray, S: np.ndarray, W: np.ndarray | Non
 # ---------------------------------------------------------------------- solve, solve_batch
 def check_measured(model: SensingModel, measured, batch: bool) -> np.ndarray:
     """measured as a float array (n,) (or (B, n) with batch), finite, with n >= m."""
-    y = np.asarray(measured, dtype=float)
+    y = _floats("measured", measured)
     n = model.n_channels
     if batch:
         if y.ndim == 0 or y.shape[-1] != n:
@@ -487,7 +497,7 @@ def check_measured(model: SensingModel, measured, batch: bool) -> np.ndarray:
 def _sqrt_weights(model: SensingModel, weights) -> np.ndarray | None:
     if weights is None:
         return None
-    w = np.asarray(weights, dtype=float)
+    w = _floats("weights", weights)
     if w.shape not in ((), (model.n_channels,)):
         raise ValueError(
             f"weights: expected a scalar or ({model.n_channels},) channel weights, got {w.shape}"
@@ -507,6 +517,8 @@ def _check_controls(xtol: float, ftol: float, max_iter: int) -> None:
 
 
 def _check_alpha(alpha: float) -> None:
+    if isinstance(alpha, bool) or not isinstance(alpha, int | float | np.floating):
+        raise ValueError(f"alpha: the test's significance must lie in (0, 1), got {alpha!r}")
     if not 0 < alpha < 1:
         raise ValueError(f"alpha: the test's significance must lie in (0, 1), got {alpha!r}")
 
@@ -570,6 +582,10 @@ def solve(
         y = check_measured(model, measured, batch=False)
     if not (type(max_iter) is int and max_iter >= 1 and xtol >= 0.0 and ftol >= 0.0):
         _check_controls(xtol, ftol, max_iter)
+    if not (type(alpha) is float and 0.0 < alpha < 1.0):  # checked even where n = m
+        _check_alpha(alpha)
+    if max_residual is not None:
+        _residual_limit(model, max_residual)
     sw = None if weights is None else _sqrt_weights(model, weights)
     if sigma is None:
         sigma = model.noise
@@ -693,6 +709,9 @@ def solve_batch(
     bounds a single solve is paid once per iteration for the batch).
     """
     _check_controls(xtol, ftol, max_iter)
+    _check_alpha(alpha)  # checked even where n = m
+    if max_residual is not None:
+        _residual_limit(model, max_residual)
     Y = np.atleast_2d(check_measured(model, measured, batch=True))
     if Y.ndim != 2:
         raise ValueError(f"measured: expected shape (B, {model.n_channels}), got {Y.shape}")

@@ -362,6 +362,13 @@ def line_geometry_jacobian(
     c = np.asarray(c, dtype=float)
     if c.shape[-1:] != (model.m,):
         raise ValueError(f"c: expected shape (..., {model.m}), got {c.shape}")
+    if isinstance(nodes, bool) or not isinstance(nodes, int | np.integer) or nodes < 1:
+        raise ValueError(f"nodes: an integer >= 1 of Gauss points per piece, got {nodes!r}")
+    for i, kind in specs:
+        if isinstance(i, bool) or not isinstance(i, int | np.integer) or not 0 <= i < model.p:
+            raise ValueError(f"specs: line index must be an integer in [0, {model.p}), got {i!r}")
+        if kind not in LINE_KINDS:
+            raise ValueError(f"specs: kind must be one of {LINE_KINDS}, got {kind!r}")
     out = np.zeros((*c.shape[:-1], model.p, len(specs)))
     if model.routing == "discrete":
         return _discrete_jacobian(model, c, specs, out)
