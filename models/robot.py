@@ -307,6 +307,8 @@ class VirtualRobot:
         frame "world": fixed world directions; "body": follows the body (follower load)."""
         if frame not in ("world", "body"):
             raise ValueError(f"frame: must be 'world' or 'body', got {frame!r}")
+        if not isinstance(name, str):
+            raise ValueError(f"name: a load's label must be a string, got {name!r}")
         if (disk is None) == (s is None):
             raise ValueError("apply_load: give exactly one of disk= or s=")
         f = _reals("force", force, "N", (3,))
@@ -518,6 +520,8 @@ class VirtualRobot:
         quantised to the resolution, plus bias and Gaussian noise.  Capstans report eq. 46 of
         the motor-encoder angle (quantised to motor_counts per turn): what the controller
         knows, not the loops' true length change."""
+        if not isinstance(noise, bool | np.bool_):  # "no" would mean noise on
+            raise ValueError(f"noise: must be True or False, got {noise!r}")
         spec, enc = self.spec, self.spec.encoder
         layout = spec.channel_layout()
         meas = layout.values(self.line_lengths(), home=self._line0)

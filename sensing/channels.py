@@ -124,7 +124,6 @@ class ChannelLayout:
         if capstans is None:
             out += [LayoutChannel(n, "tendon", (n,)) for n, role in lines if role == "tendon"]
         else:
-            used: dict[str, str] = {}
             taken = {ch.name for ch in out}
             for k, entry in enumerate(capstans):
                 if isinstance(entry, str) or len(entry) != 3:
@@ -149,12 +148,9 @@ class ChannelLayout:
                 for ln in (*plus, *minus):
                     if ln not in names:
                         raise ValueError(f"capstans ({name}): unknown line {ln!r}")
-                    if ln in used:
-                        raise ValueError(
-                            f"capstans ({name}): line {ln!r} is already on {used[ln]!r}; a "
-                            "line is hauled or paid out by one capstan, once"
-                        )
-                    used[ln] = name
+                both = sorted(set(plus) & set(minus))
+                if both:  # hauled and paid out at once: it cancels from the channel
+                    raise ValueError(f"capstans ({name}): line(s) {both} both hauled and paid out")
                 out.append(LayoutChannel(name, "capstan", tuple(plus), tuple(minus)))
         return cls(tuple(out))
 

@@ -274,8 +274,17 @@ class GeometryLayout:
         in ybar): (y - bias + scale * ybar(0)) / (1 + scale)."""
         bias, scale = self.encoder(g)
         model = self.model(g)
+        try:
+            y = np.asarray(measured, dtype=float)
+        except (TypeError, ValueError):
+            raise ValueError(f"measured: expected channel values in m, got {measured!r}") from None
+        n = model.n_channels
+        if y.ndim == 0 or y.shape[-1] != n:  # (1,) would broadcast silently
+            raise ValueError(f"measured: expected shape (..., {n}) channel values, got {y.shape}")
+        if not np.all(np.isfinite(y)):
+            raise ValueError("measured: channel values must be finite m")
         y0 = model.measure(np.zeros(model.m))
-        return (np.asarray(measured, dtype=float) - bias + scale * y0) / (1.0 + scale)
+        return (y - bias + scale * y0) / (1.0 + scale)
 
     # ------------------------------------------------------------------ Jacobians
     def jacobians(self, c, g) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

@@ -231,6 +231,8 @@ def test_construct(kwargs, match):
         (lambda r: setattr(r, "max_joint_step", 0.0), "max_joint_step"),
         (lambda r: setattr(r, "max_joint_step", np.nan), "max_joint_step"),
         (lambda r: r.continuous_lengths(nodes=0), "nodes"),
+        (lambda r: r.read(noise="no"), "noise"),
+        (lambda r: r.apply_load(disk=1, name=3), "name"),
     ],
 )
 def test_robot_queries(planar, call, match):
@@ -251,7 +253,7 @@ LAYOUT = [
     (dict(lines=LINES, capstans=[("c1", ["tx"], ["t2"])]), "unknown line 'tx'"),
     (dict(lines=LINES, capstans=[("c1", [], [])]), "c1"),
     (dict(lines=LINES, capstans=[("c1", ["t1"], ["t1"])]), "t1"),
-    (dict(lines=LINES, capstans=[("c1", ["t1"], ["t2"]), ("c2", ["t1"], ["t3"])]), "t1"),
+    (dict(lines=LINES, capstans=[("c1", ["t1", "t2"], ["t2"])]), "both hauled and paid"),
     (dict(lines=LINES, capstans=[("c1", ["t1"], ["t2"]), ("c1", ["t3"], [])]), "c1"),
     (dict(lines=LINES, capstans=[("s1", ["t1"], ["t2"])]), "s1"),
     (dict(lines=LINES, capstans=[("", ["t1"], ["t2"])]), "name"),
@@ -355,6 +357,12 @@ def test_geometry_anchor_and_vector(sh_model):
         lay.vector({"string1.phase": float("nan")})
     with pytest.raises(ValueError, match="c: expected shape"):
         lay.jacobians(np.zeros(sh_model.m + 1), lay.zeros())
+    n = sh_model.n_channels
+    for y, match in [(np.zeros(1), "measured"), (np.zeros(n + 1), "measured"), ("ab", "measured")]:
+        with pytest.raises(ValueError, match=match):
+            lay.correct(y, lay.zeros())
+    with pytest.raises(ValueError, match="finite"):
+        lay.correct(np.full(n, np.nan), lay.zeros())
     with pytest.raises(ValueError, match="c: expected shape"):
         line_geometry_jacobian(sh_model, np.zeros(3), [(0, "radius")])
     with pytest.raises(ValueError, match="nodes"):
