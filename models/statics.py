@@ -659,6 +659,9 @@ def settle(
     ctrl = _finite_array("ctrl", ctrl, (m.nu,))
     g = m.opt.gravity.copy() if gravity is None else _finite_array("gravity", gravity, (3,))
     q_prev = d.qpos.copy() if q0 is None else _finite_array("q0", q0, (m.nq,))
+    for name, v in (("strict", strict), ("stability", stability)):
+        if not isinstance(v, bool | np.bool_):  # "no" would read as True
+            raise ValueError(f"{name}: must be True or False, got {v!r}")
     for name, v in (("max_iter", max_iter), ("max_load_steps", max_load_steps)):
         if isinstance(v, bool) or not isinstance(v, numbers.Integral) or v < 1:
             raise ValueError(f"{name}: must be an integer >= 1, got {v!r}")

@@ -172,6 +172,8 @@ SETTLE = [
     (dict(max_load_steps=0), "max_load_steps"),
     (dict(max_load_steps=1.5), "max_load_steps"),
     (dict(method="lbfgs"), "method"),
+    (dict(strict="no"), "strict"),
+    (dict(strict=None), "strict"),
 ]
 
 
@@ -190,6 +192,8 @@ STATICS = [
     (dict(q0=np.zeros(2)), "q0"),
     (dict(ctrl=np.full(1, np.nan)), "ctrl"),
     (dict(stability_tol=-1.0), "stability_tol"),
+    (dict(stability="off"), "stability"),
+    (dict(tol=np.inf), "tol"),
 ]
 
 
