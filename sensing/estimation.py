@@ -604,7 +604,7 @@ def solve(
     if c0 is None:
         c = np.zeros(m)
     else:
-        c = np.array(c0, dtype=float)
+        c = np.array(_floats("c0", c0))
         if c.shape != (m,):
             raise ValueError(f"c0: the warm start must have shape ({m},), got {c.shape}")
         if not math.isfinite(np.dot(c, c)):
@@ -719,7 +719,7 @@ def solve_batch(
     if c0 is None:
         C = np.zeros((B, m))
     else:
-        c0 = np.asarray(c0, dtype=float)
+        c0 = _floats("c0", c0)
         if c0.shape not in ((m,), (B, m)):
             raise ValueError(
                 f"c0: the warm starts must have shape ({m},) or ({B}, {m}), got {c0.shape}"

@@ -270,7 +270,7 @@ class SensingModel:
         self._relative = bool(rel.any())
 
     def grid(self, s: np.ndarray) -> MagnusGrid:
-        key = tuple(np.round(np.atleast_1d(np.asarray(s, dtype=float)), 15))
+        key = tuple(np.round(np.atleast_1d(estimation._floats("s", s)), 15))
         g = self._grids.get(key)
         if g is None:
             if len(self._grids) > 64:
@@ -288,7 +288,7 @@ class SensingModel:
         return wp.reshape(*c.shape[:-1], p, Q3 // 3, 3)
 
     def _check_c(self, c: np.ndarray) -> np.ndarray:
-        c = np.asarray(c, dtype=float)
+        c = estimation._floats("c", c)
         if c.shape[-1:] != (self.m,):
             raise ValueError(f"c: expected shape (..., {self.m}), got {c.shape}")
         if not np.all(np.isfinite(c)):
@@ -384,7 +384,7 @@ class SensingModel:
         if weights is None:
             Jp = np.linalg.pinv(J)
         else:
-            W = np.diag(np.broadcast_to(np.asarray(weights, dtype=float), (self.n_channels,)))
+            W = np.diag(estimation._sqrt_weights(self, weights) ** 2)  # checked, by name
             Jp = np.linalg.solve(J.T @ W @ J, J.T @ W)
         return Jp @ S @ Jp.T
 

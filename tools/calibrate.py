@@ -92,7 +92,7 @@ def read_data(path: str | Path, channel_names: list[str], position_only: bool) -
     if not p.is_file():
         raise ValueError(f"{p}: data file does not exist")
     try:
-        text = p.read_text(encoding="utf-8")
+        text = p.read_text(encoding="utf-8-sig")  # a spreadsheet's byte-order mark is not a column
     except UnicodeDecodeError as exc:
         raise ValueError(f"data: {p} is not a UTF-8 text (CSV) file ({exc.reason})") from None
     rows = list(csv.reader(io.StringIO(text)))

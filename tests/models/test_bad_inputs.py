@@ -416,6 +416,26 @@ def test_solve_keywords(sh_model, kwargs, match):
 
 
 @pytest.mark.parametrize(
+    "call, match",
+    [
+        (lambda m, y: m.solve(y, c0="abc"), "c0"),
+        (lambda m, y: m.solve_batch(np.stack([y, y]), c0="abc"), "c0"),
+        (lambda m, y: m.frames(np.zeros(m.m), "abc"), "s"),
+        (lambda m, y: m.frames(np.zeros(m.m), [0.1, 9.0]), r"s: arc lengths must lie in \[0, L"),
+        (lambda m, y: m.lengths("abc"), "c"),
+        (lambda m, y: m.lengths(np.full(m.m, np.nan)), "c: modal coefficients must be finite"),
+        (lambda m, y: m.coefficient_covariance(np.zeros(m.m), -1.0), "sigma"),
+        (lambda m, y: m.coefficient_covariance(np.zeros(m.m), 1e-5, np.ones(3)), "weights"),
+        (lambda m, y: m.coefficient_covariance(np.zeros(m.m), 1e-5, -np.ones(m.m)), "weights"),
+    ],
+)
+def test_model_queries(sh_model, call, match):
+    y = sh_model.measure(np.full(sh_model.m, 0.5))
+    with pytest.raises(ValueError, match=match):
+        call(sh_model, y)
+
+
+@pytest.mark.parametrize(
     "measured, match",
     [
         (np.zeros(3), "measured"),

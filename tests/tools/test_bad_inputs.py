@@ -6,6 +6,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from models import preset
@@ -125,6 +126,16 @@ def test_calibrate_bad_data_files(label, make, word, tmp_path, planar_csv, capsy
     out = tmp_path / "out" / "cal.toml"
     refused(["calibrate", "planar", str(data), "--out", str(out)], capsys, word)
     assert not (tmp_path / "out").exists()
+
+
+def test_calibrate_reads_a_spreadsheet_csv_with_a_byte_order_mark(tmp_path, planar_csv):
+    from tools.calibrate import read_data
+
+    names = [ch.name for ch in preset("planar").channels()]
+    bom = tmp_path / "bom.csv"
+    bom.write_bytes(b"\xef\xbb\xbf" + planar_csv.read_bytes())
+    a, b = read_data(planar_csv, names, False), read_data(bom, names, False)
+    assert np.array_equal(a.Y, b.Y) and np.array_equal(a.P, b.P)
 
 
 def test_calibrate_refused_fit_writes_nothing(tmp_path, planar_csv, capsys):
