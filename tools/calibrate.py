@@ -705,8 +705,10 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         "--simulate", default=None, help=f"write a data set from a preset {sorted(PRESETS)}"
     )
     p.add_argument("--perturb", default=None, help="with --simulate: mismatch TOML or 'default'")
-    p.add_argument("--configs", type=int, default=20, help="with --simulate: configurations")
-    p.add_argument("--seed", type=int, default=0, help="with --simulate: load and noise seed")
+    p.add_argument("--configs", type=int, default=None, help="with --simulate: configurations (20)")
+    p.add_argument(
+        "--seed", type=int, default=None, help="with --simulate: load and noise seed (0)"
+    )
     p.add_argument("--json", action="store_true", help="print one JSON document instead")
 
 
@@ -728,6 +730,21 @@ def _std(flag: str, value: str, dimension: str) -> float:
 
 
 def _run_simulate(args) -> int:
+    ignored = [
+        flag
+        for flag, on in (
+            ("ROBOT", args.robot is not None),
+            ("DATA", args.data is not None),
+            ("--params", args.params != ",".join(DEFAULT_KINDS)),
+            ("--routing", args.routing != "discrete"),
+            ("--channel-sigma", args.channel_sigma is not None),
+        )
+        if on
+    ]
+    if ignored:
+        raise ValueError(f"--simulate: writes a data set and takes no {ignored}")
+    args.configs = 20 if args.configs is None else args.configs
+    args.seed = 0 if args.seed is None else args.seed
     if args.out is None or args.out.suffix != ".csv":
         raise ValueError(f"--out: --simulate writes a .csv data set, got {args.out}")
     if args.configs < 1:
@@ -767,6 +784,17 @@ def _run_simulate(args) -> int:
 def run(args: argparse.Namespace) -> int:
     if args.simulate is not None:
         return _run_simulate(args)
+    only_sim = [
+        flag
+        for flag, v in (
+            ("--perturb", args.perturb),
+            ("--configs", args.configs),
+            ("--seed", args.seed),
+        )
+        if v is not None
+    ]
+    if only_sim:
+        raise ValueError(f"{', '.join(only_sim)}: only with --simulate (the fit takes data)")
     if args.robot is None or args.data is None:
         raise ValueError(
             "calibrate: give ROBOT.toml DATA.csv --out CALIBRATED.toml (or --simulate)"

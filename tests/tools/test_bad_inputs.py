@@ -74,6 +74,9 @@ CAL_ARGS = [
     (["planar", "{data}", "--out", "{tmp}/x.toml", "--channel-sigma", "inf m"], ["channel"]),
     (["planar", "{data}", "--out", "{tmp}/x.toml", "--channel-sigma", "1 N"], ["channel"]),
     (["planar", "{data}", "--out", "{tmp}/x.toml", "--params", "string1.anchor"], ["anchor"]),
+    (["planar", "{data}", "--out", "{tmp}/x.toml", "--perturb", "default"], ["--perturb"]),
+    (["planar", "{data}", "--out", "{tmp}/x.toml", "--configs", "5"], ["--configs", "--simulate"]),
+    (["planar", "{data}", "--out", "{tmp}/x.toml", "--seed", "1"], ["--seed", "--simulate"]),
 ]
 
 
@@ -180,6 +183,10 @@ SIM_ARGS = [
         ["angle"],
     ),
     (["--simulate", "planar", "--out", "{tmp}/x.csv", "--tracker-angle-sigma", "2 m"], ["angle"]),
+    (["planar", "--simulate", "planar", "--out", "{tmp}/x.csv"], ["--simulate", "ROBOT"]),
+    (["--simulate", "planar", "--out", "{tmp}/x.csv", "--routing", "continuous"], ["--routing"]),
+    (["--simulate", "planar", "--out", "{tmp}/x.csv", "--channel-sigma", "1 um"], ["--channel"]),
+    (["--simulate", "planar", "--out", "{tmp}/x.csv", "--params", "bias"], ["--params"]),
 ]
 
 
