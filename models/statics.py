@@ -659,6 +659,11 @@ def settle(
     ctrl = _finite_array("ctrl", ctrl, (m.nu,))
     g = m.opt.gravity.copy() if gravity is None else _finite_array("gravity", gravity, (3,))
     q_prev = d.qpos.copy() if q0 is None else _finite_array("q0", q0, (m.nq,))
+    loads = tuple(loads)
+    fields = ("body", "force", "moment", "point", "frame")  # what apply_loads reads
+    bad = [ld for ld in loads if not all(hasattr(ld, f) for f in fields)]
+    if bad:
+        raise ValueError(f"loads: expected models.statics.Load entries, got {bad[:3]!r}")
     for name, v in (("strict", strict), ("stability", stability)):
         if not isinstance(v, bool | np.bool_):  # "no" would read as True
             raise ValueError(f"{name}: must be True or False, got {v!r}")

@@ -312,6 +312,8 @@ def run_mismatch(
 
     from .runner import _apply_step  # the scenario's own step semantics
 
+    if limit is not None and (isinstance(limit, bool) or not isinstance(limit, int) or limit < 1):
+        raise ValueError(f"limit: must be an integer >= 1 or None, got {limit!r}")  # [:-1] drops
     spec = sc.spec
     if noise_std is not None:
         if not noise_std >= 0:

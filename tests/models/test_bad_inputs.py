@@ -193,6 +193,7 @@ STATICS = [
     (dict(ctrl=np.full(1, np.nan)), "ctrl"),
     (dict(stability_tol=-1.0), "stability_tol"),
     (dict(stability="off"), "stability"),
+    (dict(loads=[(0, 0, 1)]), "loads"),
     (dict(tol=np.inf), "tol"),
 ]
 

@@ -259,6 +259,15 @@ def test_mismatch_radius_beyond_the_hole_is_refused_before_running():
         mismatched_estimator(spec, off, "continuous")
 
 
+@pytest.mark.parametrize("limit", [0, -1, 2.5, True])
+def test_run_mismatch_limit(limit):
+    from tools.mismatch import run_mismatch
+    from tools.scenarios import get_scenario
+
+    with pytest.raises(ValueError, match="limit"):
+        run_mismatch(get_scenario("planar-wrenches", strings=2), Mismatch(), limit=limit)
+
+
 def test_mismatch_file_not_utf8(tmp_path, capsys):
     bad = tmp_path / "mm.toml"
     bad.write_bytes(b"\xff\xfeseed = 1")
