@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 
 from .build import build_model, robot_xml
-from .fileio import atomic_write
+from .fileio import atomic_write, check_target
 from .presets import PRESETS
 from .spec import RobotSpec
 
@@ -214,10 +214,10 @@ def render(name: str, spec: RobotSpec | None = None, source: str | None = None) 
 def export_robot(path: str | Path, out: str | Path) -> list[Path]:
     """Write the folder ``<out>/<spec.name>/`` for the robot TOML file ``path``."""
     spec = RobotSpec.load(path)
-    return [
-        atomic_write(Path(out) / spec.name / fname, text)
-        for fname, text in render(spec.name, spec, Path(path).name).items()
-    ]
+    files = render(spec.name, spec, Path(path).name)
+    for fname in files:  # every target checked before the first is written
+        check_target(Path(out) / spec.name / fname, "out")
+    return [atomic_write(Path(out) / spec.name / fname, text) for fname, text in files.items()]
 
 
 def stale_robot(path: str | Path, out: str | Path) -> list[str]:
@@ -234,8 +234,12 @@ def stale_robot(path: str | Path, out: str | Path) -> list[str]:
 def export(out: Path = MODELS_DIR, names=None) -> list[Path]:
     """Write every preset's folder (whole files, atomically)."""
     written = []
-    for name in names or sorted(PRESETS):
-        for fname, text in render(name).items():
+    files = {name: render(name) for name in names or sorted(PRESETS)}
+    for name, texts in files.items():  # every target checked before the first is written
+        for fname in texts:
+            check_target(Path(out) / name / fname, "out")
+    for name, texts in files.items():
+        for fname, text in texts.items():
             written.append(atomic_write(Path(out) / name / fname, text))
     return written
 

@@ -35,6 +35,16 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--json", action="store_true", help="print one JSON document instead")
 
 
+def _writing(write):
+    """Run ``write``; an OS error (a file in the way, a full disk) is named by --out."""
+    try:
+        return write()
+    except OSError as exc:
+        raise ValueError(
+            f"--out: cannot write {exc.filename or ''}: {exc.strerror or exc}"
+        ) from None
+
+
 def run(args: argparse.Namespace) -> int:
     if args.robot and args.preset:
         raise ValueError("--robot and --preset: give one or the other")
@@ -64,13 +74,15 @@ def run(args: argparse.Namespace) -> int:
         if args.check:
             bad = [p for r in args.robot for p in stale_robot(r, out_of(r))]
         else:
-            written = [p for r in args.robot for p in export_robot(r, out_of(r))]
+            written = _writing(lambda: [p for r in args.robot for p in export_robot(r, out_of(r))])
     else:
         out = args.out if args.out is not None else MODELS_DIR
+        for name in args.preset or sorted(PRESETS):
+            check_folder(out / name, "--out")
         if args.check:
             bad = stale(out, args.preset)
         else:
-            written = export(out, args.preset)
+            written = _writing(lambda: export(out, args.preset))
     if args.check:
         text = "up to date" if not bad else "stale: " + ", ".join(bad)
         emit({"stale": bad}, text, args.json)

@@ -378,6 +378,17 @@ def test_export_bad_arguments(tmp_path, capsys):
         assert files_under(tmp_path) == before, argv
 
 
+def test_export_a_file_in_the_way(tmp_path, capsys):
+    """<out>/planar is a file, or <out>/<robot>/robot.xml is a folder: named, no traceback."""
+    (tmp_path / "o").mkdir()
+    (tmp_path / "o" / "planar").write_text("x")
+    refused(["export-models", "--preset", "planar", "--out", str(tmp_path / "o")], capsys, "--out")
+    good = _robot_toml(tmp_path, "mine")
+    (tmp_path / "p" / "mine" / "robot.xml").mkdir(parents=True)
+    refused(["export-models", "--robot", str(good), "--out", str(tmp_path / "p")], capsys, "out")
+    assert files_under(tmp_path / "p") == []  # robot.toml was not written beside the folder
+
+
 def test_export_two_robots_of_one_name_refused(tmp_path, capsys):
     a = _robot_toml(tmp_path, "twin", "a")
     b = tmp_path / "b.toml"
