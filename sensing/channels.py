@@ -101,7 +101,7 @@ class ChannelLayout:
         """lines: (name, role) per routed line, role "string" or "tendon", in the spec's
         order; capstans: None in tension mode (each tendon is a channel), else (name, hauled
         line names, paid-out line names) per capstan; use_strings=False leaves strings out."""
-        if isinstance(use_strings, bool) is False:
+        if not isinstance(use_strings, bool):
             raise ValueError(f"use_strings: must be True or False, got {use_strings!r}")
         if isinstance(lines, str):
             raise ValueError(f"lines: expected (name, role) pairs, got {lines!r}")
