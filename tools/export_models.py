@@ -7,7 +7,9 @@ import argparse
 from pathlib import Path
 
 from models.export import MODELS_DIR, export, export_robot, stale, stale_robot
+from models.fileio import check_folder
 from models.presets import PRESETS
+from models.spec import RobotSpec
 
 from .output import emit
 
@@ -33,27 +35,54 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--json", action="store_true", help="print one JSON document instead")
 
 
+def _writing(write):
+    """Run ``write``; an OS error (a file in the way, a full disk) is named by --out."""
+    try:
+        return write()
+    except OSError as exc:
+        raise ValueError(
+            f"--out: cannot write {exc.filename or ''}: {exc.strerror or exc}"
+        ) from None
+
+
 def run(args: argparse.Namespace) -> int:
     if args.robot and args.preset:
         raise ValueError("--robot and --preset: give one or the other")
     for r in args.robot or []:
         if r.suffix != ".toml" or not r.exists():
             raise ValueError(f"--robot: a RobotSpec .toml file that exists, got {r}")
+    if args.out is not None:
+        check_folder(args.out, "--out")
     if args.robot:
 
         def out_of(r: Path) -> Path:
             return args.out if args.out is not None else r.parent
 
+        # every robot is read before any folder is written: all or nothing
+        specs = [RobotSpec.load(r) for r in args.robot]
+        seen: dict[tuple[Path, str], Path] = {}
+        for r, spec in zip(args.robot, specs, strict=True):
+            key = (out_of(r).resolve(), spec.name)
+            if key in seen:
+                raise ValueError(
+                    f"--robot: {seen[key]} and {r} are both named {spec.name!r} and would write "
+                    f"the same folder {out_of(r) / spec.name}"
+                )
+            seen[key] = r
+            check_folder(out_of(r) / spec.name, "--out")
+
         if args.check:
             bad = [p for r in args.robot for p in stale_robot(r, out_of(r))]
         else:
-            written = [p for r in args.robot for p in export_robot(r, out_of(r))]
+            written = _writing(lambda: [p for r in args.robot for p in export_robot(r, out_of(r))])
     else:
         out = args.out if args.out is not None else MODELS_DIR
+        for name in args.preset or sorted(PRESETS):
+            check_folder(out / name, "--out")
         if args.check:
             bad = stale(out, args.preset)
         else:
-            written = export(out, args.preset)
+            written = _writing(lambda: export(out, args.preset))
     if args.check:
         text = "up to date" if not bad else "stale: " + ", ".join(bad)
         emit({"stale": bad}, text, args.json)
