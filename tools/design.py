@@ -49,6 +49,7 @@ from sensing.design import (
 from sensing.model import Channel, SensingModel
 
 from .distributed import executor
+from .estimators import without_comparison
 from .output import emit, format_table, to_json
 
 # The paper's numbers beside ours.  Table III (Section V) and Table V (Section VI): designs
@@ -1000,7 +1001,11 @@ def validate(
     for d in picks.values():
         spec = apply_design(p, d)
         sc = dataclasses.replace(
-            sc0, spec=spec, compare_basis=None, variants=[], intermediate_disk=t
+            sc0,
+            spec=spec,
+            estimators=without_comparison(sc0.estimators),
+            variants=[],
+            intermediate_disk=t,
         )
         if configs:
             sc = dataclasses.replace(sc, steps=pick_steps(sc.steps, configs))

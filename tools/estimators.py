@@ -11,7 +11,7 @@ JSON documents and recording entity paths.
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 from models.spec import BasisSpec, RobotSpec
@@ -132,12 +132,17 @@ def paper_estimators(
 
 
 def scenario_estimators(sc) -> list[EstimatorSpec]:
-    """The default estimator list of a :class:`tools.scenarios.Scenario` (its optional
-    comparison basis and actuation-only baseline orders)."""
-    baseline = None
-    if sc.baseline_orders is not None:
-        baseline = BasisSpec(sc.baseline_kind, tuple(sc.baseline_orders))
-    return paper_estimators(sc.compare_basis, baseline)
+    """The estimator list of a :class:`tools.scenarios.Scenario`: ``list(sc.estimators)``
+    (kept for callers written before the scenario held its list)."""
+    return list(sc.estimators)
+
+
+def without_comparison(ests: Sequence[EstimatorSpec]) -> tuple[EstimatorSpec, ...]:
+    """``ests`` without the comparison-basis estimators: those that use the strings (channels
+    "all") in a basis other than the spec's (``basis`` not None), i.e. what
+    ``paper_estimators(compare_basis=...)`` adds.  The actuation-only baseline and the error
+    budget stay."""
+    return tuple(e for e in ests if not (e.channels == "all" and e.basis is not None))
 
 
 def check_keys(ests: Sequence[EstimatorSpec]) -> None:
@@ -147,3 +152,39 @@ def check_keys(ests: Sequence[EstimatorSpec]) -> None:
         raise ValueError(f"estimators: duplicate key(s) {dup}")
     if sum(e.role == "primary" for e in ests) != 1:
         raise ValueError("estimators: exactly one must have role 'primary'")
+
+
+def check_estimators(
+    ests: Sequence[EstimatorSpec],
+    spec: RobotSpec,
+    origin: Mapping[str, str] | None = None,
+) -> tuple[EstimatorSpec, ...]:
+    """``ests`` as a tuple, checked against ``spec``: EstimatorSpecs with unique keys and one
+    primary, each basis (its own, else the spec's) built on the segment with no more modes
+    than the channels that estimator is fitted to (strings and actuation for channels "all",
+    actuation only otherwise).  A ValueError names ``estimators[i].basis`` and the key, or the
+    scenario-file key an estimator came from (``origin``: estimator key -> file key)."""
+    if isinstance(ests, (str, bytes)) or not isinstance(ests, Sequence):
+        raise ValueError(f"estimators: expected a sequence of EstimatorSpec, got {ests!r}")
+    ests = tuple(ests)
+    for i, e in enumerate(ests):
+        if not isinstance(e, EstimatorSpec):
+            raise ValueError(f"estimators[{i}]: expected an EstimatorSpec, got {type(e).__name__}")
+    check_keys(ests)
+    origin = origin or {}
+    for i, e in enumerate(ests):
+        where = origin.get(e.key, f"estimators[{i}].basis")
+        use_strings = e.channels == "all"
+        b = spec.basis if e.basis is None else e.basis
+        try:
+            m = b.make(spec.length).m
+        except ValueError as exc:  # exc: "jumps: ..."
+            raise ValueError(f"{where}.{exc} (estimator {e.key!r})") from None
+        p = len(spec.channels(use_strings=use_strings))
+        if m > p:
+            what = "measurement channels" if use_strings else "actuation channels"
+            raise ValueError(
+                f"{where}: {m} modes but {spec.name} has only {p} {what}; estimator {e.key!r} "
+                "would be underdetermined"
+            )
+    return ests

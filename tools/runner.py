@@ -29,7 +29,7 @@ from tqdm import tqdm
 from models.robot import SettleError, VirtualRobot
 from sensing import SensingModel, angle_error, position_error
 
-from .estimators import EstimatorSpec, check_keys, scenario_estimators
+from .estimators import EstimatorSpec, check_estimators
 from .output import format_table
 from .scenarios import Scenario, Step
 
@@ -223,7 +223,8 @@ def run_scenario(
     meta: dict | None = None,
 ) -> RunResult:
     """Run every ``every``-th step of ``sc`` (the first ``limit`` of those) and collect the
-    errors of every estimator (default :func:`tools.estimators.scenario_estimators`)."""
+    errors of every estimator (default ``sc.estimators``; a list given here is checked against
+    the robot as the scenario's own is)."""
     spec = sc.spec
     if noise_std is not None:
         if not noise_std >= 0:
@@ -233,8 +234,7 @@ def run_scenario(
         )
     if not (isinstance(every, int) and every >= 1):
         raise ValueError(f"every: must be an integer >= 1, got {every!r}")
-    ests = list(estimators if estimators is not None else scenario_estimators(sc))
-    check_keys(ests)
+    ests = list(sc.estimators if estimators is None else check_estimators(estimators, spec))
     robot = VirtualRobot(spec, seed=seed)
     names = tuple(robot.read(noise=False).names)
     live = _build(spec, ests, names)

@@ -13,7 +13,7 @@ from pathlib import Path
 
 from models.presets import PRESETS, preset
 
-from .estimators import scenario_estimators, slug
+from .estimators import slug
 from .output import RunDir, code_version, emit, format_table, machine, sha256_file, sha256_text
 from .runner import RunResult, budget_table, error_table, run_scenario, write_outputs
 from .scenarios import SCENARIOS, get_scenario
@@ -205,7 +205,7 @@ def _run_id(variants, args, version: str) -> str:
                 "routing": routing,
                 "spec": sc.spec.to_toml(),
                 "steps": [dataclasses.asdict(s) for s in sc.steps],
-                "estimators": [e.to_dict() for e in scenario_estimators(sc)],
+                "estimators": [e.to_dict() for e in sc.estimators],
                 "intermediate_disk": sc.intermediate_disk,
             }
             for stem, sc, routing in variants

@@ -30,6 +30,8 @@ from models.spec import (
 from models.units import parse_quantity
 from sensing.design import planar_design  # eq. 36; moved to the design tool, re-exported
 
+from .estimators import EstimatorSpec, check_estimators, paper_estimators
+
 DEG = math.pi / 180
 
 
@@ -128,17 +130,20 @@ def check_step(step: Step, spec: RobotSpec, where: str = "step") -> None:
 
 @dataclass
 class Scenario:
+    """A robot and the steps to settle it through, and the estimators to run on every
+    configuration (default :func:`tools.estimators.paper_estimators`: the paper's model, its
+    hole-to-hole twin and the error budget).  Checked on construction; call :meth:`validate`
+    again after replacing ``spec``."""
+
     name: str
     description: str
     spec: RobotSpec
     steps: list[Step]
     intermediate_disk: int  # the paper's s_k (1-based disk number)
-    baseline_orders: tuple[int, int, int] | None  # actuation-only basis; None: no baseline
-    baseline_kind: str = "chebyshev"
+    estimators: tuple[EstimatorSpec, ...] = field(default_factory=lambda: tuple(paper_estimators()))
     variants: list[Scenario] = field(default_factory=list)  # e.g. the other routing
-    # a second basis for the strings estimate, reported beside the spec's (label, basis)
-    compare_basis: tuple[str, BasisSpec] | None = None
-    # where it came from: {"scenario_file": path, "robot_file": path} for a user scenario
+    # where it came from: {"scenario_file": path, "robot_file": path} for a user scenario, and
+    # "file_keys": {estimator key: the scenario-file key it was made from}
     source: dict = field(default_factory=dict)
 
     def __post_init__(self) -> None:
@@ -146,7 +151,7 @@ class Scenario:
 
     def validate(self) -> None:
         """Check the whole scenario against its spec before anything runs (ValueError naming
-        ``steps[i].field``); call again after replacing ``spec``."""
+        ``steps[i].field`` or ``estimators[i]``); call again after replacing ``spec``."""
         if not isinstance(self.spec, RobotSpec):
             raise ValueError(f"spec: expected a RobotSpec, got {type(self.spec).__name__}")
         n = len(self.spec.disks)
@@ -171,36 +176,7 @@ class Scenario:
                 "start at 0 N, below the tendons' preloads "
                 f"{[ln.preload for ln in tendons]} N)"
             )
-        spec = self.spec
-        if self.baseline_orders is not None:
-            orders = check_value(
-                "baseline_orders", self.baseline_orders, tuple[int, int, int], {"elem": qi(0, 50)}
-            )
-            self.baseline_orders = orders
-            b = BasisSpec.from_dict(
-                {"kind": self.baseline_kind, "orders": list(orders)}, "baseline"
-            )
-            _check_basis("baseline_orders", b, spec, use_strings=False)
-        if self.compare_basis is not None:
-            label, b = self.compare_basis
-            if not isinstance(label, str) or not isinstance(b, BasisSpec):
-                raise ValueError("compare_basis: expected (label, BasisSpec)")
-            _check_basis("compare_basis", b, spec, use_strings=True)
-
-
-def _check_basis(where: str, b: BasisSpec, spec: RobotSpec, use_strings: bool) -> None:
-    """The basis builds on the segment and has no more modes than the channels it is fit to."""
-    try:
-        m = b.make(spec.length).m
-    except ValueError as exc:
-        raise ValueError(f"{where}.{exc}") from None  # exc: "jumps: ..."
-    p = len(spec.channels(use_strings=use_strings))
-    if m > p:
-        what = "measurement channels" if use_strings else "actuation channels"
-        raise ValueError(
-            f"{where}: {m} modes but {spec.name} has only {p} {what}; the estimate would be "
-            "underdetermined"
-        )
+        self.estimators = check_estimators(self.estimators, self.spec, self.source.get("file_keys"))
 
 
 def quintic(t: np.ndarray) -> np.ndarray:
@@ -259,8 +235,12 @@ def soft_helical_loads(routing: str = "end disk", increments: int = 5) -> Scenar
         spec=spec,
         steps=steps,
         intermediate_disk=4,
-        baseline_orders=(2, 2, 0),
-        compare_basis=(PAPER_BASIS_LABEL, BasisSpec("chebyshev", (3, 3, 2))),
+        estimators=tuple(
+            paper_estimators(
+                compare_basis=(PAPER_BASIS_LABEL, BasisSpec("chebyshev", (3, 3, 2))),
+                baseline=BasisSpec("chebyshev", (2, 2, 0)),
+            )
+        ),
     )
 
 
@@ -292,8 +272,7 @@ def bellows_sweep(routing: str = "end disk", samples: int = 10, weight: float = 
         spec=spec,
         steps=steps,
         intermediate_disk=3,
-        baseline_orders=(1, 1, 0),
-        baseline_kind="constant",
+        estimators=tuple(paper_estimators(baseline=BasisSpec("constant", (1, 1, 0)))),
     )
 
 
@@ -353,7 +332,7 @@ def planar_wrenches(strings: int = 3, grid: int = 10) -> Scenario:
         spec=spec,
         steps=steps,
         intermediate_disk=n // 2,
-        baseline_orders=None,
+        estimators=tuple(paper_estimators()),
     )
 
 
@@ -492,23 +471,8 @@ def _scenario_from_dict(data: dict, path: Path) -> Scenario:
         if not robot.is_file():
             raise ValueError(f"robot: file {robot} does not exist (relative to the scenario file)")
         spec = RobotSpec.load(robot)
-    orders = data.get("baseline_orders")
-    if orders is not None:
-        orders = check_value("baseline_orders", orders, tuple[int, int, int], {"elem": qi(0, 50)})
-    kind = data.get("baseline_kind", "chebyshev")
-    check_value("baseline_kind", kind, typing.get_type_hints(BasisSpec)["kind"])
-    compare = None
-    if "compare_basis" in data:
-        table = data["compare_basis"]
-        if not isinstance(table, dict):
-            raise ValueError(f"compare_basis: expected a table, got {type(table).__name__}")
-        table = dict(table)
-        label = check_value("compare_basis.label", table.pop("label", "compare basis"), str)
-        compare = (label, BasisSpec.from_dict(table, "compare_basis"))
-        _check_basis("compare_basis", compare[1], spec, use_strings=True)
-    if orders is not None:
-        b = BasisSpec.from_dict({"kind": kind, "orders": list(orders)}, "baseline")
-        _check_basis("baseline_orders", b, spec, use_strings=False)
+    estimators, file_keys = _file_estimators(data, spec)
+    source["file_keys"] = file_keys
     k = data.get("intermediate_disk", max(1, len(spec.disks) // 2))
     k = check_value("intermediate_disk", k, int, qi(1, len(spec.disks)))
     steps_data = data.get("steps", [])
@@ -524,8 +488,38 @@ def _scenario_from_dict(data: dict, path: Path) -> Scenario:
         spec=spec,
         steps=steps,
         intermediate_disk=k,
-        baseline_orders=orders,
-        baseline_kind=kind,
-        compare_basis=compare,
+        estimators=estimators,
         source=source,
     )
+
+
+def _file_estimators(
+    data: dict, spec: RobotSpec
+) -> tuple[tuple[EstimatorSpec, ...], dict[str, str]]:
+    """The estimator list a scenario file's ``baseline_orders``, ``baseline_kind`` and
+    ``[compare_basis]`` keys stand for (:func:`tools.estimators.paper_estimators`), checked
+    against ``spec``, and {estimator key: file key} for the error messages."""
+    orders = data.get("baseline_orders")
+    if orders is not None:
+        orders = check_value("baseline_orders", orders, tuple[int, int, int], {"elem": qi(0, 50)})
+    kind = data.get("baseline_kind", "chebyshev")
+    check_value("baseline_kind", kind, typing.get_type_hints(BasisSpec)["kind"])
+    compare = None
+    if "compare_basis" in data:
+        table = data["compare_basis"]
+        if not isinstance(table, dict):
+            raise ValueError(f"compare_basis: expected a table, got {type(table).__name__}")
+        table = dict(table)
+        label = check_value("compare_basis.label", table.pop("label", "compare basis"), str)
+        compare = (label, BasisSpec.from_dict(table, "compare_basis"))
+    baseline = None
+    if orders is not None:
+        baseline = BasisSpec.from_dict({"kind": kind, "orders": list(orders)}, "baseline")
+    ests = paper_estimators(compare, baseline)
+    default = {e.key for e in paper_estimators()}
+    file_keys = {
+        e.key: "compare_basis" if e.channels == "all" else "baseline_orders"
+        for e in ests
+        if e.key not in default
+    }
+    return check_estimators(ests, spec, file_keys), file_keys

@@ -24,6 +24,7 @@ from tools.design import (
     run_sweep,
 )
 from tools.distributed import executor, run_scenario_chunks
+from tools.estimators import without_comparison
 from tools.runner import run_scenario
 from tools.scenarios import get_scenario
 
@@ -124,7 +125,9 @@ def test_aliasing_score_equals_the_runners_truncation_only_error():
     import dataclasses
 
     run = run_scenario(
-        dataclasses.replace(sc, steps=steps, compare_basis=None), noise=False, progress=False
+        dataclasses.replace(sc, steps=steps, estimators=without_comparison(sc.estimators)),
+        noise=False,
+        progress=False,
     )
     E = 1e3 * run.errors_of("truncation_only")  # p_e(L), p_e(s_4) in mm (the runner is SI)
     assert np.isclose(res.columns["alias_p_mean_disk10_mm"][d], E[:, 0].mean(), rtol=1e-3)
@@ -188,7 +191,9 @@ def test_local_cluster_equals_serial_and_survives_a_killed_worker():
     problem = build_problem(spec, "soft_helical", samples=8, anchor_disks=(2, 4, 6, 8, 10))
     serial = run_sweep(problem, "noise", chunk_size=50, progress=False)  # 25 chunks
     sc = get_scenario("soft-helical-loads")
-    sc = dataclasses.replace(sc, steps=sc.steps[:2] + sc.steps[5:7], compare_basis=None)
+    sc = dataclasses.replace(
+        sc, steps=sc.steps[:2] + sc.steps[5:7], estimators=without_comparison(sc.estimators)
+    )
     ref = run_scenario_chunks(sc, lambda f, xs, cb=None: [f(x) for x in xs], 2, noise=True)
     with executor(workers=2) as map_fn:
         par = run_sweep(problem, "noise", map_fn, chunk_size=50, progress=False)

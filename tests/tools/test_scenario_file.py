@@ -115,7 +115,7 @@ def test_step_constructor_and_scenario_refuse(name, kind, value):
 
     def build():
         step = Step(**{"label": "bad", **_good_kw(robot), name: value})
-        Scenario("fuzz", "", spec, [first, step], intermediate_disk=3, baseline_orders=None)
+        Scenario("fuzz", "", spec, [first, step], intermediate_disk=3)
 
     with pytest.raises(ValueError) as info:
         build()
