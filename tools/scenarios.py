@@ -1,8 +1,10 @@
-"""Scenarios: a preset (or any RobotSpec) and a sequence of actuation and load steps.
+"""Scenarios: a preset (or any RobotSpec), a sequence of actuation and load steps, and the
+list of estimators (:class:`tools.estimators.EstimatorSpec`) the runner runs on each.
 
 Registered by name in :data:`SCENARIOS`; a user scenario is a TOML file (see
-:func:`load_scenario_file`).  Each step is settled from the previous equilibrium, as the
-paper's simulations apply their loads incrementally.
+:func:`load_scenario_file`), whose ``baseline_orders``, ``baseline_kind`` and
+``[compare_basis]`` keys become that list when the file is loaded.  Each step is settled
+from the previous equilibrium, as the paper's simulations apply their loads incrementally.
 """
 
 from __future__ import annotations
@@ -438,7 +440,9 @@ def load_scenario_file(path: Path) -> Scenario:
     force = [0, 5, 0]                # N at load_disk (default the end disk), world frame
     repeat = 2
 
-    Errors are ValueErrors that start with the file and name the key (``steps[21].load_disk``).
+    ``baseline_orders``/``baseline_kind`` and ``[compare_basis]`` become the scenario's
+    ``estimators`` (:func:`tools.estimators.paper_estimators`).  Errors are ValueErrors that
+    start with the file and name the key (``steps[21].load_disk``).
     """
     path = Path(path)
     try:
