@@ -160,3 +160,18 @@ def test_runner_uses_the_scenario_list_and_checks_a_given_one():
     big = EstimatorSpec("act", "a", channels="actuation", basis=BasisSpec("chebyshev", (3, 3, 0)))
     with pytest.raises(ValueError, match=r"estimators\[1\]\.basis: 6 modes"):
         run_scenario(sub, progress=False, estimators=(paper_estimators()[0], big))
+
+
+def test_preset_swap_keeps_the_scenario_list(tmp_path, capsys):
+    """``--preset`` replaces the robot and re-validates; the estimators run are the list's."""
+    import json
+
+    from tools.cli import main
+
+    out = tmp_path / "o"
+    args = ["scenario", "soft-helical-loads", "--routing", "end disk", "--limit", "1"]
+    assert main([*args, "--preset", "soft_helical", "--quiet", "--json", "--out", str(out)]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert [e["key"] for e in doc["estimators"]] == [e.key for e in soft_helical_loads().estimators]
+    assert main([*args, "--preset", "bellows", "--quiet"]) == 2
+    assert "not actuated like" in capsys.readouterr().err
