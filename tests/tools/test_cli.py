@@ -1,5 +1,7 @@
 import importlib
 import json
+
+import numpy as np
 import os
 import subprocess
 import sys
@@ -80,7 +82,7 @@ def test_readme_examples_run(tmp_path, monkeypatch):
     text = (pathlib.Path(__file__).resolve().parents[2] / "README.md").read_text()
     blocks = re.findall(r"```python\n(.*?)```", text, re.S)
     toml = re.findall(r"```toml\n(.*?)```", text, re.S)
-    assert len(blocks) == 4 and len(toml) == 2
+    assert len(blocks) == 4 and len(toml) == 3
     ns: dict = {}
     exec(blocks[0], ns)
     assert ns["est"].converged and abs(ns["est"].c - ns["c"]).max() < 1e-9
@@ -95,6 +97,10 @@ def test_readme_examples_run(tmp_path, monkeypatch):
     assert ns["spec"].length == 0.25 and robot.settle().converged
     (tmp_path / "my_run.toml").write_text(toml[1])
     assert main(["scenario", "my_run.toml", "--quiet", "--json", "--out", "o"]) == 0
+    from tools.mismatch import Mismatch
+
+    offsets = Mismatch.from_toml(toml[2], "README").offsets(ns["spec"])  # the perturbation file
+    assert offsets and all(np.isfinite(v) for v in offsets.values())
     ns = {}
     exec(blocks[3], ns)  # the environments' example
     assert ns["env"].observation_space.contains(ns["obs"]) and ns["info"]["tip"].shape == (3,)
