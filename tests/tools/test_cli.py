@@ -1,11 +1,10 @@
 import importlib
 import json
-
-import numpy as np
 import os
 import subprocess
 import sys
 
+import numpy as np
 import pytest
 
 from tools.cli import COMMANDS, build_parser, main
