@@ -15,6 +15,8 @@ UNITS: dict[str, tuple[str, float]] = {
     "cm": ("length", 1e-2),
     "mm": ("length", 1e-3),
     "um": ("length", 1e-6),
+    "\u00b5m": ("length", 1e-6),  # micro sign, as keyboards type it
+    "\u03bcm": ("length", 1e-6),  # Greek mu, what NFKC makes of the micro sign
     "rad": ("angle", 1.0),
     "deg": ("angle", math.pi / 180),
     "mrad": ("angle", 1e-3),
@@ -56,6 +58,30 @@ def _a(dimension: str) -> str:
     return f"{'an' if word[0] in 'aeiou' else 'a'} {word}"
 
 
+def units_of(dimension: str) -> list[str]:
+    """The units of one dimension, in the table's order (e.g. length: m, cm, mm, um, ...)."""
+    return [u for u, (d, _) in UNITS.items() if d == dimension]
+
+
+def quantity_type(flag: str, dimension: str):
+    """An argparse ``type=`` for a command-line quantity: a bare number is SI, a string
+    carries its unit as in robot files (``10um``, ``"10 um"``); errors name the units."""
+    import argparse
+
+    def convert(text: str) -> float:
+        try:
+            return float(text)
+        except ValueError:
+            pass
+        try:
+            return parse_quantity(flag, text, dimension)
+        except ValueError as exc:  # argparse prefixes "argument FLAG:"
+            raise argparse.ArgumentTypeError(str(exc).removeprefix(f"{flag}: ")) from None
+
+    convert.__name__ = dimension  # argparse's fallback message says "invalid <name> value"
+    return convert
+
+
 def parse_quantity(field: str, value, dimension: str) -> float:
     """SI value of ``value`` for a field of the given dimension; errors name the field."""
     if isinstance(value, bool):
@@ -73,11 +99,13 @@ def parse_quantity(field: str, value, dimension: str) -> float:
     if not m:
         raise ValueError(f"{field}: cannot read {value!r} as '<number> <unit>'")
     number, unit = float(m.group(1)), m.group(2) or "1"
+    allowed = units_of(dimension)
     if unit not in UNITS:
-        raise ValueError(f"{field}: unknown unit {unit!r} in {value!r}")
+        raise ValueError(
+            f"{field}: unknown unit {unit!r} in {value!r}; {_a(dimension)} takes {allowed}"
+        )
     dim, factor = UNITS[unit]
     if dim != dimension:
-        allowed = sorted(u for u, (d, _) in UNITS.items() if d == dimension)
         raise ValueError(
             f"{field}: {value!r} is {_a(dim)}, but this field is {_a(dimension)} (units: {allowed})"
         )

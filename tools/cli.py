@@ -49,6 +49,17 @@ def _version() -> str:
         return "unknown"
 
 
+class HelpFormatter(argparse.ArgumentDefaultsHelpFormatter):
+    """argparse's defaults formatter, but it adds no "(default: ...)" where the help text
+    already speaks of the default, and none for None or False (nothing to say)."""
+
+    def _get_help_string(self, action: argparse.Action) -> str:
+        text = action.help or ""
+        if "default" in text.lower() or action.default in (None, False):
+            return text
+        return super()._get_help_string(action)
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="stringsense",
@@ -56,13 +67,16 @@ def build_parser() -> argparse.ArgumentParser:
     )
     parser.add_argument("--version", action="version", version=f"stringsense {_version()}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
+    subparsers: dict[str, argparse.ArgumentParser] = {}
+    parser.subcommand_parsers = subparsers  # for main(): a subcommand's errors show its usage
     for name, (module, help_text) in COMMANDS.items():
         p = sub.add_parser(
             name,
             help=help_text,
             description=help_text,
-            formatter_class=argparse.ArgumentDefaultsHelpFormatter,
+            formatter_class=HelpFormatter,
         )
+        subparsers[name] = p
         importlib.import_module(module).add_arguments(p)
         p.set_defaults(_module=module)
     return parser
@@ -71,7 +85,14 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     """Run one subcommand: its exit code; 2 for a bad input or a failed run (the message
     names the argument), 143 after SIGTERM (partial outputs removed)."""
-    args = build_parser().parse_args(argv)
+    parser = build_parser()
+    # parse_args would report a subcommand's unknown option with the top-level usage; the
+    # subcommand's own parser reports it with its usage (exit 2 either way)
+    args, extra = parser.parse_known_args(argv)
+    if extra:
+        parser.subcommand_parsers[args.command].error(
+            f"unrecognized arguments: {' '.join(extra)}"
+        )
     old = None
     if threading.current_thread() is threading.main_thread():
         old = signal.signal(signal.SIGTERM, _on_sigterm)

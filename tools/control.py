@@ -28,11 +28,14 @@ import gymnasium as gym
 import numpy as np
 
 import envs  # registers the ids
+from models.units import quantity_type
 
 from .output import emit, format_table
 from .recording import EST_RGB, STRING_RGB, TENDON_RGB, TRUE_RGB, Recorder
 
 POLICIES = ("estimate-rr", "privileged-rr", "random")
+#: the ids the resolved-rate policies control (a tip target in a flat Box observation)
+RR_ENV_IDS = ("stringsense/TipReach-v0",)
 
 
 class ResolvedRate:
@@ -257,11 +260,15 @@ def _blocks(env) -> dict[str, slice]:
 def make_env(env_id: str, policy: str, **options):
     if policy not in POLICIES:
         raise ValueError(f"policy: must be one of {list(POLICIES)}, got {policy!r}")
-    if env_id not in envs.ENV_IDS or "Goal" in env_id or "ShapeTrack" in env_id:
-        if policy != "random":
-            raise ValueError(
-                f"env: the resolved-rate policies control stringsense/TipReach-v0, got {env_id!r}"
-            )
+    if env_id not in envs.ENV_IDS:  # before gym.make, whose NameNotFound is a traceback
+        raise ValueError(
+            f"--env: unknown environment {env_id!r}; registered: {sorted(envs.ENV_IDS)}"
+        )
+    if env_id not in RR_ENV_IDS and policy != "random":
+        raise ValueError(
+            f"--env: the resolved-rate policies control {list(RR_ENV_IDS)}, got {env_id!r} "
+            "(use --policy random for the others)"
+        )
     obs = {"estimate-rr": "estimate", "privileged-rr": "privileged"}.get(policy, "sensors")
     options.setdefault("observation", obs)
     return gym.make(env_id, **options)
@@ -393,18 +400,31 @@ def _text(doc: dict) -> str:
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--env", default="stringsense/TipReach-v0", help="registered env id")
-    p.add_argument("--policy", default="estimate-rr", choices=POLICIES, help="controller")
+    p.add_argument(
+        "--env",
+        default="stringsense/TipReach-v0",
+        help=f"a stringsense env id {sorted(envs.ENV_IDS)}; the resolved-rate policies "
+        f"control only {list(RR_ENV_IDS)}, --policy random any of them",
+    )
+    p.add_argument(
+        "--policy",
+        default="estimate-rr",
+        choices=POLICIES,
+        help=f"controller; estimate-rr and privileged-rr need --env in {list(RR_ENV_IDS)}",
+    )
     p.add_argument("--episodes", type=int, default=10, help="seeded episodes")
     p.add_argument("--seed", type=int, default=0, help="first episode seed")
     p.add_argument(
         "--disturbance",
         type=float,
         default=None,
-        help="largest random tip force, N (None: the env's 2 N)",
+        help="largest random tip force, N (default: the env's 2 N)",
     )
     p.add_argument(
-        "--noise", type=float, default=None, help="encoder noise std, m (None: the spec's)"
+        "--noise",
+        type=quantity_type("--noise", "length"),
+        default=None,
+        help="encoder noise std: '10 um', or a bare number in m (default: the spec's)",
     )
     p.add_argument(
         "--dynamics", default="dynamic", choices=("dynamic", "quasistatic"), help="env dynamics"

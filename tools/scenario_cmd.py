@@ -14,6 +14,7 @@ from pathlib import Path
 
 from models.fileio import check_folder, check_target
 from models.presets import PRESETS, preset
+from models.units import quantity_type
 
 from .estimators import slug
 from .output import RunDir, code_version, emit, format_table, machine, sha256_file, sha256_text
@@ -35,7 +36,10 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     )
     p.add_argument("--strings", type=int, default=None, help="planar-wrenches: lines 1..4")
     p.add_argument(
-        "--noise", type=float, default=None, help="encoder noise std, m; None keeps the preset's"
+        "--noise",
+        type=quantity_type("--noise", "length"),
+        default=None,
+        help="encoder noise std: '10 um', or a bare number in m (default: the robot's)",
     )
     p.add_argument("--no-noise", action="store_true", help="read the encoders without noise")
     p.add_argument("--every", type=int, default=1, help="run every N-th configuration only")
@@ -383,6 +387,7 @@ def run(args: argparse.Namespace) -> int:
                 rec.close(keep=False)
             raise
     files = [str(rd.published(n)) for n in sorted(rd.files)] + [str(target / RunDir.MANIFEST)]
+    n_inside = len(files)
     for rec in outside:
         p = rec.close()
         if p is not None:
@@ -394,6 +399,9 @@ def run(args: argparse.Namespace) -> int:
     out_doc["run_dir"] = str(target)
     out_doc["timings"] = timings
     out_doc["files"] = files
-    texts.append(f"wrote {target}/ (run {run_id}): " + ", ".join(Path(f).name for f in files))
+    # files in the run folder by name; recordings written elsewhere (--save PATH) by their path
+    shown = [Path(f).name for f in files[:n_inside]]
+    shown += [str(Path(f).resolve()) for f in files[n_inside:]]
+    texts.append(f"wrote {target}/ (run {run_id}): " + ", ".join(shown))
     emit(out_doc, "\n\n".join(texts), args.json)
     return 0
