@@ -300,6 +300,43 @@ def _sigma_channels(spec: RobotSpec) -> float:
     return s if s > 0 else 1e-6
 
 
+def _excluding_only(params: list[str]) -> bool:
+    return all(e.strip() in ("", "default") or e.strip().startswith("-") for e in params)
+
+
+def resolve_params(model, params: list[str] | None) -> list[str]:
+    """The parameter names ``params`` picks: kinds, names or patterns as
+    :func:`sensing.geometry.select_parameters` reads them, ``default`` for
+    :data:`~sensing.geometry.DEFAULT_KINDS`, and ``-ENTRY`` to leave out what ENTRY matches
+    (``["default", "-tendon3.ry"]``; only exclusions: from the default).  An entry, or an
+    exclusion, that matches nothing is an error naming it."""
+    params = [e.strip() for e in (params or []) if e.strip()]
+    include = [e for e in params if not e.startswith("-")]
+    exclude = [e[1:].strip() for e in params if e.startswith("-")]
+    if not include:
+        include = ["default"]
+    expanded = []
+    for e in include:
+        expanded += list(DEFAULT_KINDS) if e == "default" else [e]
+    names = select_parameters(model, expanded)
+    if exclude:
+        if any(not e for e in exclude):
+            raise ValueError("params: a lone '-' excludes nothing; write -NAME or -PATTERN")
+        drop = set(select_parameters(model, exclude))
+        names = [n for n in names if n not in drop]
+        if not names:
+            raise ValueError(f"params: {params} leaves no parameter to fit")
+    return names
+
+
+def _leave_out(params: list[str] | None, undetermined: list[str]) -> str:
+    """The --params value that fits what ``params`` did minus ``undetermined``."""
+    keep = [e.strip() for e in (params or []) if e.strip()]
+    if not keep or keep[0].startswith("-"):  # argparse reads "--params -x" as a flag
+        keep.insert(0, "default")
+    return "'" + ",".join(keep + [f"-{n}" for n in undetermined]) + "'"
+
+
 def calibrate(
     spec: RobotSpec,
     data: CalibrationData,
@@ -320,10 +357,10 @@ def calibrate(
     if list(data.names) != names_ch:
         raise ValueError(f"data: channels {list(data.names)} do not match the robot's {names_ch}")
     base = layout_for(spec, routing, names=[])
-    selected = select_parameters(base.nominal, params if params else list(DEFAULT_KINDS))
+    selected = resolve_params(base.nominal, params)
     if routing == "discrete":
         bad = [n for n in selected if n.endswith(".anchor")]
-        if bad and params:
+        if bad and params and not _excluding_only(params):
             raise ValueError(
                 f"params: {bad}: the hole-to-hole model has no anchor offsets; use "
                 "--routing continuous to fit anchors"
@@ -419,7 +456,8 @@ def calibrate(
     if pre["undetermined"]:
         raise CalibrationRefused(
             "calibrate: the data cannot determine " + ", ".join(pre["undetermined"]) + "; leave "
-            "them out with --params, or add configurations that move them",
+            f"them out with --params {_leave_out(params, pre['undetermined'])}, or add "
+            "configurations that move them",
             pre,
         )
     lim = np.array([BOUNDS[p.unit] for p in layout.params])
@@ -476,7 +514,8 @@ def calibrate(
         raise CalibrationRefused(
             "calibrate: the data cannot determine "
             + ", ".join(ident["undetermined"])
-            + "; leave them out with --params, or add configurations that move them.\n"
+            + f"; leave them out with --params {_leave_out(params, ident['undetermined'])}, "
+            + "or add configurations that move them.\n"
             + identifiability_text(result),
             ident,
         )
@@ -687,7 +726,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         "--params",
         default=",".join(DEFAULT_KINDS),
         help="comma-separated kinds (radius, phase, rx, ry, anchor, bias, scale), names "
-        "(string1.phase) or patterns (tendon*.rx)",
+        "(string1.phase), patterns (tendon*.rx) or 'default' (%(default)s, the default); "
+        "-ENTRY leaves out what ENTRY matches, e.g. 'default,-tendon3.ry,-string*.phase' "
+        "(only exclusions: from the default; write --params=-ENTRY)",
     )
     p.add_argument("--position-only", action="store_true", help="the tracker gives no rotation")
     p.add_argument(
@@ -704,7 +745,12 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--simulate", default=None, help=f"write a data set from a preset {sorted(PRESETS)}"
     )
-    p.add_argument("--perturb", default=None, help="with --simulate: mismatch TOML or 'default'")
+    p.add_argument(
+        "--perturb",
+        default=None,
+        help="with --simulate: mismatch TOML or 'default' (see tools/mismatch.py); without it "
+        "the data come from the nominal geometry (a note says so)",
+    )
     p.add_argument("--configs", type=int, default=None, help="with --simulate: configurations (20)")
     p.add_argument(
         "--seed", type=int, default=None, help="with --simulate: load and noise seed (0)"
@@ -745,7 +791,9 @@ def _run_simulate(args) -> int:
         raise ValueError(f"--simulate: writes a data set and takes no {ignored}")
     args.configs = 20 if args.configs is None else args.configs
     args.seed = 0 if args.seed is None else args.seed
-    if args.out is None or args.out.suffix != ".csv":
+    if args.out is None:
+        raise ValueError("--out: required: where to write the simulated data set (.csv)")
+    if args.out.suffix != ".csv":
         raise ValueError(f"--out: --simulate writes a .csv data set, got {args.out}")
     if args.configs < 1:
         raise ValueError(f"--configs: must be >= 1, got {args.configs}")
@@ -774,9 +822,16 @@ def _run_simulate(args) -> int:
         raise ValueError(f"--out: cannot write {args.out}: {exc.strerror or exc}") from None
     true = {n: v for n, v in offsets.items() if v}
     doc = {"out": str(args.out), "configurations": data.n_configs, "true_offsets": true}
-    text = f"wrote {args.out}: {data.n_configs} configurations of {spec.name}\n" + format_table(
-        ["true offset", "value"], [[n, f"{v:+.4g}"] for n, v in true.items()]
-    )
+    text = f"wrote {args.out}: {data.n_configs} configurations of {spec.name}\n"
+    if true:
+        text += format_table(["true offset", "value"], [[n, f"{v:+.4g}"] for n, v in true.items()])
+    else:  # a data set of the nominal geometry: calibration should find nothing to correct
+        note = (
+            "note: no perturbation (no --perturb, or one with all offsets 0): the data come "
+            "from the nominal geometry"
+        )
+        doc["note"] = note
+        text += note
     emit(doc, text, args.json)
     return 0
 
@@ -799,7 +854,9 @@ def run(args: argparse.Namespace) -> int:
         raise ValueError(
             "calibrate: give ROBOT.toml DATA.csv --out CALIBRATED.toml (or --simulate)"
         )
-    if args.out is None or args.out.suffix != ".toml":
+    if args.out is None:
+        raise ValueError("--out: required: where to write the calibrated robot (.toml)")
+    if args.out.suffix != ".toml":
         raise ValueError(f"--out: the calibrated robot is a .toml file, got {args.out}")
     side = sidecar_path(args.out)
     check_target(args.out, "--out")  # before the fit: a failing write must not waste it
@@ -817,15 +874,23 @@ def run(args: argparse.Namespace) -> int:
     params = [s for s in args.params.split(",") if s.strip()]
     if not params:
         raise ValueError(f"--params: selects nothing ({args.params!r}); give kinds or names")
-    res = calibrate(
-        spec,
-        data,
-        params=params,
-        routing=args.routing,
-        sigma_channels=sy,
-        sigma_position=sigma_p,
-        sigma_angle=sigma_a,
-    )
+    try:
+        res = calibrate(
+            spec,
+            data,
+            params=params,
+            routing=args.routing,
+            sigma_channels=sy,
+            sigma_position=sigma_p,
+            sigma_angle=sigma_a,
+        )
+    except CalibrationRefused as exc:
+        if not args.json:
+            raise
+        # a refusal is a result with --json: one document on stdout (argument errors above
+        # stay plain text on stderr)
+        emit({"error": str(exc), "undetermined": list(exc.report["undetermined"])}, "", True)
+        return 2
     cal = perturbed_spec(
         spec, {n: v for n, v in res.offsets().items() if not n.endswith(".anchor")}
     )

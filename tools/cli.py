@@ -90,9 +90,7 @@ def main(argv: list[str] | None = None) -> int:
     # subcommand's own parser reports it with its usage (exit 2 either way)
     args, extra = parser.parse_known_args(argv)
     if extra:
-        parser.subcommand_parsers[args.command].error(
-            f"unrecognized arguments: {' '.join(extra)}"
-        )
+        parser.subcommand_parsers[args.command].error(f"unrecognized arguments: {' '.join(extra)}")
     old = None
     if threading.current_thread() is threading.main_thread():
         old = signal.signal(signal.SIGTERM, _on_sigterm)

@@ -132,8 +132,9 @@ class Mismatch:
             raise ValueError(f"{field}: {p.name} is not a UTF-8 TOML file ({exc.reason})") from None
         return cls.from_toml(text, p.name)
 
-    def offsets(self, spec: RobotSpec) -> dict[str, float]:
+    def offsets(self, spec: RobotSpec, check: bool = True) -> dict[str, float]:
         """Offsets of every geometry parameter of the spec's estimator model ({name: SI}).
+        ``check``: refuse offsets that move a line off the disks, naming the file and key.
 
         Draws are seeded per kind, so adding a kind does not change another kind's draws.
         ``radius``/``phase`` on a constant-pitch line become its rx, ry offsets (exactly:
@@ -172,7 +173,40 @@ class Mismatch:
         for kind in ("bias", "scale"):
             for p in targets[kind]:
                 out[p.name] += draws.get(kind, {}).get(p.index, 0.0)
+        if check:
+            self._check_routing(spec, out)
         return out
+
+    def _check_routing(self, spec: RobotSpec, out: dict[str, float]) -> None:
+        """Refuse offsets that move a line off the disks (or to a negative radius), naming
+        this file and the key: the robot's own check would name neither (a bare number is
+        SI, so ``offset = 0.3`` is 0.3 m)."""
+        try:
+            perturbed_spec(spec, {n: v for n, v in out.items() if not n.endswith(".anchor")})
+            return
+        except ValueError as whole:
+            culprit, reason = None, str(whole)
+            for kind, km in self.kinds:  # the first kind that fails alone is the one to name
+                if kind not in ("radius", "phase", "rx", "ry"):
+                    continue
+                alone = Mismatch(self.seed, ((kind, km),), self.source)
+                try:
+                    perturbed_spec(spec, alone.offsets(spec, check=False))
+                except ValueError as exc:
+                    culprit, reason = (kind, km), str(exc)
+                    break
+        if culprit is None:
+            given = [k for k, _ in self.kinds if k in ("radius", "phase", "rx", "ry")]
+            raise ValueError(f"{self.source}: {', '.join(given)}: together: {reason}")
+        kind, km = culprit
+        unit = {"length": "m", "angle": "rad"}[_DIM[kind]]
+        given = [(k, v) for k, v in (("offset", km.offset), ("sigma", km.sigma)) if v]
+        keys = "/".join(k for k, _ in given)
+        values = ", ".join(f"{k} {v:g} {unit}" for k, v in given)
+        raise ValueError(
+            f"{self.source}: {kind}.{keys}: {reason} ({values}; a bare "
+            f'number is in {unit}: write units, e.g. "0.3 mm")'
+        )
 
 
 def layout_for(spec: RobotSpec, routing: str = "continuous", names=None) -> GeometryLayout:
