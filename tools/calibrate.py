@@ -804,7 +804,7 @@ def _run_simulate(args) -> int:
     sigma_a = _std("--tracker-angle-sigma", args.tracker_angle_sigma, "angle")
     spec = _robot(args.simulate, "--simulate")
     mm = Mismatch.load(args.perturb, "--perturb") if args.perturb else Mismatch()
-    offsets = mm.offsets(spec)
+    offsets = mm.offsets(spec, check=True)
     data, _ = simulate(
         spec,
         offsets,

@@ -132,9 +132,10 @@ class Mismatch:
             raise ValueError(f"{field}: {p.name} is not a UTF-8 TOML file ({exc.reason})") from None
         return cls.from_toml(text, p.name)
 
-    def offsets(self, spec: RobotSpec, check: bool = True) -> dict[str, float]:
+    def offsets(self, spec: RobotSpec, check: bool = False) -> dict[str, float]:
         """Offsets of every geometry parameter of the spec's estimator model ({name: SI}).
-        ``check``: refuse offsets that move a line off the disks, naming the file and key.
+        ``check``: refuse offsets that move a line off the disks (or to a negative radius),
+        naming the file and key, as the command line does.
 
         Draws are seeded per kind, so adding a kind does not change another kind's draws.
         ``radius``/``phase`` on a constant-pitch line become its rx, ry offsets (exactly:
@@ -191,7 +192,7 @@ class Mismatch:
                     continue
                 alone = Mismatch(self.seed, ((kind, km),), self.source)
                 try:
-                    perturbed_spec(spec, alone.offsets(spec, check=False))
+                    perturbed_spec(spec, alone.offsets(spec))
                 except ValueError as exc:
                     culprit, reason = (kind, km), str(exc)
                     break
@@ -353,7 +354,7 @@ def run_mismatch(
         if not noise_std >= 0:
             raise ValueError(f"noise: encoder noise must be >= 0 m, got {noise_std}")
         spec = spec.replace(encoder=dataclasses.replace(spec.encoder, noise=float(noise_std)))
-    offsets = mismatch.offsets(spec)
+    offsets = mismatch.offsets(spec, check=True)
     robot = VirtualRobot(spec, seed=seed)
     k = sc.intermediate_disk
     s = np.array([spec.disks[k - 1], spec.length])

@@ -125,7 +125,7 @@ def test_mismatch_off_the_disks_names_file_and_key(body, key, tmp_path, capsys):
     f = tmp_path / "pert.toml"
     f.write_text(body + "\n")
     with pytest.raises(ValueError) as e:
-        Mismatch.load(f, "--perturb").offsets(preset("soft_helical"))
+        Mismatch.load(f, "--perturb").offsets(preset("soft_helical"), check=True)
     assert str(e.value).startswith(f"pert.toml: {key}: "), str(e.value)
     assert "a bare number is in m" in str(e.value)
     out = tmp_path / "x.csv"
@@ -152,15 +152,17 @@ def test_mismatch_in_millimetres_still_passes(tmp_path):
     assert off["string1.radius"] == pytest.approx(3e-4)
 
 
-# ----------------------------------------------------------------------------- 4, 5, 11, 12: calibrate
+# ----------------------------------------------------------------------- 4, 5, 11, 12: calibrate
 @pytest.fixture(scope="module")
 def nominal_csv(tmp_path_factory) -> tuple[Path, str]:
     """A position-only data set of soft_helical without --perturb (20 configurations)."""
     d = tmp_path_factory.mktemp("polish")
     csv = d / "nom.csv"
     code = main(
-        ["calibrate", "--simulate", "soft_helical", "--configs", "20", "--out", str(csv)]
-        + ["--position-only", "--json"]
+        [
+            *("calibrate", "--simulate", "soft_helical", "--configs", "20"),
+            *("--out", str(csv), "--position-only", "--json"),
+        ]
     )
     assert code == 0
     return csv
@@ -178,9 +180,9 @@ def test_simulate_without_perturb_says_the_data_are_nominal(tmp_path, capsys):
         capsys,
     )
     assert "nominal geometry" in json.loads(text)["note"]
+    sim = ["calibrate", "--simulate", "planar", "--configs", "2", "--out", str(out)]
     code, text, _ = run_cli(
-        ["calibrate", "--simulate", "planar", "--configs", "2", "--out", str(out)]
-        + ["--perturb", "default"],
+        [*sim, "--perturb", "default"],
         capsys,
     )
     assert code == 0 and "note: no perturbation" not in text
