@@ -300,10 +300,6 @@ def _sigma_channels(spec: RobotSpec) -> float:
     return s if s > 0 else 1e-6
 
 
-def _excluding_only(params: list[str]) -> bool:
-    return all(e.strip() in ("", "default") or e.strip().startswith("-") for e in params)
-
-
 def resolve_params(model, params: list[str] | None) -> list[str]:
     """The parameter names ``params`` picks: kinds, names or patterns as
     :func:`sensing.geometry.select_parameters` reads them, ``default`` for
@@ -360,7 +356,7 @@ def calibrate(
     selected = resolve_params(base.nominal, params)
     if routing == "discrete":
         bad = [n for n in selected if n.endswith(".anchor")]
-        if bad and params and not _excluding_only(params):
+        if bad and params:
             raise ValueError(
                 f"params: {bad}: the hole-to-hole model has no anchor offsets; use "
                 "--routing continuous to fit anchors"
