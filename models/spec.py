@@ -6,6 +6,9 @@ Every field is checked against its type hint on construction (bools are bools, i
 integers, names are strings, nested specs are of their class, lists are lists) and against the
 range in its metadata; cross-field checks follow in each class's ``__post_init__``.  Every
 refusal is a ``ValueError`` that names the field (``RobotSpec.gravity``, ``CapstanSpec.haul``).
+
+Its length is one schema: the spec classes, their field checks and the cross-field checks,
+loaded and saved in one place.
 """
 
 from __future__ import annotations

@@ -17,6 +17,9 @@ candidate line, the fixed channels' rows and J_xi(s) are computed once (one Sens
 the whole candidate bank), and a design only gathers its rows: no SensingModel per design.
 Designs are scored in independent chunks (:func:`score_noise_chunk`,
 :func:`score_aliasing_chunk`) so that a process pool or a cluster can map them.
+
+Past 400 lines because the enumeration, the shared candidate bank, both scores and the planar
+continuous design all index one :class:`DesignSpace`.
 """
 
 from __future__ import annotations

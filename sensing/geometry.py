@@ -22,6 +22,9 @@ dy/dg, both analytic:
   straight segment's length changes by its unit vector dotted with the difference of its ends.
 
 Pure numpy; the perturbed model is a new SensingModel built from its public fields.
+
+Past 400 lines because it is one thing: the parameter vector and its Jacobian for both
+length models (continuous and hole-to-hole), which share one parameter layout.
 """
 
 from __future__ import annotations

@@ -7,6 +7,9 @@ one with a single line, ``SUITES["envs"] = Suite(bench_envs, envs_text)`` (or th
 :func:`suite` decorator).  :func:`run` prints the machine (nproc, CPU model, load before and
 after), the suite's tables, then every goal with PASS or FAIL, ratios to an in-run baseline
 first; it exits 1 when a goal is missed (``--no-fail`` only reports).
+
+Its length is the framework plus the sensing, models, runner and design suites; the envs and
+calibration suites live in their own modules and register here.
 """
 
 from __future__ import annotations

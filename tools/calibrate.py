@@ -15,6 +15,10 @@ that exceeds 1.  Parameters that the data cannot determine are named and refused
 
 ``--simulate PRESET --perturb FILE.toml --configs N --out DATA.csv`` writes such a data set
 from the virtual robot with the perturbed geometry (see ``tools.mismatch`` for the file).
+
+Past 400 lines as one job: the data file, the synthetic data, the fit, its identifiability
+report and the command share the parameter layout and the data's columns; the next split
+(data / fit / command) is due when the tool grows.
 """
 
 from __future__ import annotations

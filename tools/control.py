@@ -16,6 +16,9 @@ Policies:
 It prints the success rate (true tip within 2 mm at the episode's end), the final and mean
 true tip errors, with a progress bar; ``--save run.rrd`` records the episodes with rerun;
 ``--table`` runs the disturbance/noise study.
+
+One command: the example controller, its evaluation and study tables, and its recording
+wrapper, which share the environment set-up and the metrics (past 400 lines for that).
 """
 
 from __future__ import annotations

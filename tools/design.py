@@ -10,6 +10,10 @@ every design's scores as Parquet and CSV.  ``--apply N`` writes design N back as
 TOML; ``--validate`` runs the matching scenario with the best, the worst non-singular and a
 reference routing and prints the measured errors beside the scores.  The planar preset also
 gets Section IV's study: Table I and II peaks and the Fig. 8 landscapes.
+
+It is the command and its outputs (tables, Parquet and CSV, figures, the validation runs);
+the math is :mod:`sensing.design`.  At its length it is the next candidate for a split
+(figures and validation into their own modules) when the tool grows.
 """
 
 from __future__ import annotations

@@ -20,6 +20,10 @@ each) and ``sigma`` (add a seeded Gaussian draw each); quantities carry units ("
 what the estimator believes minus the truth.
 
 ``default`` is a preset of manufacturing-sized tolerances (:data:`DEFAULT_MISMATCH`).
+
+One thing past 400 lines: a mismatch file and what it does to a scenario (parsing, the
+perturbed estimator, the side-by-side run, the first-order sensitivity), all from one
+parameter layout.
 """
 
 from __future__ import annotations

@@ -11,6 +11,9 @@ Error budget (continuous model, the strings' channels): from the exact continuou
 lengths on the simulated shape (modal truncation alone), from the true hole-to-hole lengths
 (adds the straight string segments), and from the encoder readings (adds quantisation, noise
 and, for capstans, the tendon stretch the motor encoder cannot see).
+
+Past 400 lines because it is one thing: one configuration loop and the tables and files of
+its :class:`RunResult`; estimator specs live in :mod:`tools.estimators`.
 """
 
 from __future__ import annotations

@@ -1,7 +1,12 @@
 """``stringsense scenario NAME``: run a scenario, print the paper's error table and budget, and
 publish the results as one run folder (``out/<scenario>/``: ``manifest.json``, per routing a
 JSON summary and a CSV with one row per configuration, optionally rerun recordings and
-figures), written whole or not at all (:class:`tools.output.RunDir`)."""
+figures), written whole or not at all (:class:`tools.output.RunDir`).
+
+Past 400 lines because it is one thing, the command: its arguments, the variants it runs, the
+provenance and run id, and the tables of one run folder (the loop is :mod:`tools.runner`, the
+folder :class:`tools.output.RunDir`).
+"""
 
 from __future__ import annotations
 

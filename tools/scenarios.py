@@ -5,6 +5,9 @@ Registered by name in :data:`SCENARIOS`; a user scenario is a TOML file (see
 :func:`load_scenario_file`), whose ``baseline_orders``, ``baseline_kind`` and
 ``[compare_basis]`` keys become that list when the file is loaded.  Each step is settled
 from the previous equilibrium, as the paper's simulations apply their loads incrementally.
+
+Its length is the three built-in scenarios and the scenario-file checks, which share
+:class:`Step` and :class:`Scenario`.
 """
 
 from __future__ import annotations
