@@ -1,6 +1,6 @@
 """Gymnasium front ends of the tasks in :mod:`envs.tasks` (same Task, same Physics as the
 dm_control twins in :mod:`envs.dm`).  Each docstring follows Gymnasium's MuJoCo-env form;
-``tests/envs/test_docs.py`` parses its tables and checks them against the spaces.
+``tests/envs/test_docs_vector_render.py`` parses its tables and checks them against the spaces.
 
 Its length is the Gymnasium docstring tables of three environments (tests parse them); the
 code is thin wrappers of the shared Task and Physics.
