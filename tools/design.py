@@ -1190,10 +1190,42 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--json", action="store_true", help="print one JSON document instead")
 
 
-def run(args: argparse.Namespace) -> int:
-    spec, preset = load_robot(args.robot)
+def check_args(args: argparse.Namespace) -> None:
+    """Refuse bad or ignored options before any work, naming the option and what is allowed."""
     if args.top < 1:
         raise ValueError(f"--top: must be >= 1, got {args.top}")
+    if args.seed < 0:
+        raise ValueError(f"--seed: must be an integer >= 0, got {args.seed}")
+    if args.alias_top < 0:
+        raise ValueError(f"--alias-top: must be >= 0 (0: all designs), got {args.alias_top}")
+    for name in ("shapes", "limit", "validate_configs"):
+        v = getattr(args, name)
+        if v is not None and v < 1:
+            raise ValueError(f"--{name.replace('_', '-')}: must be an integer >= 1, got {v}")
+    if args.score == "noise":
+        for name in ("shapes", "loads"):
+            if getattr(args, name) is not None:
+                raise ValueError(
+                    f"--{name}: only with --score aliasing or both (the noise score needs no "
+                    "shapes)"
+                )
+    if not args.validate:
+        for name in ("validate_scenario", "limit", "validate_configs"):
+            if getattr(args, name) is not None:
+                raise ValueError(f"--{name.replace('_', '-')}: only with --validate")
+    out = args.out
+    if out is not None:
+        # the folder (and its parents) must be creatable before the sweep, not after it
+        for q in (out, *out.parents):
+            if q.exists():
+                if not q.is_dir():
+                    raise ValueError(f"--out: {q} is a file; give a folder")
+                break
+
+
+def run(args: argparse.Namespace) -> int:
+    spec, preset = load_robot(args.robot)
+    check_args(args)
     if args.basis == "paper" and preset is None:
         args.basis = "spec"
     problem = build_problem(
@@ -1230,6 +1262,12 @@ def run(args: argparse.Namespace) -> int:
                 progress=progress,
                 configs=args.validate_configs,
             )
+    if ranked(res).size == 0:
+        raise ValueError(
+            f"every one of the {problem.space.n_designs} designs is singular or unscored "
+            f"(aleph_g(J_lc) < {problem.epsilon:g}); widen --radii/--twist-rates/--anchor-disks "
+            "or lower --epsilon"
+        )
     files = write_tables(res, out)
     ptext, pdoc = paper_table(res)
     n_sing = int(res.noise.singular.sum())

@@ -60,6 +60,11 @@ def executor(
     ``scheduler`` (e.g. ``tcp://host:8786``).  Closes what it opened."""
     if workers is not None and scheduler is not None:
         raise ValueError("--workers, --scheduler: give one of them, not both")
+    if scheduler is not None and not (
+        isinstance(timeout, int | float) and not isinstance(timeout, bool) and 0 < timeout < 1e6
+    ):
+        # dask parses the timeout as a time string: -1 and nan give unrelated errors
+        raise ValueError(f"--connect-timeout: must be > 0 s and finite, got {timeout!r}")
     if workers is None and scheduler is None:
         yield serial_map
         return
