@@ -26,6 +26,7 @@ from __future__ import annotations
 import argparse
 import math
 import sys
+from pathlib import Path
 
 import gymnasium as gym
 import numpy as np
@@ -438,9 +439,26 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
 
 
+def check_save(path: Path) -> None:
+    """Refuse a --save path that cannot take a recording, before any episode runs."""
+    if path.suffix != ".rrd":
+        raise ValueError(f"--save: give a rerun recording file ending in .rrd, got {str(path)!r}")
+    if path.is_dir():
+        raise ValueError(f"--save: {path} is a folder; give a .rrd file")
+    for q in path.parents:
+        if q.exists():
+            if not q.is_dir():
+                raise ValueError(f"--save: {q} is a file, so {path} cannot be written")
+            break
+
+
 def run(args: argparse.Namespace) -> int:
     if args.episodes < 1:
         raise ValueError(f"--episodes: must be >= 1, got {args.episodes}")
+    if args.seed < 0:
+        raise ValueError(f"--seed: must be an integer >= 0, got {args.seed}")
+    if args.save is not None:
+        check_save(Path(args.save))
     progress = not args.no_progress
     if args.table:
         doc = {
