@@ -37,6 +37,11 @@ def resolve_spec(preset_or_spec) -> RobotSpec:
     )
 
 
+def _is_number(v) -> bool:
+    """A real number that is not a bool (True would read as 1)."""
+    return isinstance(v, int | float | np.integer | np.floating) and not isinstance(v, bool)
+
+
 @dataclass(frozen=True)
 class EnvOptions:
     """The constructor options shared by every env (checked here, named in errors)."""
@@ -61,23 +66,24 @@ class EnvOptions:
         if self.model not in MODELS:
             raise ValueError(f"model: must be one of {list(MODELS)}, got {self.model!r}")
         if self.noise is not None and not (
-            isinstance(self.noise, int | float) and math.isfinite(self.noise) and self.noise >= 0
+            _is_number(self.noise) and math.isfinite(self.noise) and self.noise >= 0
         ):
             raise ValueError(f"noise: must be None (the spec's) or >= 0 m, got {self.noise!r}")
         if not (
-            isinstance(self.disturbance, int | float)
+            _is_number(self.disturbance)
             and math.isfinite(self.disturbance)
             and self.disturbance >= 0
         ):
             raise ValueError(f"disturbance: must be a number >= 0 N, got {self.disturbance!r}")
-        if self.info_estimate not in (None, True, False):
+        if not (self.info_estimate is None or isinstance(self.info_estimate, bool)):
+            # `1 in (True, False)` holds: test the type, not equality
             raise ValueError(
-                f"info_estimate: must be None, True or False, got {self.info_estimate}"
+                f"info_estimate: must be None, True or False, got {self.info_estimate!r}"
             )
         dt = model_choice(spec, self.model).timestep
         top = 1.0 / dt
         hz = self.control_hz
-        ok = isinstance(hz, int | float) and math.isfinite(hz) and 0 < hz <= top
+        ok = _is_number(hz) and math.isfinite(hz) and 0 < hz <= top
         n = round(top / hz) if ok else 0
         if not ok or abs(n * dt * hz - 1.0) > 1e-9:
             valid = [top / k for k in (1, 2, 4, 5, 10, 20, 25, 50, 100) if top / k >= 1]
@@ -98,6 +104,10 @@ def build(task: str, seed: int | None = None, **options) -> tuple[RobotPhysics, 
     unknown = sorted(set(options) - names)
     if unknown:
         raise ValueError(f"unknown option(s) {unknown}; valid options: {sorted(names)}")
+    if seed is not None and (
+        isinstance(seed, bool) or not isinstance(seed, int | np.integer) or seed < 0
+    ):
+        raise ValueError(f"seed: must be None or an integer >= 0, got {seed!r}")
     opt = EnvOptions(**options)
     spec = resolve_spec(opt.preset)
     n_sub = opt.check(spec)

@@ -88,6 +88,8 @@ class StringSenseEnv(gym.Env):
 
     # ------------------------------------------------------------------ API
     def reset(self, *, seed: int | None = None, options: dict | None = None):
+        if options:  # gymnasium passes None or {}; anything else would be silently ignored
+            raise ValueError(f"options: this env takes no reset options, got {options!r}")
         super().reset(seed=seed)
         if seed is not None:
             self.task.seed(seed)
@@ -427,7 +429,25 @@ class TipReachGoalEnv(StringSenseEnv):
 
     def compute_reward(self, achieved_goal, desired_goal, info=None):
         """Vectorised: (..., 3), (..., 3) -> (...,) rewards."""
-        d = np.linalg.norm(np.asarray(achieved_goal) - np.asarray(desired_goal), axis=-1)
+        goals = []
+        for name, g in (("achieved_goal", achieved_goal), ("desired_goal", desired_goal)):
+            v = np.asarray(g)
+            if v.dtype.kind not in "iuf" or v.ndim < 1 or v.shape[-1] != 3:
+                raise ValueError(
+                    f"{name}: must be real tip positions of shape (..., 3) m, got "
+                    f"shape {v.shape} dtype {v.dtype}"
+                )
+            if not np.all(np.isfinite(v)):
+                raise ValueError(f"{name}: must be finite, got {v.tolist()}")
+            goals.append(v.astype(float))
+        try:
+            diff = goals[0] - goals[1]
+        except ValueError:
+            raise ValueError(
+                f"achieved_goal, desired_goal: shapes {goals[0].shape} and {goals[1].shape} "
+                "do not broadcast"
+            ) from None
+        d = np.linalg.norm(diff, axis=-1)
         return reach_reward(d, RobotTask.success_radius, self.task.margin)
 
     def step(self, action):

@@ -266,7 +266,13 @@ class RobotPhysics(engine.Physics):
 
 def check_finite_action(action: np.ndarray, size: int) -> np.ndarray:
     """The action as a float (size,) array; NaN/inf or a wrong shape is a clear error."""
-    a = np.asarray(action, dtype=float)
+    raw = np.asarray(action)
+    if raw.dtype.kind not in "iuf":
+        # bool, complex, str and object arrays would be cast (True -> 1, 1+2j -> 1) or fail
+        raise ValueError(
+            f"action: must be real numbers (float or int), got dtype {raw.dtype} ({action!r})"
+        )
+    a = raw.astype(float)
     if a.shape != (size,):
         a = a.reshape(-1) if a.size == size else a
         if a.shape != (size,):
