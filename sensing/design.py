@@ -67,9 +67,12 @@ class RoutingFamily:
     mount: str = "base"
 
     def __post_init__(self) -> None:
-        n = len(self.angles)
+        angles = _reals(self.angles, "angles")
+        object.__setattr__(self, "angles", angles)
+        n = len(angles)
         if n < 1:
             raise ValueError("angles: a routing family needs at least one string slot")
+        object.__setattr__(self, "twist_rates", _reals(self.twist_rates, "twist_rates"))
         for name in ("anchors", "radii"):
             v = getattr(self, name)
             per = _per_slot(v, n, name)
@@ -83,7 +86,7 @@ class RoutingFamily:
             raise ValueError("radii: a pitch radius of 0 m carries no shape information")
         if not self.twist_rates or not self.senses:
             raise ValueError("twist_rates, senses: give at least one value each")
-        if any(s not in (1, -1) for s in self.senses):
+        if any(isinstance(s, bool) or s not in (1, -1) for s in self.senses):
             raise ValueError(f"senses: each must be +1 or -1, got {self.senses}")
         if self.mount not in ("base", "end"):
             raise ValueError(f"mount: must be 'base' or 'end', got {self.mount!r}")
@@ -113,13 +116,41 @@ class RoutingFamily:
         return Helical(abs(radius), twist, a)
 
 
+def _reals(v, name: str) -> tuple[float, ...]:
+    """A sequence of finite real numbers as floats, else a ValueError naming ``name``."""
+    if isinstance(v, str) or not isinstance(v, Sequence | np.ndarray):
+        raise ValueError(f"{name}: must be a sequence of numbers, got {v!r}")
+    out = []
+    for i, x in enumerate(v):
+        ok = isinstance(x, int | float | np.integer | np.floating) and not isinstance(x, bool)
+        if not (ok and math.isfinite(x)):
+            raise ValueError(f"{name}[{i}]: must be a finite number, got {x!r}")
+        out.append(float(x))
+    return tuple(out)
+
+
 def _per_slot(v, n: int, name: str) -> tuple[tuple[float, ...], ...]:
+    if isinstance(v, str) or not isinstance(v, Sequence | np.ndarray):
+        raise ValueError(f"{name}: must be a sequence of candidates (or one per slot), got {v!r}")
     v = tuple(v)
-    if v and all(isinstance(x, Sequence) and not isinstance(x, str) for x in v):
+    nested = [isinstance(x, Sequence | np.ndarray) and not isinstance(x, str) for x in v]
+    if v and all(nested):
         if len(v) != n:
             raise ValueError(f"{name}: {len(v)} per-slot tuples for {n} string slots")
-        return tuple(tuple(float(x) for x in c) for c in v)
-    return tuple(tuple(float(x) for x in v) for _ in range(n))
+        return tuple(_reals_or_nan(c, f"{name}[{i}]") for i, c in enumerate(v))
+    if any(nested):
+        raise ValueError(f"{name}: give numbers, or one tuple per slot, not a mix: {v!r}")
+    return tuple(_reals_or_nan(v, name) for _ in range(n))
+
+
+def _reals_or_nan(v, name: str) -> tuple[float, ...]:
+    """Numbers as floats (non-finite ones kept: the caller names them per slot)."""
+    out = []
+    for i, x in enumerate(v):
+        if isinstance(x, bool) or not isinstance(x, int | float | np.integer | np.floating):
+            raise ValueError(f"{name}[{i}]: must be a number, got {x!r}")
+        out.append(float(x))
+    return tuple(out)
 
 
 class DesignSpace:
@@ -142,6 +173,10 @@ class DesignSpace:
         fixed_channels: Sequence[Channel] | None = None,
         **model_kwargs,
     ) -> None:
+        if not isinstance(family, RoutingFamily):
+            raise ValueError(f"family: must be a RoutingFamily, got {type(family).__name__}")
+        if not (hasattr(basis, "length") and hasattr(basis, "m")):
+            raise ValueError(f"basis: must be a ModalBasis, got {type(basis).__name__}")
         self.basis = basis
         self.family = family
         self.length = float(basis.length)
@@ -193,7 +228,13 @@ class DesignSpace:
 
     def decode(self, designs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Design numbers (D,) -> shared twist index (D,) and per-slot choice index (D, S)."""
-        d = np.asarray(designs, dtype=np.int64)
+        d = np.asarray(designs)
+        if d.dtype.kind not in "iu" or d.ndim != 1:
+            raise ValueError(
+                f"designs: must be a 1-D array of integer design numbers, got shape {d.shape} "
+                f"dtype {d.dtype}"
+            )
+        d = d.astype(np.int64)
         if d.size and (d.min() < 0 or d.max() >= self.n_designs):
             raise ValueError(f"designs: numbers must be in [0, {self.n_designs - 1}]")
         per = int(np.prod(self._radix))
@@ -250,6 +291,8 @@ def chunks(n: int, size: int) -> list[np.ndarray]:
     """Design numbers 0..n-1 in consecutive chunks of ``size`` (the unit of parallel work)."""
     if size < 1:
         raise ValueError(f"chunk size: must be >= 1, got {size}")
+    if n < 0:
+        raise ValueError(f"n: the number of designs must be >= 0, got {n}")
     return [np.arange(a, min(a + size, n)) for a in range(0, n, size)]
 
 
@@ -365,7 +408,8 @@ class NoiseScores:
 
 
 def check_epsilon(epsilon: float) -> float:
-    if not (math.isfinite(epsilon) and epsilon > 0):
+    ok = isinstance(epsilon, int | float | np.floating) and not isinstance(epsilon, bool)
+    if not (ok and math.isfinite(epsilon) and epsilon > 0):
         raise ValueError(f"epsilon: the singular-design bound must be > 0, got {epsilon!r}")
     return float(epsilon)
 
@@ -682,6 +726,9 @@ def pareto_front(*objectives: np.ndarray) -> np.ndarray:
 
     NaN counts as worst.  O(D^2 / chunk) memory-light pairwise test, sorted by the first.
     """
+    shapes = {np.shape(o) for o in objectives}
+    if len(shapes) != 1 or len(next(iter(shapes))) != 1:
+        raise ValueError(f"objectives: give one or more (D,) arrays of one length, got {shapes}")
     X = np.stack([np.nan_to_num(np.asarray(o, dtype=float), nan=np.inf) for o in objectives], 1)
     keep = np.ones(len(X), dtype=bool)
     for i in range(len(X)):
@@ -704,6 +751,8 @@ def planar_jacobian(radii: np.ndarray, anchors: np.ndarray, length: float = 1.0)
     """
     r = np.asarray(radii, dtype=float)
     s = np.asarray(anchors, dtype=float)
+    if r.ndim < 1 or r.shape != s.shape:
+        raise ValueError(f"radii, anchors: must have one shape (..., p), got {r.shape}, {s.shape}")
     p = r.shape[-1]
     x = 2 * s / length - 1  # T_j argument at the anchor
     integ = np.empty((*s.shape, p))
@@ -776,6 +825,10 @@ def planar_design(p: int, length: float = 0.3, disks: int = 30) -> list[tuple[fl
     SLSQP from evenly spaced anchors, alternating radii, and a scaled second start)."""
     if p < 1:
         raise ValueError(f"p: the number of lines must be >= 1, got {p}")
+    if not (math.isfinite(length) and length > 0):
+        raise ValueError(f"length: must be > 0 m, got {length!r}")
+    if isinstance(disks, bool) or not isinstance(disks, int) or disks < 2:
+        raise ValueError(f"disks: must be an integer >= 2, got {disks!r}")
     lo, hi = 0.02, 0.25
     if p == 1:
         return [(0.25 * length, length)]
