@@ -266,7 +266,10 @@ class RobotPhysics(engine.Physics):
 
 def check_finite_action(action: np.ndarray, size: int) -> np.ndarray:
     """The action as a float (size,) array; NaN/inf or a wrong shape is a clear error."""
-    raw = np.asarray(action)
+    try:
+        raw = np.asarray(action)
+    except ValueError:  # ragged nested lists
+        raw = np.asarray(None)
     if raw.dtype.kind not in "iuf":
         # bool, complex, str and object arrays would be cast (True -> 1, 1+2j -> 1) or fail
         raise ValueError(

@@ -1240,6 +1240,10 @@ def run(args: argparse.Namespace) -> int:
         twist_rates=tuple(args.twist_rates) if args.twist_rates else None,
         seed=args.seed,
     )
+    n = problem.space.n_designs
+    if args.apply is not None and not 0 <= args.apply < n:
+        # before the sweep: a bad --apply must not leave the tables written
+        raise ValueError(f"--apply: design must be in [0, {n - 1}], got {args.apply}")
     out = args.out or Path("out") / f"design-{spec.name}"
     progress = not args.no_progress
     with executor(args.workers, args.scheduler, args.connect_timeout) as map_fn:
