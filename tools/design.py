@@ -1196,6 +1196,11 @@ def check_args(args: argparse.Namespace) -> None:
         raise ValueError(f"--top: must be >= 1, got {args.top}")
     if args.seed < 0:
         raise ValueError(f"--seed: must be an integer >= 0, got {args.seed}")
+    for name in ("target_disk", "anchor_disks", "radii", "twist_rates"):
+        v = getattr(args, name)
+        if v and len(set(v)) != len(v):
+            # a repeated candidate repeats designs (ties in every ranking) or table columns
+            raise ValueError(f"--{name.replace('_', '-')}: values repeat, got {v}")
     if args.alias_top < 0:
         raise ValueError(f"--alias-top: must be >= 0 (0: all designs), got {args.alias_top}")
     for name in ("shapes", "limit", "validate_configs"):

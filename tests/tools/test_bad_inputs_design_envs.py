@@ -106,6 +106,11 @@ DESIGN_CASES = [
     (["--scheduler", "x:1", "--connect-timeout", "0"], ["--connect-timeout"]),
     (["--scheduler", "tcp://127.0.0.1:9", "--connect-timeout", "0.3"], ["--scheduler", "reach"]),
     (["--nosuch"], ["unrecognized"]),
+    (["--target-disk", "3", "3"], ["--target-disk", "repeat"]),
+    (["--anchor-disks", "2", "2"], ["--anchor-disks", "repeat"]),
+    (["--radii", "0.01", "0.01"], ["--radii", "repeat"]),
+    (["--twist-rates", "1", "1"], ["--twist-rates", "repeat"]),
+    (["--anchor-disks", "2"], ["singular"]),  # one anchor for every string: all singular
 ]
 
 
