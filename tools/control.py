@@ -461,6 +461,9 @@ def run(args: argparse.Namespace) -> int:
         check_save(Path(args.save))
     progress = not args.no_progress
     if args.table:
+        given = [f"--{n}" for n in ("disturbance", "noise", "save") if getattr(args, n) is not None]
+        if given:  # the study sets its own disturbances and noise levels and records nothing
+            raise ValueError(f"--table: runs its own study; it does not take {given}")
         doc = {
             "env": args.env,
             "episodes": args.episodes,

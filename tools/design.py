@@ -1218,6 +1218,15 @@ def check_args(args: argparse.Namespace) -> None:
         for name in ("validate_scenario", "limit", "validate_configs"):
             if getattr(args, name) is not None:
                 raise ValueError(f"--{name.replace('_', '-')}: only with --validate")
+    from .scenarios import get_scenario
+
+    for name in ("loads", "validate_scenario"):
+        v = getattr(args, name)
+        if v is not None:
+            try:  # read now: a bad file must not cost a sweep first
+                get_scenario(v)
+            except ValueError as exc:
+                raise ValueError(f"--{name.replace('_', '-')}: {exc}") from None
     out = args.out
     if out is not None:
         # the folder (and its parents) must be creatable before the sweep, not after it

@@ -87,7 +87,7 @@ DESIGN_CASES = [
     (["--shapes", "-1", "--score", "both"], ["--shapes"]),
     (["--shapes", "4"], ["--shapes", "--score aliasing"]),  # ignored by the noise score
     (["--loads", "bellows-sweep"], ["--loads", "--score aliasing"]),
-    (["--loads", "nosuch", "--score", "aliasing"], ["scenario", "nosuch"]),
+    (["--loads", "nosuch", "--score", "aliasing"], ["--loads", "nosuch"]),
     (["--alias-top", "-1"], ["--alias-top", ">= 0"]),
     (["--seed", "-1"], ["--seed", ">= 0"]),
     (["--limit", "3"], ["--limit", "--validate"]),  # would be silently ignored
@@ -97,7 +97,7 @@ DESIGN_CASES = [
     (["--validate", "--limit", "-1"], ["--limit"]),
     (["--validate", "--validate-configs", "0"], ["--validate-configs", ">= 1"]),
     (["--validate", "--validate-configs", "-2"], ["--validate-configs"]),
-    (["--validate", "--validate-scenario", "nosuch"], ["scenario", "nosuch"]),
+    (["--validate", "--validate-scenario", "nosuch"], ["--validate-scenario", "nosuch"]),
     (["--workers", "0"], ["--workers", ">= 1"]),
     (["--workers", "-1"], ["--workers"]),
     (["--workers", "2", "--scheduler", "x:1"], ["--workers", "--scheduler", "not both"]),
@@ -134,6 +134,20 @@ def test_design_refuses_robot_files(tmp_path, capsys):
     rest = [ln for ln in spec.lines if ln.role != "string"]
     nostr = spec.replace(name="nostr", lines=rest, basis=BasisSpec("chebyshev", (1, 0, 0)))
     refused(["design", str(nostr.save(tmp_path / "nostr.toml")), *SMALL, *out], capsys, "string")
+    assert not (tmp_path / "o").exists()
+
+
+def test_design_reads_scenario_files_first(tmp_path, capsys):
+    """A missing or broken --loads/--validate-scenario file is named before any sweep."""
+    bad = tmp_path / "bad.toml"
+    bad.write_text("robot = 3\n[[steps]]\nrepeat = -1\n")
+    out = ["--out", str(tmp_path / "o")]
+    for opt, extra in (
+        ("--loads", ["--score", "aliasing"]),
+        ("--validate-scenario", ["--validate"]),
+    ):
+        for f in (tmp_path / "none.toml", bad):
+            refused(["design", "bellows", *SMALL, *out, *extra, opt, str(f)], capsys, opt)
     assert not (tmp_path / "o").exists()
 
 
@@ -185,6 +199,9 @@ CONTROL_CASES = [
     (["--save", "{tmp}/run.txt"], ["--save", ".rrd"]),
     (["--save", "{tmp}/afile/x.rrd"], ["--save", "is a file"]),
     (["--save", "{tmp}/dir.rrd"], ["--save", "is a folder"]),
+    (["--table", "--disturbance", "1"], ["--table", "--disturbance"]),  # would be ignored
+    (["--table", "--noise", "10 um"], ["--table", "--noise"]),
+    (["--table", "--save", "{tmp}/x.rrd"], ["--table", "--save"]),
 ]
 
 
