@@ -4,7 +4,16 @@ from __future__ import annotations
 
 import os
 import tempfile
+import tomllib
 from pathlib import Path
+
+
+def parse_toml(text: str, where: str) -> dict:
+    """TOML text as a dict; a syntax error is a ValueError that starts with ``where``."""
+    try:
+        return tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise ValueError(f"{where}: not valid TOML: {exc}") from None
 
 
 def default_mode() -> int:

@@ -18,7 +18,6 @@ import functools
 import itertools
 import math
 import re
-import tomllib
 import types
 import typing
 from dataclasses import dataclass, field
@@ -38,7 +37,7 @@ from sensing import (
     make_basis,
 )
 
-from .fileio import atomic_write
+from .fileio import atomic_write, parse_toml
 from .units import parse_quantity
 
 INF = math.inf
@@ -822,11 +821,7 @@ class RobotSpec(_Spec):
 
     @classmethod
     def from_toml(cls, text: str, where: str = "RobotSpec") -> RobotSpec:
-        try:
-            data = tomllib.loads(text)
-        except tomllib.TOMLDecodeError as exc:
-            raise ValueError(f"{where}: not valid TOML: {exc}") from None
-        return cls.from_dict(data, where)
+        return cls.from_dict(parse_toml(text, where), where)
 
     @classmethod
     def load(cls, path: str | FsPath) -> RobotSpec:

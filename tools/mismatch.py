@@ -30,12 +30,12 @@ from __future__ import annotations
 
 import dataclasses
 import math
-import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
+from models.fileio import parse_toml
 from models.spec import PathSpec, RobotSpec
 from models.units import parse_quantity
 from sensing import SensingModel
@@ -82,10 +82,7 @@ class Mismatch:
 
     @classmethod
     def from_toml(cls, text: str, where: str = "mismatch") -> Mismatch:
-        try:
-            data = tomllib.loads(text)
-        except tomllib.TOMLDecodeError as exc:
-            raise ValueError(f"{where}: not valid TOML: {exc}") from None
+        data = parse_toml(text, where)
         seed = data.pop("seed", 0)
         if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
             raise ValueError(f"{where}.seed: must be an integer >= 0, got {seed!r}")

@@ -13,7 +13,6 @@ Its length is the three built-in scenarios and the scenario-file checks, which s
 from __future__ import annotations
 
 import math
-import tomllib
 import typing
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -21,6 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
+from models.fileio import parse_toml
 from models.presets import PRESETS, preset
 from models.spec import (
     BasisSpec,
@@ -449,11 +449,12 @@ def load_scenario_file(path: Path) -> Scenario:
     """
     path = Path(path)
     try:
-        data = tomllib.loads(path.read_text())
+        text = path.read_text()
     except OSError as exc:
         raise ValueError(f"scenario file {path}: cannot read it ({exc.strerror or exc})") from None
-    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
+    except UnicodeDecodeError as exc:
         raise ValueError(f"{path}: not valid TOML: {exc}") from None
+    data = parse_toml(text, str(path))
     try:
         return _scenario_from_dict(data, path)
     except ValueError as exc:

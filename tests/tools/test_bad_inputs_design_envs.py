@@ -8,7 +8,6 @@ group has valid neighbours that must still pass, so a check that refuses everyth
 from __future__ import annotations
 
 import math
-from pathlib import Path
 
 import gymnasium as gym
 import numpy as np
@@ -28,28 +27,11 @@ from sensing.design import (
     planar_aleph,
     planar_design,
 )
+from tests.tools.cli_helpers import files_under, refused
 from tools.cli import main
 
 NAN, INF = math.nan, math.inf
 SMALL = ["--samples", "4", "--no-progress"]  # bellows, 4 configurations: ~0.3 s a sweep
-
-
-def refused(argv: list[str], capsys, *words: str) -> str:
-    """Run the CLI; it must exit 2 with every word in its message and no traceback."""
-    try:
-        code = main(argv)
-    except SystemExit as exc:  # argparse: usage error
-        code = exc.code
-    err = capsys.readouterr().err
-    assert code == 2, f"{argv}: exit {code}, stderr {err!r}"
-    assert "Traceback" not in err
-    for w in words:
-        assert w in err, f"{argv}: {w!r} not in {err!r}"
-    return err
-
-
-def files_under(p: Path) -> list[Path]:
-    return sorted(q for q in p.rglob("*") if q.is_file())
 
 
 # ----------------------------------------------------------------------------- design CLI
