@@ -288,3 +288,22 @@ def test_planar_design_eq36_is_a_local_optimum_on_its_disks():
             s2[i] += step / 30
             assert planar_aleph(r, s2) <= a + 1e-15
     assert noise_amplification(planar_jacobian(r, s)) == pytest.approx(a)
+
+
+def test_batched_aliasing_solve_does_not_converge_on_impossible_lengths():
+    """The aliasing solve's converged flag is earned: lengths no shape can have (the exact
+    ones scaled by 0.3, 1.5 or 3) never converge, while the exact ones do."""
+    import dataclasses
+
+    sp = _helical_space(anchors=(4, 10))
+    b = np.linspace(0, L_H, 51)
+    mid = 0.5 * (b[1:] + b[:-1])
+    C = _configs(sp.bank_model(), 3, seed=2)
+    u = np.einsum("eim,bm->bei", sp.basis.phi(mid), C)
+    truth = SensingModel(sp.basis, sp.fixed_lines).frames(C, np.array([L_H]))
+    bank = alias_bank(sp, b, u, truth, [L_H])
+    designs = np.flatnonzero(~score_noise(sp, C, [L_H], 0.0375).singular)[[0, 5, -1]]
+    idx = sp.line_index(designs)
+    assert solve_designs(bank, idx)[1].all()
+    for f in (0.3, 1.5, 3.0):
+        assert not solve_designs(dataclasses.replace(bank, ell=f * bank.ell), idx)[1].any()
