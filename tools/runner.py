@@ -29,12 +29,13 @@ from dataclasses import dataclass, field
 import numpy as np
 from tqdm import tqdm
 
-from models.robot import SettleError, VirtualRobot
+from models.robot import VirtualRobot
+from models.steps import StepRunner, apply_step  # noqa: F401  (apply_step: re-exported)
 from sensing import SensingModel, angle_error, position_error
 
 from .estimators import EstimatorSpec, check_estimators
 from .output import format_table
-from .scenarios import Scenario, Step
+from .scenarios import Scenario
 
 # per configuration and estimator: position error at the end disk and at disk k (m), angle
 # error at the end disk and at disk k (rad); eq. 37 and eq. 49
@@ -144,33 +145,6 @@ class RunResult:
         return buf.getvalue()
 
 
-def apply_step(robot: VirtualRobot, step: Step) -> None:
-    """Set the step's commands and loads on ``robot`` (loads replace the previous ones)."""
-    spec = robot.spec
-    robot.clear_loads()
-    n = len(spec.disks)
-    if step.tensions is not None:
-        # one tension per tendon, always (Scenario.validate checks it; never pad with 0 N,
-        # which would drop a tendon below its preload)
-        if len(step.tensions) != len(robot.tendon_names):
-            raise ValueError(
-                f"tensions: {len(step.tensions)} given, the robot has "
-                f"{len(robot.tendon_names)} tendons {robot.tendon_names}"
-            )
-        robot.actuate(tensions=np.asarray(step.tensions, dtype=float))
-    if step.capstan_deg is not None:
-        robot.actuate(capstan_angles=np.radians(step.capstan_deg))
-    if step.base_deg is not None:
-        robot.actuate(base_angle=np.radians(step.base_deg))
-    if any(step.force) or any(step.moment):
-        robot.apply_load(step.force, step.moment, disk=step.load_disk or n, name="wrench")
-    if step.weight:
-        robot.hang_weight(step.weight, disk=n)
-
-
-_apply_step = apply_step  # the old private name
-
-
 def _errors(model: SensingModel, c: np.ndarray, truth: np.ndarray, s: np.ndarray) -> np.ndarray:
     """(4,) SI errors at (end disk, disk k) of the estimate ``c`` against ``truth`` (2, 4, 4)
     given at ``s`` = (s_k, L)."""
@@ -262,24 +236,23 @@ def run_scenario(
     # pipe it writes an update at most every 5 s instead of 10 a second
     tty = sys.stderr.isatty()
     bar = tqdm(
-        order,
+        total=len(order),
         desc=sc.name,
         unit="config",
         disable=not progress,
         mininterval=0.1 if tty else 5.0,
         file=sys.stderr,
     )
-    for i in bar:
-        step = sc.steps[i]
-        apply_step(robot, step)
-        try:
-            robot.settle()
-        except SettleError as exc:
-            skipped.append({"index": i, "label": step.label, "reason": str(exc)})
+    runner = StepRunner(robot, noise=noise)
+    for out in runner.run_all((sc.steps[i] for i in order), order):
+        i, step = out.index, out.step
+        if not out.settled:
+            skipped.append({"index": i, "label": step.label, "reason": out.reason})
+            bar.update()
             bar.set_postfix(skipped=len(skipped))
             continue
-        truth = robot.disk_poses()[idx]
-        reading = robot.read(noise=noise)
+        truth = out.disks[idx]
+        reading = out.reading
         y = reading.channels
         data = {}
         if "exact continuous" in exact:
@@ -310,6 +283,7 @@ def run_scenario(
         meas.append(y)
         if recorder is not None:
             recorder.log(i, step, robot, live, estimates, y, E, reading.names)
+        bar.update()
         bar.set_postfix(skipped=len(skipped), refresh=False)
     bar.close()
     ne = len(live)

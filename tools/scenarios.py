@@ -28,109 +28,15 @@ from models.spec import (
     PathSpec,
     RobotSpec,
     check_value,
-    q,
     qi,
-    validate_fields,
 )
+from models.steps import Step, check_load_disk, check_step
 from models.units import parse_quantity
 from sensing.design import planar_design  # eq. 36; moved to the design tool, re-exported
 
 from .estimators import EstimatorSpec, check_estimators, paper_estimators
 
 DEG = math.pi / 180
-
-
-_FINITE = {"elem": {}}  # tuple elements: any finite number
-
-
-@dataclass(frozen=True)
-class Step:
-    """One configuration: commands and loads (world frame, at ``load_disk``, default the end
-    disk).  Checked on construction (types, finite, signs; a ValueError naming the field);
-    :func:`check_step` checks it against a robot (counts, limits, disk numbers)."""
-
-    label: str
-    # N per tendon, every tendon of the robot in order (tension mode)
-    tensions: tuple[float, ...] | None = field(
-        default=None,
-        metadata={"what": "tensions (N)", "elem": q("force", 0, 1e6, lo_open=False, unit="N")},
-    )
-    # deg per capstan (capstan mode)
-    capstan_deg: tuple[float, ...] | None = field(
-        default=None, metadata={"what": "capstan angles (deg)", **_FINITE}
-    )
-    base_deg: float | None = field(
-        default=None, metadata=q("angle", -180, 180, lo_open=False, unit="deg")
-    )
-    force: tuple[float, float, float] = field(
-        default=(0.0, 0.0, 0.0), metadata={"what": "force components (N)", **_FINITE}
-    )
-    moment: tuple[float, float, float] = field(
-        default=(0.0, 0.0, 0.0), metadata={"what": "moment components (N m)", **_FINITE}
-    )
-    load_disk: int | None = field(default=None, metadata=qi(1))  # 1..n; None: the end disk
-    weight: float = field(  # kg hanging from the end disk
-        default=0.0, metadata=q("mass", 0, 1e4, lo_open=False, unit="kg")
-    )
-    group: str = ""
-
-    def __post_init__(self) -> None:
-        validate_fields(self)
-
-
-def _check_load_disk(label: str, k, n: int) -> None:
-    if not 1 <= k <= n:
-        raise ValueError(
-            f"{label}: must be a disk in [1, {n}] ({n} is the end disk; leave load_disk out "
-            f"for the end disk), got {k}"
-        )
-
-
-def check_step(step: Step, spec: RobotSpec, where: str = "step") -> None:
-    """A ValueError naming ``where`` and the field if ``step`` cannot run on ``spec``: a
-    tension for every tendon within [preload, max_tension], an angle for every capstan
-    within its range, a base angle only with a base joint, load_disk in [1, n]."""
-    act = spec.actuation
-    n = len(spec.disks)
-    if step.tensions is not None:
-        if act.mode != "tension":
-            raise ValueError(f"{where}.tensions: {spec.name} is capstan-driven; use capstan_deg")
-        tendons = [ln for ln in spec.lines if ln.role == "tendon"]
-        if len(step.tensions) != len(tendons):
-            raise ValueError(
-                f"{where}.tensions: {spec.name} has {len(tendons)} tendons "
-                f"{[ln.name for ln in tendons]}: give a tension for each, got "
-                f"{len(step.tensions)} {list(step.tensions)}"
-            )
-        for i, (ln, t) in enumerate(zip(tendons, step.tensions, strict=True)):
-            if not ln.preload <= t <= act.max_tension:
-                raise ValueError(
-                    f"{where}.tensions[{i}]: {ln.name} must be in [{ln.preload:g} (its preload), "
-                    f"{act.max_tension:g}] N, got {t:g} N"
-                )
-    if step.capstan_deg is not None:
-        if act.mode != "capstan":
-            raise ValueError(f"{where}.capstan_deg: {spec.name} is tension-driven; use tensions")
-        caps = act.capstans
-        if len(step.capstan_deg) != len(caps):
-            raise ValueError(
-                f"{where}.capstan_deg: {spec.name} has {len(caps)} capstans "
-                f"{[c.name for c in caps]}: give an angle for each, got {len(step.capstan_deg)}"
-            )
-        for i, (cap, a) in enumerate(zip(caps, step.capstan_deg, strict=True)):
-            hi = math.degrees(cap.max_angle)
-            if abs(a) > hi:
-                raise ValueError(
-                    f"{where}.capstan_deg[{i}]: {cap.name} must be in [-{hi:g}, {hi:g}] deg, "
-                    f"got {a:g}"
-                )
-    if step.base_deg is not None and not act.base_joint:
-        raise ValueError(f"{where}.base_deg: {spec.name} has no base joint (actuation.base_joint)")
-    if step.load_disk is not None:
-        _check_load_disk(f"{where}.load_disk", step.load_disk, n)
-    loaded = any(step.force) or any(step.moment) or step.weight
-    if loaded and n == 0:
-        raise ValueError(f"{where}: {spec.name} has no disks to carry the load")
 
 
 @dataclass
@@ -414,7 +320,7 @@ def _file_step(i: int, table, spec: RobotSpec) -> tuple[Step, int]:
                 )
         elif key == "load_disk":
             kw[key] = check_value(label, value, int)
-            _check_load_disk(label, kw[key], len(spec.disks))
+            check_load_disk(label, kw[key], len(spec.disks))
         elif key != "repeat":
             kw[key] = value
     rep = table.get("repeat", 1)
