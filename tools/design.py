@@ -51,11 +51,11 @@ from sensing.design import (
     score_noise,
 )
 from sensing.model import Channel, SensingModel
+from tools.scenarios.estimators import without_comparison
+from tools.scenarios.runner import apply_step
 
 from .distributed import executor
-from .estimators import without_comparison
 from .output import emit, format_table, to_json
-from .runner import apply_step
 
 # The paper's numbers beside ours.  Table III (Section V) and Table V (Section VI): designs
 # optimised for a disk (columns) and their aleph_g(J_lxi(s)) at each disk (rows).
@@ -1087,7 +1087,7 @@ def agreement(doc: dict, t: int) -> str:
 
 class _ValidateTask:
     def __call__(self, sc):
-        from .runner import run_scenario
+        from tools.scenarios.runner import run_scenario
 
         return run_scenario(sc, progress=False)
 

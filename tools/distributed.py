@@ -129,7 +129,7 @@ class _ScenarioTask:
         self.noise, self.seed = noise, seed
 
     def __call__(self, item):
-        from .runner import run_scenario
+        from tools.scenarios.runner import run_scenario
 
         k, sc = item
         return run_scenario(sc, noise=self.noise, seed=self.seed + k, progress=False)

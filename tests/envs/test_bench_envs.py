@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import json
 
-from tools.bench_envs import bench_envs, bench_envs_text
+from tools.bench.envs import bench_envs, bench_envs_text
 from tools.cli import main
 
 
@@ -31,7 +31,7 @@ def test_bench_envs_quick(capsys):
 
 
 def test_bench_envs_is_a_cli_suite(capsys, monkeypatch):
-    import tools.bench_envs as be
+    import tools.bench.envs as be
 
     goal = {"name": "g", "value": 1.0, "target": 0.0, "op": ">=", "unit": "", "kind": "ratio"}
     stub = {"suite": "envs", "stub": 1, "goals": [goal]}

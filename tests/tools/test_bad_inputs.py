@@ -12,7 +12,7 @@ import pytest
 from models import preset
 from tests.tools.cli_helpers import files_under, refused
 from tools.calibrate import data_csv, simulate
-from tools.mismatch import Mismatch
+from tools.scenarios.mismatch import Mismatch
 
 
 @pytest.fixture(scope="module")
@@ -233,7 +233,7 @@ def test_bad_mismatch_file(text, word):
 
 def test_mismatch_radius_beyond_the_hole_is_refused_before_running():
     """A helix radius offset that makes the radius negative names the parameter."""
-    from tools.mismatch import mismatched_estimator
+    from tools.scenarios.mismatch import mismatched_estimator
 
     spec = preset("soft_helical")
     off = Mismatch.from_toml("radius = { offset = '-50 mm' }").offsets(spec)
@@ -243,8 +243,8 @@ def test_mismatch_radius_beyond_the_hole_is_refused_before_running():
 
 @pytest.mark.parametrize("limit", [0, -1, 2.5, True])
 def test_run_mismatch_limit(limit):
-    from tools.mismatch import run_mismatch
     from tools.scenarios import get_scenario
+    from tools.scenarios.mismatch import run_mismatch
 
     with pytest.raises(ValueError, match="limit"):
         run_mismatch(get_scenario("planar-wrenches", strings=2), Mismatch(), limit=limit)

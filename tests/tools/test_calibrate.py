@@ -19,7 +19,7 @@ from tools.calibrate import (
     tip_errors,
 )
 from tools.cli import main
-from tools.mismatch import DEFAULT_MISMATCH, Mismatch, perturbed_spec
+from tools.scenarios.mismatch import DEFAULT_MISMATCH, Mismatch, perturbed_spec
 
 # the issue's acceptance perturbation: radius +0.3 mm, phase +2 deg, bias +-100 um, seeded
 ACCEPTANCE = """
@@ -209,8 +209,8 @@ def test_position_only_reports_identifiability_honestly(spec, calib_data, truth)
 def test_first_order_sensitivity_agrees_with_mujoco_runs(capsys):
     """Small offsets of every kind: the Jacobians' predicted end-disk displacement of the
     estimate agrees with the measured one within 20 %."""
-    from tools.mismatch import run_mismatch
     from tools.scenarios import get_scenario
+    from tools.scenarios.mismatch import run_mismatch
 
     sc = get_scenario("soft-helical-loads", routing="end disk")
     sc.steps = sc.steps[::60][:6]

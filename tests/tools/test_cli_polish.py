@@ -16,7 +16,7 @@ import envs
 from models.units import UNITS, parse_quantity, quantity_type, units_of
 from tools.calibrate import resolve_params
 from tools.cli import build_parser, main
-from tools.mismatch import Mismatch
+from tools.scenarios.mismatch import Mismatch
 
 
 def run_cli(argv: list[str], capsys) -> tuple[int, str, str]:

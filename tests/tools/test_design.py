@@ -24,9 +24,9 @@ from tools.design import (
     run_sweep,
 )
 from tools.distributed import executor, run_scenario_chunks
-from tools.estimators import without_comparison
-from tools.runner import run_scenario
 from tools.scenarios import get_scenario
+from tools.scenarios.estimators import without_comparison
+from tools.scenarios.runner import run_scenario
 
 
 def _json(capsys):
@@ -258,9 +258,9 @@ def test_apply_design_round_trips_through_toml(tmp_path):
 
 
 def test_bench_design_quick_reports_both_rates():
-    from tools.bench import SUITES
+    from tools.bench import get_suite
 
-    fn, text = SUITES["design"].fn, SUITES["design"].text
+    fn, text = get_suite("design").fn, get_suite("design").text
     doc = fn(repeats=1, quick=True)
     assert any("SensingModel per design" in g.name for g in doc["goals"])
     assert doc["designs"] == 20000 and doc["configurations"] == 32

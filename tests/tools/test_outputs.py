@@ -13,8 +13,8 @@ from pathlib import Path
 import pytest
 
 from tools.cli import main
+from tools.cli.scenario import default_out
 from tools.output import RunDir, clean_stale, sha256_file
-from tools.scenario_cmd import default_out
 
 QUICK = ["scenario", "soft-helical-loads", "--routing", "end disk", "--quiet", "--json"]
 
@@ -87,8 +87,8 @@ def test_injected_failures_leave_the_old_set(tmp_path, monkeypatch):
     out = tmp_path / "r"
     _run(out)
     old = _files(out)
-    import tools.output as output
-    import tools.runner as runner
+    import tools.output.rundir as output
+    import tools.scenarios.runner as runner
 
     # a failure after the first file of the new set was written
     def boom(self):

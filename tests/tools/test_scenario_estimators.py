@@ -10,13 +10,6 @@ import pytest
 
 from models.presets import preset
 from models.spec import BasisSpec
-from tools.estimators import (
-    EstimatorSpec,
-    check_estimators,
-    paper_estimators,
-    without_comparison,
-)
-from tools.runner import run_scenario
 from tools.scenarios import (
     PAPER_BASIS_LABEL,
     Scenario,
@@ -26,6 +19,13 @@ from tools.scenarios import (
     planar_wrenches,
     soft_helical_loads,
 )
+from tools.scenarios.estimators import (
+    EstimatorSpec,
+    check_estimators,
+    paper_estimators,
+    without_comparison,
+)
+from tools.scenarios.runner import run_scenario
 
 TENSIONS = (125.0, 25.0, 25.0, 25.0)
 

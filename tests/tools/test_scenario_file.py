@@ -12,7 +12,7 @@ import typing
 import pytest
 import tomli_w
 
-import tools.runner
+import tools.scenarios.runner
 from models.presets import preset
 from models.spec import EncoderSpec
 from tools.cli import main
@@ -153,7 +153,7 @@ def test_whole_file_is_checked_before_any_simulation(tmp_path, monkeypatch, caps
     def no_robot(*args, **kwargs):
         raise AssertionError("a robot was built before the file was checked")
 
-    monkeypatch.setattr(tools.runner, "VirtualRobot", no_robot)
+    monkeypatch.setattr(tools.scenarios.runner, "VirtualRobot", no_robot)
     good = GOOD["soft_helical"]
     f = _write(tmp_path, "soft_helical", [good] * 21 + [{**good, "load_disk": 12}])
     assert main(["scenario", str(f), "--quiet"]) == 2

@@ -8,16 +8,16 @@ import pytest
 from rerun.chunk import RrdReader
 
 from models.fileio import default_mode
+from sensing.design import planar_design
 from tools.cli import main
-from tools.runner import budget_table, error_table, run_scenario, write_outputs
 from tools.scenarios import (
     SCENARIOS,
     bellows_sweep,
     get_scenario,
-    planar_design,
     quintic,
     soft_helical_loads,
 )
+from tools.scenarios.runner import budget_table, error_table, run_scenario, write_outputs
 
 
 def test_scenario_definitions_follow_the_paper():
@@ -153,7 +153,7 @@ def test_recording_has_the_entities_and_counts(tmp_path):
 
 
 def test_interrupted_run_leaves_no_files(tmp_path, monkeypatch):
-    import tools.runner as runner
+    import tools.scenarios.runner as runner
 
     calls = {"n": 0}
     orig = runner._errors
@@ -260,7 +260,7 @@ def test_estimators_are_specs_and_labels_are_only_text():
     """Logic keys on the spec's fields: a misleading label changes nothing, channels are
     picked by name, and the hole-to-hole twin keeps the original's quadrature."""
     from models.spec import BasisSpec
-    from tools.estimators import EstimatorSpec
+    from tools.scenarios.estimators import EstimatorSpec
 
     sc = soft_helical_loads()
     sub = dataclasses.replace(sc, steps=sc.steps[:3])

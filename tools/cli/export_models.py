@@ -10,8 +10,7 @@ from models.export import MODELS_DIR, export, export_robot, stale, stale_robot
 from models.fileio import check_folder
 from models.presets import PRESETS
 from models.spec import RobotSpec
-
-from .output import emit
+from tools.output import emit
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:

@@ -22,8 +22,7 @@ import rerun.blueprint as rrb
 from scipy.spatial.transform import Rotation
 
 from models.fileio import default_mode
-
-from .estimators import slug  # entity-path-safe names: "tendon 1" -> "tendon_1"
+from tools.scenarios.estimators import slug  # entity-path-safe names: "tendon 1" -> "tendon_1"
 
 TRUE_RGB = [70, 130, 220]
 EST_RGB = [240, 140, 30]
@@ -36,7 +35,7 @@ TENDON_RGB = [40, 40, 40]
 
 def clean_stale_temps(path: Path) -> list[Path]:
     """Remove ``.<name>.<pid>-*.tmp`` beside ``path`` whose writer process is gone."""
-    from .output import _pid_alive
+    from .rundir import pid_alive
 
     removed = []
     for p in Path(path).parent.glob(f".{Path(path).name}.*.tmp"):
@@ -44,7 +43,7 @@ def clean_stale_temps(path: Path) -> list[Path]:
             pid = int(p.name[len(Path(path).name) + 2 :].split("-", 1)[0])
         except ValueError:
             continue
-        if pid != os.getpid() and not _pid_alive(pid):
+        if pid != os.getpid() and not pid_alive(pid):
             p.unlink(missing_ok=True)
             removed.append(p)
     return removed

@@ -2,7 +2,7 @@
 the shape from the readings alone, and compare with the simulated disks (paper Tables IV, VI;
 errors eq. 37 and 49).
 
-What is estimated is a list of :class:`tools.estimators.EstimatorSpec` (by default the
+What is estimated is a list of :class:`tools.scenarios.estimators.EstimatorSpec` (by default the
 paper's model, its hole-to-hole twin, optionally a second basis and the actuation-only
 baseline, and the error budget).  Results are SI arrays indexed by (configuration, estimator,
 metric): metres and radians, turned into mm and degrees only by the table printers here.
@@ -13,7 +13,7 @@ lengths on the simulated shape (modal truncation alone), from the true hole-to-h
 and, for capstans, the tendon stretch the motor encoder cannot see).
 
 Past 400 lines because it is one thing: one configuration loop and the tables and files of
-its :class:`RunResult`; estimator specs live in :mod:`tools.estimators`.
+its :class:`RunResult`; estimator specs live in :mod:`tools.scenarios.estimators`.
 """
 
 from __future__ import annotations
@@ -32,10 +32,10 @@ from tqdm import tqdm
 from models.robot import VirtualRobot
 from models.steps import StepRunner, apply_step  # noqa: F401  (apply_step: re-exported)
 from sensing import SensingModel, angle_error, position_error
+from tools.output import format_table
 
 from .estimators import EstimatorSpec, check_estimators
-from .output import format_table
-from .scenarios import Scenario
+from .scenario import Scenario
 
 # per configuration and estimator: position error at the end disk and at disk k (m), angle
 # error at the end disk and at disk k (rad); eq. 37 and eq. 49
@@ -374,7 +374,7 @@ def write_outputs(res: RunResult, out, stem: str = "results") -> list:
     """``<stem>.csv`` and ``<stem>.json`` into the run directory ``out`` (a
     :class:`tools.output.RunDir` or a plain folder for tests); the JSON carries the CSV's
     sha256 so a reader can tell a pair from different runs apart."""
-    from .output import RunDir, to_json
+    from tools.output import RunDir, to_json
 
     text = res.to_csv()
     doc = res.to_doc()

@@ -14,22 +14,25 @@ from importlib.metadata import PackageNotFoundError, version
 # first imported, which the subcommand modules below do, so this has to come first
 os.environ.setdefault("MUJOCO_GL", "egl")
 
-# name -> (module under tools, one-line help).  A module gives add_arguments(p) and run(args).
+# name -> (its command module, one-line help).  A module gives add_arguments(p) and run(args).
 COMMANDS: dict[str, tuple[str, str]] = {
-    "demo": ("tools.demo", "run the default job on the default preset and print its table"),
-    "scenario": ("tools.scenario_cmd", "run a shape-sensing scenario and print the paper's tables"),
-    "bench": ("tools.bench", "run a benchmark suite and print medians beside their baselines"),
+    "demo": ("tools.cli.demo", "run the default job on the default preset and print its table"),
+    "scenario": ("tools.cli.scenario", "run a shape-sensing scenario and print the paper's tables"),
+    "bench": ("tools.cli.bench", "run a benchmark suite and print medians beside their baselines"),
     "calibrate": (
         "tools.calibrate",
         "identify routing geometry and encoder offsets from tracked data (or simulate a set)",
     ),
     "design": ("tools.design", "rank string routings by noise amplification and aliasing (eq. 27)"),
     "export-models": (
-        "tools.export_models",
+        "tools.cli.export_models",
         "write the presets' (or a TOML robot's) MuJoCo folders (models/<preset>)",
     ),
     "render": ("tools.render", "render a preset or a TOML robot to a PNG (headless, offscreen)"),
-    "control": ("tools.control", "closed-loop control of a stringsense env; success and tip error"),
+    "control": (
+        "tools.cli.control",
+        "closed-loop control of a stringsense env; success and tip error",
+    ),
 }
 
 

@@ -1,96 +1,19 @@
-"""Tables for people, JSON for scripts, and result files written whole or not at all: a run
-folder published as a unit (:class:`RunDir`), with its run id and content hashes."""
+"""Result files written whole or not at all: a run folder published as a unit
+(:class:`RunDir`), with its run id, content hashes and provenance (code version, machine).
+"""
 
 from __future__ import annotations
 
 import hashlib
-import json
 import os
 import platform
 import secrets
 import shutil
 import subprocess
-import sys
-from collections.abc import Sequence
 from importlib.metadata import PackageNotFoundError, version
 from pathlib import Path
-from typing import Any
 
-import numpy as np
-
-from models.fileio import atomic_write
-
-__all__ = [
-    "RunDir",
-    "atomic_write",
-    "clean_stale",
-    "code_version",
-    "emit",
-    "format_table",
-    "machine",
-    "to_json",
-]
-
-
-def _default(o: Any):
-    if isinstance(o, np.ndarray):
-        return o.tolist()
-    if isinstance(o, np.generic):
-        return o.item()
-    if isinstance(o, Path):
-        return str(o)
-    raise TypeError(f"not JSON serialisable: {type(o).__name__}")
-
-
-def to_json(doc: Any) -> str:
-    return json.dumps(doc, indent=2, default=_default, allow_nan=True)
-
-
-def format_table(headers: Sequence[str], rows: Sequence[Sequence[Any]], title: str = "") -> str:
-    """A plain aligned text table.
-
-    Hand-written (20 lines) rather than rich or tabulate: the tables must stay plain ASCII
-    that pastes into the README and diffs cleanly in a log, and neither is a dependency."""
-    cells = [[str(h) for h in headers]] + [[_fmt(v) for v in r] for r in rows]
-    widths = [max(len(r[i]) for r in cells) for i in range(len(headers))]
-    lines = []
-    if title:
-        lines.append(title)
-    lines.append(
-        "  ".join(
-            c.ljust(w) if i == 0 else c.rjust(w)
-            for i, (c, w) in enumerate(zip(cells[0], widths, strict=True))
-        )
-    )
-    lines.append("  ".join("-" * w for w in widths))
-    for r in cells[1:]:
-        lines.append(
-            "  ".join(
-                c.ljust(w) if i == 0 else c.rjust(w)
-                for i, (c, w) in enumerate(zip(r, widths, strict=True))
-            )
-        )
-    return "\n".join(lines)
-
-
-def _fmt(v: Any) -> str:
-    if isinstance(v, float | np.floating):
-        a = abs(float(v))
-        if a == 0:
-            return "0"
-        if a >= 1e5 or a < 1e-3:
-            return f"{v:.3g}"
-        return f"{v:.4g}"
-    return str(v)
-
-
-def emit(doc: dict, text: str, as_json: bool) -> None:
-    """Print the human table or, with --json, only the JSON document on stdout."""
-    if as_json:
-        sys.stdout.write(to_json(doc) + "\n")
-    else:
-        sys.stdout.write(text + "\n")
-    sys.stdout.flush()
+from .tables import to_json
 
 
 # ----------------------------------------------------------------------------- run folders
@@ -146,7 +69,7 @@ def machine() -> dict:
     return {"nproc": os.cpu_count(), "cpu": cpu, "load_1_5_15": load}
 
 
-def _pid_alive(pid: int) -> bool:
+def pid_alive(pid: int) -> bool:
     try:
         os.kill(pid, 0)
     except ProcessLookupError:
@@ -159,7 +82,7 @@ def _pid_alive(pid: int) -> bool:
 _ACTIVE: set[Path] = set()  # this process's unfinished run folders (never stale)
 
 
-def _owner_pid(name: str) -> int | None:
+def owner_pid(name: str) -> int | None:
     """The pid in ``.<target>.d-<pid>-<token>`` / ``.<target>.link-<pid>-<token>``."""
     try:
         return int(name.rsplit("-", 2)[-2])
@@ -184,8 +107,8 @@ def clean_stale(target: Path) -> list[Path]:
         for p in parent.glob(f".{target.name}.{kind}-*"):
             if p.resolve() == current or p.absolute() in _ACTIVE:
                 continue
-            pid = _owner_pid(p.name)
-            if pid is not None and pid != os.getpid() and _pid_alive(pid):
+            pid = owner_pid(p.name)
+            if pid is not None and pid != os.getpid() and pid_alive(pid):
                 continue  # a concurrent run still writing
             if p.is_symlink() or p.is_file():
                 p.unlink(missing_ok=True)

@@ -4,7 +4,7 @@
 It runs all 480 configurations per routing (about 16 s on the 2-core development machine:
 the statics of ``models.statics`` settle one in a few ms); ``--quick`` runs every 8th (60 per
 routing: all 8 bend directions and all 12 tip wrenches).  It is ``stringsense scenario
-soft-helical-loads --save --out out/demo``; see :mod:`tools.scenario_cmd` for the tables it
+soft-helical-loads --save --out out/demo``; see :mod:`tools.cli.scenario` for the tables it
 prints.
 """
 
@@ -13,7 +13,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from . import scenario_cmd
+from . import scenario as scenario_cmd
 
 DEFAULT_EVERY = 8  # --quick
 

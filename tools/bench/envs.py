@@ -16,9 +16,9 @@ import envs  # noqa: F401  (registers the ids)
 from envs import fidelity
 from envs.physics import make_robot
 from models import preset
+from tools.output import format_table
 
-from .bench import median_rate
-from .output import format_table
+from .framework import Suite, median_rate
 
 ENV_ID = "stringsense/TipReach-v0"
 
@@ -233,3 +233,6 @@ def bench_envs_text(doc: dict) -> str:
         )
     out.append("\n".join(lines))
     return "\n\n".join(out)
+
+
+SUITE = Suite(bench_envs, bench_envs_text)

@@ -4,7 +4,8 @@ JSON summary and a CSV with one row per configuration, optionally rerun recordin
 figures), written whole or not at all (:class:`tools.output.RunDir`).
 
 Past 400 lines because it is one thing, the command: its arguments, the variants it runs, the
-provenance and run id, and the tables of one run folder (the loop is :mod:`tools.runner`, the
+provenance and run id, and the tables of one run folder (the loop is
+:mod:`tools.scenarios.runner`, the
 folder :class:`tools.output.RunDir`).
 """
 
@@ -20,11 +21,10 @@ from pathlib import Path
 from models.fileio import check_folder, check_target
 from models.presets import PRESETS, preset
 from models.units import quantity_type
-
-from .estimators import slug
-from .output import RunDir, code_version, emit, format_table, machine, sha256_file, sha256_text
-from .runner import RunResult, budget_table, error_table, run_scenario, write_outputs
-from .scenarios import SCENARIOS, get_scenario
+from tools.output import RunDir, code_version, emit, format_table, machine, sha256_file, sha256_text
+from tools.scenarios import SCENARIOS, get_scenario
+from tools.scenarios.estimators import slug
+from tools.scenarios.runner import RunResult, budget_table, error_table, run_scenario, write_outputs
 
 IN_RUN_FOLDER = "<run folder>"
 
@@ -269,9 +269,9 @@ def run(args: argparse.Namespace) -> int:
             )
     variants, sweep = _variants(args)
     if getattr(args, "mismatch", None) is not None:  # issue 13: a side-by-side mismatch run
-        from .mismatch import Mismatch, mismatch_text, run_mismatch
+        from tools.scenarios.mismatch import Mismatch, mismatch_text, run_mismatch
 
-        mm = Mismatch.load(args.mismatch)
+        mm = Mismatch.load(args.mismatch, "--mismatch")
         docs = [
             run_mismatch(
                 sc,
@@ -301,7 +301,7 @@ def run(args: argparse.Namespace) -> int:
             for stem, sc, routing in variants:
                 recorder = None
                 if save is not None:
-                    from .recording import Recorder
+                    from tools.output.recording import Recorder
 
                     if save == IN_RUN_FOLDER:
                         path = rd.file(f"{stem}.rrd", volatile=True)
@@ -330,7 +330,7 @@ def run(args: argparse.Namespace) -> int:
                 if recorder is not None and save == IN_RUN_FOLDER:
                     recorder.close()
                 if args.plot:
-                    from .figures import histograms
+                    from tools.output.figures import histograms
 
                     histograms(res, rd.file(f"{stem}_hist.png"), sc.spec.char_length)
                 timings["variants"][stem] = res.timings()
@@ -349,7 +349,7 @@ def run(args: argparse.Namespace) -> int:
             if len(results) > 1 and not sweep:
                 texts.append(routing_table(results))
             if sweep:
-                from .figures import FIG7, strings_sweep
+                from tools.output.figures import FIG7, strings_sweep
 
                 means = {
                     int(r.meta["variant"][1:]): 100 * r.summary()[r.primary]["p_e(L)/L"]["mean"]

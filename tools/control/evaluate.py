@@ -1,0 +1,110 @@
+"""Seeded evaluation of a controller on an env (success within the task's radius, final and
+mean true tip error) and the disturbance / noise study, with their tables.
+"""
+
+from __future__ import annotations
+
+import sys
+
+import numpy as np
+
+from tools.output import format_table
+
+from .policies import ResolvedRate, make_env, run_episode
+from .recording import RerunRecorder
+
+
+def evaluate(
+    env_id: str,
+    policy: str,
+    episodes: int,
+    seed: int = 0,
+    progress: bool = True,
+    save=None,
+    **options,
+) -> dict:
+    """Run ``episodes`` seeded episodes (seeds seed .. seed + episodes - 1); ``save``: write
+    a rerun recording of them there."""
+    env = make_env(env_id, policy, **options)
+    if save is not None:
+        env = RerunRecorder(env, save)
+    ctrl = None if policy == "random" else ResolvedRate(env.unwrapped.task)
+    radius = env.unwrapped.task.success_radius
+    final, mean, failures = [], [], []
+    it = range(seed, seed + episodes)
+    if progress:
+        from tqdm import tqdm
+
+        it = tqdm(it, desc=f"{policy} on {env_id}", unit="episode", file=sys.stderr)
+    for s in it:
+        f, m, _clip, fail = run_episode(env, policy, s, ctrl)
+        final.append(f)
+        mean.append(m)
+        if fail:
+            failures.append({"seed": s, "failure": fail})
+    env.close()
+    final, mean = np.array(final), np.array(mean)
+    extra = {"recording": str(env.path)} if save is not None else {}
+    return {
+        "env": env_id,
+        "policy": policy,
+        "episodes": episodes,
+        "options": {k: v for k, v in options.items() if k != "preset" or isinstance(v, str)},
+        "success_radius_m": radius,
+        "success_rate": float(np.mean(final <= radius)),
+        "final_error_mm_mean": 1e3 * float(final.mean()),
+        "final_error_mm_max": 1e3 * float(final.max()),
+        "final_error_mm_median": 1e3 * float(np.median(final)),
+        "mean_error_mm": 1e3 * float(mean.mean()),
+        "failures": failures,
+        **extra,
+    }
+
+
+def study(env_id: str, episodes: int, seed: int = 0, progress: bool = True) -> list[dict]:
+    """Success and error against disturbance and noise; privileged-rr as the reference."""
+    rows = []
+    cases = [("privileged-rr", 0.0, None)]
+    cases += [("estimate-rr", d, None) for d in (0.0, 2.0, 5.0)]
+    cases += [("estimate-rr", 0.0, n) for n in (0.0, 3e-5, 1e-4)]
+    cases += [("privileged-rr", 5.0, None)]
+    for pol, dist, noise in cases:
+        r = evaluate(env_id, pol, episodes, seed, progress, disturbance=dist, noise=noise)
+        r["disturbance_N"], r["noise_m"] = dist, noise
+        rows.append(r)
+    return rows
+
+
+def control_text(doc: dict) -> str:
+    if "study" in doc:
+        rows = [
+            (
+                r["policy"],
+                r["disturbance_N"],
+                "spec (10 um)" if r["noise_m"] is None else f"{1e6 * r['noise_m']:g} um",
+                f"{100 * r['success_rate']:.0f} %",
+                r["final_error_mm_mean"],
+                r["final_error_mm_max"],
+                r["mean_error_mm"],
+            )
+            for r in doc["study"]
+        ]
+        return format_table(
+            ["policy", "disturbance (N)", "noise", "success", "final mm", "final max", "mean mm"],
+            rows,
+            title=f"control study on {doc['env']}, {doc['episodes']} seeded episodes per row",
+        )
+    r = doc
+    lines = [
+        f"{r['policy']} on {r['env']}: {r['episodes']} episodes",
+        f"success (true tip within {1e3 * r['success_radius_m']:g} mm at the end): "
+        f"{100 * r['success_rate']:.0f} %",
+        f"final tip error: mean {r['final_error_mm_mean']:.3g} mm, median "
+        f"{r['final_error_mm_median']:.3g} mm, max {r['final_error_mm_max']:.3g} mm",
+        f"mean tip error over the episode: {r['mean_error_mm']:.3g} mm",
+    ]
+    if r["failures"]:
+        lines.append(f"physics failures (truncated): {r['failures']}")
+    if "recording" in r:
+        lines.append(f"recording: {r['recording']}  (rerun {r['recording']})")
+    return "\n".join(lines)
