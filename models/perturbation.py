@@ -35,7 +35,6 @@ from pathlib import Path
 
 import numpy as np
 
-from sensing import SensingModel
 from sensing.geometry import KINDS, LINE_KINDS, GeometryLayout, all_parameters
 
 from .fileio import parse_toml
@@ -223,15 +222,10 @@ class Mismatch:
 
 
 def layout_for(spec: RobotSpec, routing: str = "continuous", names=None) -> GeometryLayout:
-    """The geometry layout of the spec's estimator (continuous, or hole-to-hole through the
-    disks) over ``names`` (default: every parameter that routing has)."""
-    model = spec.sensing_model()
-    if routing == "discrete":
-        model = SensingModel(
-            model.basis, model.lines, channels=model.channels, routing="discrete", holes=spec.disks
-        )
-    elif routing != "continuous":
-        raise ValueError(f"routing: must be 'continuous' or 'discrete', got {routing!r}")
+    """The geometry layout of the spec's estimator (``routing``: its length model, continuous
+    or hole-to-hole through the disks; built by the one factory, so it keeps the encoders'
+    noise and its chi-square test) over ``names`` (default: every parameter it has)."""
+    model = spec.sensing_model(length_model=routing)
     if names is None:
         names = [
             p.name

@@ -40,6 +40,9 @@ from sensing import (
 from .fileio import atomic_write, parse_toml
 from .units import parse_quantity
 
+#: the estimator's string length models: the paper's continuous routing, or hole to hole
+LENGTH_MODELS = ("continuous", "discrete")
+
 INF = math.inf
 # significant digits kept when writing TOML: 0.20509999999999998 is written 0.2051; the value
 # read back differs by at most 5e-13 relative (``_Spec.isclose`` compares within 1e-12)
@@ -796,17 +799,31 @@ class RobotSpec(_Spec):
         sd = np.sqrt(np.array(var))
         return sd if np.all(sd > 0) else None
 
-    def sensing_model(self, use_strings: bool = True, basis=None, **kwargs) -> SensingModel:
-        """The estimator's model of this robot (continuous routing, the spec's modal basis).
+    def sensing_model(
+        self,
+        use_strings: bool = True,
+        basis=None,
+        length_model: str = "continuous",
+        **kwargs,
+    ) -> SensingModel:
+        """The estimator's model of this robot: the one factory of every estimator (the
+        scenario runner's, the mismatch run's, calibration's, the design tool's validation).
 
+        use_strings: strings then actuation channels (True) or actuation only; basis: the
+        spec's modal basis unless given; length_model: "continuous" (the paper's path r(s),
+        eq. 12) or "discrete" (straight segments from hole to hole through the disks).
         Where it has more channels than modes, its ``noise`` defaults to the encoders'
         (:meth:`channel_noise`), so every solve reports the chi-square consistency test of
         its residual (and a reading the noise cannot explain is not ``converged``)."""
+        if length_model not in LENGTH_MODELS:
+            raise ValueError(f"length_model: one of {LENGTH_MODELS}, got {length_model!r}")
         if basis is None:
             basis = self.basis.make(self.length)
         chans = self.channels(use_strings)
         if "noise" not in kwargs and len(chans) > basis.m:
             kwargs["noise"] = self.channel_noise(use_strings)
+        if length_model == "discrete":
+            kwargs.update(routing="discrete", holes=tuple(self.disks))
         return SensingModel(basis, self.sensing_lines(), channels=chans, **kwargs)
 
     # ------------------------------------------------------------------ files

@@ -35,8 +35,9 @@ def test_bench_envs_is_a_cli_suite(capsys, monkeypatch):
 
     goal = {"name": "g", "value": 1.0, "target": 0.0, "op": ">=", "unit": "", "kind": "ratio"}
     stub = {"suite": "envs", "stub": 1, "goals": [goal]}
-    monkeypatch.setattr(be, "bench_envs", lambda repeats, quick: dict(stub))
-    monkeypatch.setattr(be, "bench_envs_text", lambda doc: "stub")
+    from tools.bench import Suite
+
+    monkeypatch.setattr(be, "SUITE", Suite(lambda repeats, quick: dict(stub), lambda doc: "stub"))
     assert main(["bench", "envs", "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
     assert out["suite"] == "envs" and out["stub"] == 1

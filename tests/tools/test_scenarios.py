@@ -279,8 +279,7 @@ def test_estimators_are_specs_and_labels_are_only_text():
     np.testing.assert_array_equal(res.errors_of("c"), ref.errors_of("actuation_only"))
     assert "actuation only" in error_table(res).splitlines()[1]  # the label is only a header
     spec = sc.spec
-    fine = spec.sensing_model(nodes=6, magnus_order=6)
-    twin = EstimatorSpec("t", "t", length_model="discrete").build(spec, base=fine)
+    twin = spec.sensing_model(length_model="discrete", nodes=6, magnus_order=6)
     assert (twin.routing, twin.nodes, twin.magnus_order) == ("discrete", 6, 6)
     assert list(twin.holes) == list(spec.disks)
     with pytest.raises(ValueError, match="length_model"):

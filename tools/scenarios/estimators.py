@@ -14,11 +14,10 @@ import dataclasses
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
-from models.spec import BasisSpec, RobotSpec
+from models.spec import LENGTH_MODELS, BasisSpec, RobotSpec
 from sensing import SensingModel
 
 CHANNELS = ("all", "actuation")
-LENGTH_MODELS = ("continuous", "discrete")
 DATA = ("reading", "exact continuous", "exact hole-to-hole")
 ROLES = ("primary", "estimate", "baseline", "budget")
 
@@ -63,16 +62,14 @@ class EstimatorSpec:
         d["basis"] = None if self.basis is None else self.basis.to_dict()
         return d
 
-    def build(self, spec: RobotSpec, base: SensingModel | None = None) -> SensingModel:
-        """The SensingModel of this estimator on ``spec``.  The hole-to-hole twin is made from
-        the continuous model by replacing only the routing, so it keeps its quadrature,
-        Magnus order and steps; ``base`` is a continuous model to derive it from."""
-        if base is None:
-            basis = None if self.basis is None else self.basis.make(spec.length)
-            base = spec.sensing_model(use_strings=self.channels == "all", basis=basis)
-        if self.length_model == "discrete":
-            return dataclasses.replace(base, routing="discrete", holes=tuple(spec.disks))
-        return base
+    def build(self, spec: RobotSpec) -> SensingModel:
+        """The SensingModel of this estimator on ``spec``, from the one factory
+        (:meth:`models.spec.RobotSpec.sensing_model`): every estimator, hole-to-hole twins
+        included, carries the encoders' noise and so its chi-square test."""
+        basis = None if self.basis is None else self.basis.make(spec.length)
+        return spec.sensing_model(
+            use_strings=self.channels == "all", basis=basis, length_model=self.length_model
+        )
 
 
 def slug(text: str) -> str:

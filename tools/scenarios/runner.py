@@ -170,15 +170,15 @@ class _Live:
 
 
 def _build(spec, ests: Sequence[EstimatorSpec], names: Sequence[str]) -> list[_Live]:
-    """Models for every estimator; continuous models are shared by basis and channel choice
-    so that a hole-to-hole twin is derived from (and keeps the settings of) its original."""
+    """Models for every estimator, one per (channels, basis, length model): estimators that
+    differ only in their data (the error budget) share one model and its cached grids."""
     cache: dict = {}
     live = []
     for e in ests:
-        key = (e.channels, e.basis)
+        key = (e.channels, e.basis, e.length_model)
         if key not in cache:
-            cache[key] = EstimatorSpec("base", "", channels=e.channels, basis=e.basis).build(spec)
-        model = e.build(spec, base=cache[key])
+            cache[key] = e.build(spec)
+        model = cache[key]
         select = None
         if e.data == "reading":
             # channels chosen by name, so no estimator depends on the reading's ordering
