@@ -48,6 +48,31 @@ UNITS: dict[str, tuple[str, float]] = {
     "%": ("dimensionless", 1e-2),
 }
 
+#: the one display table: SI unit -> the unit a person reads it in.  Results stay SI; tables,
+#: messages and sensitivities convert here (a gain error of 1e-3 is shown as 0.1 %).
+DISPLAY: dict[str, str] = {"m": "mm", "rad": "deg", "1": "%"}
+# SI -> display factors, written so that 1e3 * x is what the tables have always printed
+_PER_SI = {"mm": 1e3, "deg": 180 / math.pi, "%": 1e2}
+
+
+def display_unit(si_unit: str) -> str:
+    """The display unit of an SI unit ("m" -> "mm"); an unknown one is named."""
+    if si_unit not in DISPLAY:
+        raise ValueError(f"unit: no display unit for {si_unit!r}; known: {sorted(DISPLAY)}")
+    return DISPLAY[si_unit]
+
+
+def to_display(value, si_unit: str):
+    """``value`` (SI, scalar or array) in its display unit (m -> mm, rad -> deg, 1 -> %)."""
+    return _PER_SI[display_unit(si_unit)] * value
+
+
+def display_step(si_unit: str) -> float:
+    """The SI size of one display unit (1 mm = 1e-3 m, 1 deg, 1 % = 1e-2), from the parse
+    table :data:`UNITS`: what a sensitivity "per unit" is per."""
+    return UNITS[display_unit(si_unit)][1]
+
+
 _QTY = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(\S*)\s*$")
 
 

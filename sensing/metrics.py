@@ -1,4 +1,9 @@
-"""Error metrics between estimated and true poses (eq. 37, 49, 50)."""
+"""Error metrics between estimated and true poses (eq. 37, 49, 50), in SI.
+
+:data:`POSE_METRICS` are the four a scenario reports per configuration and estimator, with
+their SI units in :data:`METRIC_UNITS`; :func:`pose_errors` evaluates them.  Display units
+(mm, deg, %) are :data:`models.units.DISPLAY`'s business, applied only when printing.
+"""
 
 from __future__ import annotations
 
@@ -37,6 +42,21 @@ def normalized_error(T_true: np.ndarray, T_est: np.ndarray, char_length: float) 
     dp = position_error(T_true[..., :3, 3], T_est[..., :3, 3])
     th = angle_error(T_true[..., :3, :3], T_est[..., :3, :3])
     return np.sqrt(dp + float(char_length) * th)
+
+
+#: position error at the end disk and at disk k (m), angle error at the end disk and at disk
+#: k (rad); eq. 37 and eq. 49
+POSE_METRICS = ("p_e(L)", "p_e(s_k)", "theta_e(L)", "theta_e(s_k)")
+METRIC_UNITS = ("m", "m", "rad", "rad")
+
+
+def pose_errors(frames: np.ndarray, truth: np.ndarray) -> np.ndarray:
+    """The :data:`POSE_METRICS` (..., 4) in SI of estimated frames against true ones, both
+    (..., 2, 4, 4) at (s_k, L): disk k first, then the end disk."""
+    frames, truth = np.asarray(frames, float), np.asarray(truth, float)
+    pe = position_error(truth[..., :3, 3], frames[..., :3, 3])
+    th = angle_error(truth[..., :3, :3], frames[..., :3, :3])
+    return np.stack([pe[..., 1], pe[..., 0], th[..., 1], th[..., 0]], axis=-1)
 
 
 def summarize(values: np.ndarray) -> dict[str, float]:

@@ -17,7 +17,8 @@ from tools.scenarios import (
     quintic,
     soft_helical_loads,
 )
-from tools.scenarios.runner import budget_table, error_table, run_scenario, write_outputs
+from tools.scenarios.runner import run_scenario, write_outputs
+from tools.scenarios.tables import budget_table, error_table
 
 
 def test_scenario_definitions_follow_the_paper():

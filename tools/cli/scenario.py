@@ -24,7 +24,8 @@ from models.units import quantity_type
 from tools.output import RunDir, code_version, emit, format_table, machine, sha256_file, sha256_text
 from tools.scenarios import SCENARIOS, get_scenario
 from tools.scenarios.estimators import slug
-from tools.scenarios.runner import RunResult, budget_table, error_table, run_scenario, write_outputs
+from tools.scenarios.runner import RunResult, run_scenario, write_outputs
+from tools.scenarios.tables import budget_table, error_table
 
 IN_RUN_FOLDER = "<run folder>"
 

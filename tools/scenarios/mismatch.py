@@ -29,7 +29,6 @@ parameter layout.
 from __future__ import annotations
 
 import dataclasses
-import math
 
 import numpy as np
 
@@ -42,25 +41,26 @@ from models.perturbation import (  # noqa: F401  (re-exported for callers of the
     mismatched_estimator,
     perturbed_spec,
 )
+from models.units import display_step, display_unit, to_display
 from sensing.geometry import KINDS, GeometryLayout, tip_sensitivity
+from sensing.metrics import METRIC_UNITS, POSE_METRICS, pose_errors
+
 
 # ----------------------------------------------------------------------------- sensitivity
-PER_UNIT = {"m": (1e-3, "mm"), "rad": (math.pi / 180, "deg"), "1": (1e-3, "0.1 %")}
-
-
 def sensitivity(layout: GeometryLayout, C: np.ndarray, s: float) -> dict:
     """First-order end-disk error per unit of each parameter over shapes C (B, m).
 
     dc = -J_yc^+ J_yg dg (the estimator's model is off by dg, the readings are not), then
     dp = R J_v dc and dtheta = J_omega dc at arc length s (eq. 20).  Per parameter: mean and
-    max over the shapes of |dp| (mm) and |dtheta| (deg) per unit (mm, deg or 0.1 % of gain).
+    max over the shapes of |dp| (mm) and |dtheta| (deg) per display unit of the parameter
+    (:func:`models.units.display_step`: per mm, per deg, per % of gain).
     """
     dp, dth = tip_sensitivity(layout, C, layout.zeros(), s)  # (B, 3, k)
     rows = []
     for j, p in enumerate(layout.params):
-        unit, label = PER_UNIT[p.unit]
-        ep = 1e3 * unit * np.linalg.norm(dp[..., j], axis=-1)
-        et = np.degrees(unit * np.linalg.norm(dth[..., j], axis=-1))
+        unit, label = display_step(p.unit), display_unit(p.unit)
+        ep = to_display(unit * np.linalg.norm(dp[..., j], axis=-1), "m")
+        et = to_display(unit * np.linalg.norm(dth[..., j], axis=-1), "rad")
         rows.append(
             {
                 "parameter": p.name,
@@ -80,17 +80,8 @@ def predicted_displacement(layout: GeometryLayout, C: np.ndarray, g: np.ndarray,
 
 
 # ----------------------------------------------------------------------------- scenarios
-ROUTINGS = (("continuous", "continuous"), ("discrete", "hole-to-hole"))
-_METRICS = ("p_e(L)", "p_e(s_k)", "theta_e(L)", "theta_e(s_k)")
-
-
-def _pose_errors(model, c, truth, s) -> list[float]:
-    from sensing import angle_error, position_error
-
-    T = model.frames(c, s)
-    pe = 1e3 * position_error(truth[:, :3, 3], T[:, :3, 3])
-    th = np.degrees(angle_error(truth[:, :3, :3], T[:, :3, :3]))
-    return [float(pe[1]), float(pe[0]), float(th[1]), float(th[0])]
+#: the estimator's length models, as the tables label them
+LENGTH_MODEL_LABELS = {"continuous": "continuous", "discrete": "hole-to-hole"}
 
 
 def run_mismatch(
@@ -106,7 +97,8 @@ def run_mismatch(
     """Run a scenario's configurations once each and estimate every one twice per length
     model: with the exact geometry and with the mismatched one (MuJoCo keeps the true).
 
-    Returns a document with per-estimator errors (mm, deg), the first-order check (the
+    Returns a document with per-estimator errors (:data:`sensing.metrics.POSE_METRICS`, SI),
+    the first-order check (the
     predicted end-disk displacement -J_xi J_yc^+ J_yg g against the measured displacement
     between the two estimates, m) and the per-parameter sensitivity table."""
     from models.robot import VirtualRobot
@@ -125,18 +117,20 @@ def run_mismatch(
     s = np.array([spec.disks[k - 1], spec.length])
     idx = [k - 1, len(spec.disks) - 1]
     ests, notes = [], []
-    for routing, label in ROUTINGS:
-        exact = layout_for(spec, routing)
+    for length_model, label in LENGTH_MODEL_LABELS.items():
+        exact = layout_for(spec, length_model)
         try:
-            lay, g = mismatched_estimator(spec, offsets, routing)
+            lay, g = mismatched_estimator(spec, offsets, length_model)
         except ValueError as exc:
             notes.append(f"{label}: no mismatch run ({exc})")
             continue
-        ests.append({"routing": routing, "label": label, "exact": exact, "layout": lay, "g": g})
+        ests.append(
+            {"length_model": length_model, "label": label, "exact": exact, "layout": lay, "g": g}
+        )
     steps = sc.steps[:limit] if limit else sc.steps
     errors = {f"{e['label']}, {w}": [] for e in ests for w in ("exact", "mismatch")}
-    C = {e["routing"]: [] for e in ests}
-    moved = {e["routing"]: [] for e in ests}
+    C = {e["length_model"]: [] for e in ests}
+    moved = {e["length_model"]: [] for e in ests}
     warm: dict[str, np.ndarray | None] = {}
     skipped = []
     for out in StepRunner(robot, noise=noise).run_all(steps):
@@ -153,12 +147,12 @@ def run_mismatch(
             r1 = m1.solve(e["layout"].correct(y, e["g"]), c0=warm.get(key1))
             warm[key0] = r0.c if r0.converged else None
             warm[key1] = r1.c if r1.converged else None
-            errors[f"{e['label']}, exact"].append(_pose_errors(m0, r0.c, truth, s))
-            errors[f"{e['label']}, mismatch"].append(_pose_errors(m1, r1.c, truth, s))
-            C[e["routing"]].append(r0.c)
+            errors[f"{e['label']}, exact"].append(pose_errors(m0.frames(r0.c, s), truth))
+            errors[f"{e['label']}, mismatch"].append(pose_errors(m1.frames(r1.c, s), truth))
+            C[e["length_model"]].append(r0.c)
             p0 = m0.frames(r0.c, s[1:])[0, :3, 3]
             p1 = m1.frames(r1.c, s[1:])[0, :3, 3]
-            moved[e["routing"]].append(float(np.linalg.norm(p1 - p0)))
+            moved[e["length_model"]].append(float(np.linalg.norm(p1 - p0)))
         if progress:
             import sys
 
@@ -175,18 +169,18 @@ def run_mismatch(
         E = np.array(E)
         summary[name] = {
             m: {"mean": float(E[:, j].mean()), "max": float(E[:, j].max())}
-            for j, m in enumerate(_METRICS)
+            for j, m in enumerate(POSE_METRICS)
         }
     check, sens = {}, {}
     for e in ests:
-        Cr = np.array(C[e["routing"]])
+        Cr = np.array(C[e["length_model"]])
         pred, _ = predicted_displacement(e["layout"], Cr, e["g"], spec.length)
-        meas = np.array(moved[e["routing"]])
+        meas = np.array(moved[e["length_model"]])
         check[e["label"]] = {
             "predicted_mm": float(1e3 * pred.mean()),
             "measured_mm": float(1e3 * meas.mean()),
         }
-        full = layout_for(spec, e["routing"])
+        full = layout_for(spec, e["length_model"])
         sd = sensitivity(full, Cr, spec.length)
         by_kind = {}
         dp = sd["dp"]
@@ -207,7 +201,7 @@ def run_mismatch(
         "settled": len(steps) - len(skipped),
         "skipped": skipped,
         "intermediate_disk": k,
-        "units": {"p_e": "mm", "theta_e": "deg"},
+        "units": dict(zip(POSE_METRICS, METRIC_UNITS, strict=True)),
         "errors": summary,
         "first_order_check": check,
         "sensitivity": sens,
@@ -222,15 +216,10 @@ def mismatch_text(doc: dict) -> str:
     k = doc["intermediate_disk"]
     names = list(doc["errors"])
     rows = []
-    for m in _METRICS:
-        label = m.replace("s_k", f"s_{k}") + (" mm" if m.startswith("p") else " deg")
-        rows.append(
-            [label]
-            + [
-                f"{doc['errors'][n][m]['mean']:.3g} ({doc['errors'][n][m]['max']:.3g})"
-                for n in names
-            ]
-        )
+    for m, u in zip(POSE_METRICS, METRIC_UNITS, strict=True):
+        label = m.replace("s_k", f"s_{k}") + " " + display_unit(u)
+        cell = lambda st, u=u: f"{to_display(st['mean'], u):.3g} ({to_display(st['max'], u):.3g})"  # noqa: E731
+        rows.append([label] + [cell(doc["errors"][n][m]) for n in names])
     parts = [
         format_table(
             ["mean (max)", *names],

@@ -2,10 +2,10 @@
 the shape from the readings alone, and compare with the simulated disks (paper Tables IV, VI;
 errors eq. 37 and 49).
 
-What is estimated is a list of :class:`tools.scenarios.estimators.EstimatorSpec` (by default the
+What is estimated is a list of :class:`.estimators.EstimatorSpec` (by default the
 paper's model, its hole-to-hole twin, optionally a second basis and the actuation-only
 baseline, and the error budget).  Results are SI arrays indexed by (configuration, estimator,
-metric): metres and radians, turned into mm and degrees only by the table printers here.
+metric): metres and radians, turned into mm and degrees only when printed (:mod:`.tables`).
 
 Error budget (continuous model, the strings' channels): from the exact continuous-routing
 lengths on the simulated shape (modal truncation alone), from the true hole-to-hole lengths
@@ -31,17 +31,14 @@ from tqdm import tqdm
 
 from models.robot import VirtualRobot
 from models.steps import StepRunner, apply_step  # noqa: F401  (apply_step: re-exported)
-from sensing import SensingModel, angle_error, position_error
-from tools.output import format_table
+from sensing import SensingModel
+from sensing.metrics import METRIC_UNITS, POSE_METRICS, pose_errors
 
 from .estimators import EstimatorSpec, check_estimators
 from .scenario import Scenario
 
-# per configuration and estimator: position error at the end disk and at disk k (m), angle
-# error at the end disk and at disk k (rad); eq. 37 and eq. 49
-METRICS = ("p_e(L)", "p_e(s_k)", "theta_e(L)", "theta_e(s_k)")
-SI_UNITS = ("m", "m", "rad", "rad")
-DISPLAY = (("mm", 1e3), ("mm", 1e3), ("deg", 180 / np.pi), ("deg", 180 / np.pi))
+# per configuration and estimator (sensing.metrics, SI; shown in models.units' display units)
+METRICS, SI_UNITS = POSE_METRICS, METRIC_UNITS
 
 
 @dataclass
@@ -146,12 +143,9 @@ class RunResult:
 
 
 def _errors(model: SensingModel, c: np.ndarray, truth: np.ndarray, s: np.ndarray) -> np.ndarray:
-    """(4,) SI errors at (end disk, disk k) of the estimate ``c`` against ``truth`` (2, 4, 4)
+    """(4,) SI errors (:data:`METRICS`) of the estimate ``c`` against ``truth`` (2, 4, 4)
     given at ``s`` = (s_k, L)."""
-    T = model.frames(c, s)
-    pe = position_error(truth[:, :3, 3], T[:, :3, 3])
-    th = angle_error(truth[:, :3, :3], T[:, :3, :3])
-    return np.array([pe[1], pe[0], th[1], th[0]], dtype=float)
+    return pose_errors(model.frames(c, s), truth)
 
 
 @dataclass
@@ -303,70 +297,6 @@ def run_scenario(
         skipped=skipped,
         solve_s=np.array(solve_s),
         meta=dict(meta or {}),
-    )
-
-
-# ----------------------------------------------------------------------------- printing
-def _cell(stats: dict, j: int) -> str:
-    f = DISPLAY[j][1]
-    m = METRICS[j]
-    return f"{f * stats[m]['mean']:.3g} ({f * stats[m]['max']:.3g})"
-
-
-def _metric_label(j: int, k: int) -> str:
-    return METRICS[j].replace("s_k", f"s_{k}") + " " + DISPLAY[j][0]
-
-
-def _title(res: RunResult) -> str:
-    routing = res.meta.get("routing")
-    on = f"{res.robot}, {routing} routing" if routing else res.robot
-    return f"{res.scenario} on {on}"
-
-
-def error_table(res: RunResult) -> str:
-    """The paper's Table IV / VI: mean (max) per metric and estimator, mm and degrees."""
-    summ = res.summary()
-    ests = [e for e in res.estimators if e.role != "budget" and e.key in summ]
-    k = res.intermediate_disk
-    rows = [[_metric_label(j, k)] + [_cell(summ[e.key], j) for e in ests] for j in range(4)]
-    rows.append(
-        ["p_e(L) % of L"]
-        + [
-            f"{100 * summ[e.key]['p_e(L)/L']['mean']:.3g} "
-            f"({100 * summ[e.key]['p_e(L)/L']['max']:.3g})"
-            for e in ests
-        ]
-    )
-    return format_table(
-        ["mean (max)", *[e.label for e in ests]],
-        rows,
-        title=f"{_title(res)}: {len(res.index)} configurations, {len(res.skipped)} skipped",
-    )
-
-
-def _budget_order(res: RunResult) -> list[tuple[EstimatorSpec, str]]:
-    """The budget rows: exact continuous, exact hole-to-hole, then the readings with the
-    continuous and the discrete length model, all in the spec's basis with every channel."""
-    label = {
-        ("exact continuous", "continuous"): "modal truncation (exact continuous-routing lengths)",
-        ("exact hole-to-hole", "continuous"): "+ straight hole-to-hole string segments (MuJoCo)",
-        ("reading", "continuous"): "+ encoder quantisation and noise (what the robot reports)",
-        ("reading", "discrete"): "same readings, hole-to-hole length model",
-    }
-    out = []
-    for key in label:
-        for e in res.estimators:
-            if e.basis is None and e.channels == "all" and (e.data, e.length_model) == key:
-                out.append((e, label[key]))
-                break
-    return out
-
-
-def budget_table(res: RunResult) -> str:
-    summ = res.summary()
-    rows = [[lab] + [_cell(summ[e.key], j) for j in (0, 2)] for e, lab in _budget_order(res)]
-    return format_table(
-        [f"error budget, end disk ({_title(res)})", "p_e(L) mm", "theta_e(L) deg"], rows
     )
 
 
