@@ -89,7 +89,7 @@ class RobotPhysics(engine.Physics):
         self._start_qpos = robot.data.qpos.copy()
         self._start_ctrl = robot.data.ctrl.copy()
         self._start_caps = robot.capstan_angles.copy()
-        self._start_settled = getattr(robot, "_settled", None)
+        self._start_settled = robot.last_equilibrium
         ball = np.flatnonzero(m.jnt_type == mujoco.mjtJoint.mjJNT_BALL)
         self._has_ball = ball.size > 0
         self._ball_q = (m.jnt_qposadr[ball][:, None] + np.arange(4)).astype(int)
@@ -97,7 +97,7 @@ class RobotPhysics(engine.Physics):
         delta = robot.info.torsion_delta
         self._delta = np.zeros(ball.size) if delta is None else np.asarray(delta, dtype=float)
         self._torsion = np.zeros(m.nv)
-        self._tension_ids = np.array(list(robot._motor.values()), dtype=int)
+        self._tension_ids = robot.tendon_actuator_ids
         super().__init__(core.MjData(robot.data))
 
     # ------------------------------------------------------------------ state
@@ -109,7 +109,7 @@ class RobotPhysics(engine.Physics):
         # a VirtualRobot that remembers its last equilibrium (and Newton's tangent there) for
         # the next settle: keep the start state's memory, so that every episode's settles
         # start from the same memory and reset(seed) gives the same episode bit for bit
-        self._start_settled = getattr(self.robot, "_settled", None)
+        self._start_settled = self.robot.last_equilibrium
 
     def reset(self, keyframe_id=None) -> None:
         d = self.robot.data
@@ -117,8 +117,7 @@ class RobotPhysics(engine.Physics):
         d.qpos[:] = self._start_qpos
         d.ctrl[:] = self._start_ctrl
         self.robot.capstan_angles = self._start_caps.copy()
-        if hasattr(self.robot, "_settled"):
-            self.robot._settled = self._start_settled
+        self.robot.last_equilibrium = self._start_settled
         self.failure = ""
         self.set_tip_wrench(np.zeros(6))
 

@@ -132,6 +132,26 @@ class RobotTask(control.Task):
     def seed(self, seed: int | None) -> None:
         self.rng = np.random.default_rng(seed)
 
+    @property
+    def estimate(self) -> np.ndarray | None:
+        """The modal coefficients (m,) 1/m of the last converged estimate, the next solve's
+        warm start; None at the start of an episode.  A controller that solves on its own
+        data may set it (a copy is kept)."""
+        return None if self._c is None else self._c.copy()
+
+    @estimate.setter
+    def estimate(self, c) -> None:
+        if c is None:
+            self._c = None
+            return
+        c = np.asarray(c, dtype=float)
+        if c.shape != (self.sensing.basis.m,) or not np.all(np.isfinite(c)):
+            raise ValueError(
+                f"estimate: expected {self.sensing.basis.m} finite modal coefficients (1/m), "
+                f"got shape {c.shape}"
+            )
+        self._c = c.copy()
+
     # ------------------------------------------------------------------ layout
     @property
     def needs_estimate(self) -> bool:
@@ -175,7 +195,7 @@ class RobotTask(control.Task):
     def initialize_episode(self, physics: RobotPhysics) -> None:
         physics.after_reset()
         # VirtualRobot draws encoder noise from its own generator: seed it from the task's
-        physics.robot._rng = np.random.default_rng(self.rng.integers(2**63))  # encoder noise
+        physics.robot.reseed(int(self.rng.integers(2**63)))  # encoder noise
         self.sample_target(physics)
         physics.set_tip_wrench(self.sample_disturbance())
         physics.after_reset()

@@ -168,6 +168,38 @@ class VirtualRobot:
         return list(self._motor)
 
     @property
+    def tendon_actuator_ids(self) -> np.ndarray:
+        """MuJoCo actuator ids of the tendon motors (tension mode), in ``tendon_names`` order."""
+        return np.array(list(self._motor.values()), dtype=int)
+
+    @property
+    def last_equilibrium(self) -> tuple | None:
+        """What :meth:`settle` remembers of the last equilibrium it reached (qpos, controls,
+        loads, gravity, Newton's tangent), so that the next settle continues from it; None
+        before the first.  Set it back to a saved value to replay settles exactly."""
+        return self._settled
+
+    @last_equilibrium.setter
+    def last_equilibrium(self, value: tuple | None) -> None:
+        if value is not None and not (isinstance(value, tuple) and len(value) == 5):
+            raise ValueError("last_equilibrium: a value read from last_equilibrium, or None")
+        self._settled = value
+
+    def reseed(self, seed) -> None:
+        """Reseed the encoder noise (:meth:`read`): an integer >= 0, a SeedSequence or a
+        numpy Generator to draw from."""
+        if isinstance(seed, np.random.Generator):
+            self._rng = seed
+            return
+        if isinstance(seed, bool) or not isinstance(
+            seed, numbers.Integral | np.random.SeedSequence
+        ):
+            raise ValueError(f"seed: an integer >= 0 or a numpy Generator, got {seed!r}")
+        if isinstance(seed, numbers.Integral) and seed < 0:
+            raise ValueError(f"seed: must be >= 0, got {seed}")
+        self._rng = np.random.default_rng(seed)
+
+    @property
     def max_joint_step(self) -> float:
         """Newton's trust region: no joint turns more than this per iteration (rad)."""
         return self.statics.max_joint_step
@@ -505,6 +537,22 @@ class VirtualRobot:
         out.update({ln: float(f[a]) for ln, a in self._spring.items()})
         out.update({lp: float(-f[a]) for lp, a in self._servo.items()})
         return out
+
+    def line_points(self, name: str, frame: str = "base") -> np.ndarray:
+        """The points a line runs through (its sites, base plate to anchor), (k, 3) m, in the
+        base frame T(0) (``frame="world"``: world)."""
+        if name not in self._tendon:
+            raise ValueError(f"line: unknown {name!r}; the robot's lines: {list(self._tendon)}")
+        m, d = self.model, self.data
+        i = self._tendon[name]
+        adr, num = m.tendon_adr[i], m.tendon_num[i]
+        P = d.site_xpos[m.wrap_objid[adr : adr + num]]
+        if frame == "world":
+            return P.copy()
+        if frame != "base":
+            raise ValueError(f"frame: must be 'base' or 'world', got {frame!r}")
+        B = self.base_frame()
+        return (P - B[:3, 3]) @ B[:3, :3]
 
     def line_lengths(self) -> dict[str, float]:
         """True (hole-to-hole) length of every line, m."""

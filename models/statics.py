@@ -299,9 +299,9 @@ class Statics:
 
         ``scale`` multiplies the applied loads; ``smoothing`` (N) > 0 replaces each servo's
         pull-only clamp max(0, x) by the softplus eps log(1 + exp(x / eps))."""
-        return self._evaluate(data, q, loads, scale, extra, smoothing).r
+        return self.evaluate(data, q, loads, scale, extra, smoothing).r
 
-    def _evaluate(
+    def evaluate(
         self,
         data,
         q,
@@ -367,7 +367,7 @@ class Statics:
         return (f_new - d.actuator_force[a]) @ J
 
     # ------------------------------------------------------------------ Jacobians
-    def _sweep(self, data, q, loads, scale, e0: _Eval, count, smoothing=0.0) -> _Tangent:
+    def sweep(self, data, q, loads, scale, e0: _Eval, count, smoothing=0.0) -> _Tangent:
         """Forward differences of r0 and of the servo tendon Jacobians (one pass of nv
         residuals).  The extra force acts on each joint alone: its block-diagonal part comes
         from k perturbations of all joints at once."""
@@ -382,7 +382,7 @@ class Statics:
         base = e0.r0 - corr0 if has_extra else e0.r0
         for j in range(nv):
             e[j] = eps
-            ej = self._evaluate(
+            ej = self.evaluate(
                 data,
                 self.moved(q, e),
                 loads,
@@ -413,8 +413,8 @@ class Statics:
 
     def jacobian(self, data, q, loads=(), scale: float = 1.0) -> np.ndarray:
         """dr/dq (nv, nv) at q by forward differences with the servo part analytic."""
-        e0 = self._evaluate(data, q, loads, scale)
-        return self._sweep(data, q, loads, scale, e0, None).matrix(e0)
+        e0 = self.evaluate(data, q, loads, scale)
+        return self.sweep(data, q, loads, scale, e0, None).matrix(e0)
 
     # ------------------------------------------------------------------ Newton
     def _newton(
@@ -440,7 +440,7 @@ class Statics:
         analytic = not refresh
 
         def evaluate(qq):
-            return self._evaluate(data, qq, loads, scale, True, smoothing, count, analytic, limits)
+            return self.evaluate(data, qq, loads, scale, True, smoothing, count, analytic, limits)
 
         ev = evaluate(q)
         if refresh:
@@ -458,7 +458,7 @@ class Statics:
             if not refresh and len(history) > 5 and res > history[-6] / 3:
                 return q, ev, T, it, False, T0
             if T is None or refresh:
-                T = self._sweep(data, q, loads, scale, ev, count, smoothing)
+                T = self.sweep(data, q, loads, scale, ev, count, smoothing)
             if T0 is None and not moved_yet:
                 T0 = T.copy()
             try:
@@ -500,7 +500,7 @@ class Statics:
             q, ev, moved_yet = qn, en, True
         return q, ev, T, max_iter, bool(np.max(np.abs(ev.r), initial=0.0) <= tol), T0
 
-    def _solve_at(self, data, q, loads, scale, tol, max_iter, method, count, T=None):
+    def solve_at(self, data, q, loads, scale, tol, max_iter, method, count, T=None):
         """Newton at one continuation level by ``method`` (see the module doc); ``T``, the
         last converged tangent, is copied, not changed.  Returns (q, eval, tangent,
         iterations, converged, the tangent at the start q or None)."""
@@ -558,7 +558,7 @@ class Statics:
 
     # ------------------------------------------------------------------ stability
     @staticmethod
-    def _stable(K: np.ndarray, rel: float) -> tuple[bool, float, np.ndarray | None]:
+    def stable(K: np.ndarray, rel: float) -> tuple[bool, float, np.ndarray | None]:
         """Is S = -(K + K^T) / 2 positive definite (to ``rel`` of its largest diagonal)?
         A Cholesky factorisation answers (a tenth of an eigendecomposition's cost); only
         when it fails are the smallest eigenvalue and its eigenvector computed."""
@@ -571,15 +571,15 @@ class Statics:
             w, V = np.linalg.eigh(S)
             return bool(w[0] > -rel * scale), float(w[0]), V[:, 0]
 
-    def _escape(self, data, q, loads, tol, max_iter, count, rel, v0, max_steps=60):
+    def escape(self, data, q, loads, tol, max_iter, count, rel, v0, max_steps=60):
         """Walk off an unstable equilibrium: a nudge along the unstable mode v0, then
         saddle-free Newton steps (|S|^-1 r within the trust region) until the stiffness is
         positive definite, then plain Newton.  Returns (q, eval, tangent, converged)."""
         step = self.max_joint_step
         q = self.moved(q, 0.2 * step * v0 / np.max(np.abs(v0)))
         for _ in range(max_steps):
-            ev = self._evaluate(data, q, loads, 1.0, count=count)
-            K = self._sweep(data, q, loads, 1.0, ev, count).matrix(ev)
+            ev = self.evaluate(data, q, loads, 1.0, count=count)
+            K = self.sweep(data, q, loads, 1.0, ev, count).matrix(ev)
             S = -0.5 * (K + K.T)
             w, V = np.linalg.eigh(S)
             if w[0] > rel * np.max(np.abs(np.diag(S))):
@@ -703,7 +703,7 @@ def settle(
             m.opt.gravity[:] = g_s + target * (g - g_s)
             d.ctrl[:] = c_s + target * (ctrl - c_s)
             level = _blend(loads_s, loads, target)
-            qn, evn, Tn, it, conv, T0 = statics._solve_at(
+            qn, evn, Tn, it, conv, T0 = statics.solve_at(
                 d, q, level, 1.0, tol, max_iter, method, count, None if scaled else T
             )
             iters += it
@@ -725,7 +725,7 @@ def settle(
             T = None  # its tangent has the servos inside the differences: test a fresh one
         stable, kmin = None, float("nan")
         if ok:
-            ev = statics._evaluate(d, q, loads, 1.0, count=count)
+            ev = statics.evaluate(d, q, loads, 1.0, count=count)
             res = float(np.max(np.abs(ev.r), initial=0.0))
             ok = res <= tol * 10
             if not ok:
@@ -734,21 +734,21 @@ def settle(
             K = T.matrix(ev) if T is not None else None
             good = False
             if K is not None:
-                good, kmin, _ = statics._stable(K, stability_tol)
+                good, kmin, _ = statics.stable(K, stability_tol)
             if not good:  # confirm on a fresh Jacobian before acting on it
-                Tf = statics._sweep(d, q, loads, 1.0, ev, count)
+                Tf = statics.sweep(d, q, loads, 1.0, ev, count)
                 K = Tf.matrix(ev)
-                good, kmin, v = statics._stable(K, stability_tol)
+                good, kmin, v = statics.stable(K, stability_tol)
                 if good:
                     T = Tf
                 if not good:
-                    q, ev, T, conv = statics._escape(
+                    q, ev, T, conv = statics.escape(
                         d, q, loads, tol, max_iter, count, stability_tol, v
                     )
                     good = False
                     if conv:
-                        K = statics._sweep(d, q, loads, 1.0, ev, count).matrix(ev)
-                        good, kmin2, _ = statics._stable(K, stability_tol)
+                        K = statics.sweep(d, q, loads, 1.0, ev, count).matrix(ev)
+                        good, kmin2, _ = statics.stable(K, stability_tol)
                     if not good:
                         ok = False
                         msg = (

@@ -426,7 +426,7 @@ def default_residual_limit(redundancy: int, length: float) -> float:
     return (SQUARE_RESIDUAL if redundancy == 0 else GROSS_RESIDUAL) * float(length)
 
 
-def _floats(name: str, value) -> np.ndarray:
+def as_floats(name: str, value) -> np.ndarray:
     """np.asarray(value, float), with a conversion failure named by the argument."""
     try:
         return np.asarray(value, dtype=float)
@@ -446,7 +446,7 @@ def _residual_limit(model: SensingModel, max_residual: float | None) -> float:
 
 def noise_covariance(n: int, sigma) -> np.ndarray:
     """Channel noise covariance (n, n) m^2 from a scalar std, per-channel stds (n,) or (n, n)."""
-    s = _floats("sigma", sigma)
+    s = as_floats("sigma", sigma)
     if s.ndim <= 1 and not np.all(s > 0):
         raise ValueError(f"sigma: noise stds must be finite and > 0 m, got {sigma!r}")
     if s.ndim == 0:
@@ -483,7 +483,7 @@ def consistency(R: np.ndarray, J: np.ndarray, S: np.ndarray, W: np.ndarray | Non
 # ---------------------------------------------------------------------- solve, solve_batch
 def check_measured(model: SensingModel, measured, batch: bool) -> np.ndarray:
     """measured as a float array (n,) (or (B, n) with batch), finite, with n >= m."""
-    y = _floats("measured", measured)
+    y = as_floats("measured", measured)
     n = model.n_channels
     if batch:
         if y.ndim == 0 or y.shape[-1] != n:
@@ -503,10 +503,10 @@ def check_measured(model: SensingModel, measured, batch: bool) -> np.ndarray:
     return y
 
 
-def _sqrt_weights(model: SensingModel, weights) -> np.ndarray | None:
+def sqrt_weights(model: SensingModel, weights) -> np.ndarray | None:
     if weights is None:
         return None
-    w = _floats("weights", weights)
+    w = as_floats("weights", weights)
     if w.shape not in ((), (model.n_channels,)):
         raise ValueError(
             f"weights: expected a scalar or ({model.n_channels},) channel weights, got {w.shape}"
@@ -584,8 +584,8 @@ def solve(
     if not (  # the common case in one test; anything else gets the full checks
         type(y) is np.ndarray
         and y.dtype == np.float64
-        and y.shape == model._nshape
-        and model._nshape[0] >= m
+        and y.shape == model.channel_shape
+        and model.channel_shape[0] >= m
         and math.isfinite(np.dot(y, y))
     ):
         y = check_measured(model, measured, batch=False)
@@ -595,7 +595,7 @@ def solve(
         _check_alpha(alpha)
     if max_residual is not None:
         _residual_limit(model, max_residual)
-    sw = None if weights is None else _sqrt_weights(model, weights)
+    sw = None if weights is None else sqrt_weights(model, weights)
     if sigma is None:
         sigma = model.noise
     else:
@@ -613,16 +613,16 @@ def solve(
     if c0 is None:
         c = np.zeros(m)
     else:
-        c = np.array(_floats("c0", c0))
+        c = np.array(as_floats("c0", c0))
         if c.shape != (m,):
             raise ValueError(f"c0: the warm start must have shape ({m},), got {c.shape}")
         if not math.isfinite(np.dot(c, c)):
             raise ValueError("c0: the warm start must be finite")
-    if model._relative:  # compare raw channel sums, saving a subtraction per evaluation
-        y = y + model._offset
+    if model.has_relative_channels:  # compare raw channel sums, saving a subtraction per evaluation
+        y = y + model.channel_offset
     gn = model.gauss_newton
     it0 = 0
-    if gn is not None and sw is None and model._nshape[0] == m:
+    if gn is not None and sw is None and model.channel_shape[0] == m:
         ch, r, lu, it0, status = gn.run(y, c, xtol, ftol, max_iter)
         if status is not None:
             if pivots_full_rank(lu):
@@ -636,7 +636,7 @@ def solve(
                 sigma, weights, alpha, max_residual,
             )  # fmt: skip
         c = ch[:m].copy()
-    evaluate = gn.evaluate_many if gn is not None else model._eval_generic
+    evaluate = gn.evaluate_many if gn is not None else model.raw_channels_and_jacobian
     C, R, J, iters, status = levenberg_marquardt(
         evaluate, y[None], c[None], sw, xtol, ftol, max_iter - it0
     )
@@ -728,7 +728,7 @@ def solve_batch(
     if c0 is None:
         C = np.zeros((B, m))
     else:
-        c0 = _floats("c0", c0)
+        c0 = as_floats("c0", c0)
         if c0.shape not in ((m,), (B, m)):
             raise ValueError(
                 f"c0: the warm starts must have shape ({m},) or ({B}, {m}), got {c0.shape}"
@@ -736,7 +736,7 @@ def solve_batch(
         C = np.array(np.broadcast_to(c0, (B, m)))
         if not np.all(np.isfinite(C)):
             raise ValueError("c0: the warm starts must be finite")
-    sw = _sqrt_weights(model, weights)
+    sw = sqrt_weights(model, weights)
     if sigma is None:
         sigma = model.noise
     else:
@@ -749,9 +749,13 @@ def solve_batch(
         iters = np.ones(B, dtype=int)
         status = np.full(B, SolveStatus.CLOSED_FORM, dtype=object)
     else:
-        evaluate = model.gauss_newton.evaluate_many if model.gauss_newton else model._eval_generic
+        evaluate = (
+            model.gauss_newton.evaluate_many
+            if model.gauss_newton
+            else model.raw_channels_and_jacobian
+        )
         C, R, J, iters, status = levenberg_marquardt(
-            evaluate, Y + model._offset, C, sw, xtol, ftol, max_iter
+            evaluate, Y + model.channel_offset, C, sw, xtol, ftol, max_iter
         )
     sv = np.linalg.svd(J, compute_uv=False)
     rank = jacobian_rank(J, sv)

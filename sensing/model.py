@@ -264,13 +264,15 @@ class SensingModel:
                 C[k, i] += w
         self.channels = chans
         self._C = C
-        self._nshape = (len(chans),)
+        # read by the estimators on every solve: the reading's shape, each channel's offset
+        # (relative channels read from their value at c = 0) and whether any is relative
+        self.channel_shape = (len(chans),)
         rel = np.array([ch.relative for ch in chans], dtype=bool)
-        self._offset = np.where(rel, C @ self.lengths(np.zeros(self.m)), 0.0)
-        self._relative = bool(rel.any())
+        self.channel_offset = np.where(rel, C @ self.lengths(np.zeros(self.m)), 0.0)
+        self.has_relative_channels = bool(rel.any())
 
     def grid(self, s: np.ndarray) -> MagnusGrid:
-        key = tuple(np.round(np.atleast_1d(estimation._floats("s", s)), 15))
+        key = tuple(np.round(np.atleast_1d(estimation.as_floats("s", s)), 15))
         g = self._grids.get(key)
         if g is None:
             if len(self._grids) > 64:
@@ -288,7 +290,7 @@ class SensingModel:
         return wp.reshape(*c.shape[:-1], p, Q3 // 3, 3)
 
     def _check_c(self, c: np.ndarray) -> np.ndarray:
-        c = estimation._floats("c", c)
+        c = estimation.as_floats("c", c)
         if c.shape[-1:] != (self.m,):
             raise ValueError(f"c: expected shape (..., {self.m}), got {c.shape}")
         if not np.all(np.isfinite(c)):
@@ -325,17 +327,17 @@ class SensingModel:
     # ------------------------------------------------------------------ channels
     def measure(self, c: np.ndarray) -> np.ndarray:
         """What the sensors report: c (..., m) -> (..., n_channels), metres."""
-        return self.lengths(c) @ self._C.T - self._offset
+        return self.lengths(c) @ self._C.T - self.channel_offset
 
     def channels_from_lengths(self, lengths: np.ndarray) -> np.ndarray:
         """Channel values for given line lengths (..., p) -> (..., n_channels), m."""
-        return np.asarray(lengths, dtype=float) @ self._C.T - self._offset
+        return np.asarray(lengths, dtype=float) @ self._C.T - self.channel_offset
 
     def measurement_jacobian(self, c: np.ndarray) -> np.ndarray:
         """d measure / dc: (..., n_channels, m)."""
         return self._C @ self.length_jacobian(c)
 
-    def _eval_generic(self, c: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    def raw_channels_and_jacobian(self, c: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Channel values before the offset (..., n) and their Jacobian (..., n, m)."""
         ell, J = self.lengths_and_jacobian(c)
         return ell @ self._C.T, self._C @ J
@@ -384,7 +386,7 @@ class SensingModel:
         if weights is None:
             Jp = np.linalg.pinv(J)
         else:
-            W = np.diag(estimation._sqrt_weights(self, weights) ** 2)  # checked, by name
+            W = np.diag(estimation.sqrt_weights(self, weights) ** 2)  # checked, by name
             Jp = np.linalg.solve(J.T @ W @ J, J.T @ W)
         return Jp @ S @ Jp.T
 

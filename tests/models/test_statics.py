@@ -40,7 +40,7 @@ def test_servo_tangent_matches_central_differences():
     r = _bent_bellows()
     st, m, d = r.statics, r.model, r.data
     q = d.qpos.copy()
-    taut = st._evaluate(d, q, r.loads, 1.0).slope != 0
+    taut = st.evaluate(d, q, r.loads, 1.0).slope != 0
     assert 1 <= taut.sum() < len(taut)  # some servos taut, some slack: both branches
     K = st.jacobian(d, q, r.loads)
     h = 1e-6

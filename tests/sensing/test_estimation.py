@@ -247,7 +247,7 @@ def test_fast_path_hands_over_when_a_step_overshoots(helical, shapes):
     take over and still converge (and the iteration count includes both phases)."""
     c = shapes[0]
     y = helical.measure(c)
-    status = helical.gauss_newton.run(y + helical._offset, -3.0 * c, 1e-11, 1e-14, 60)[-1]
+    status = helical.gauss_newton.run(y + helical.channel_offset, -3.0 * c, 1e-11, 1e-14, 60)[-1]
     assert status is None  # the hand-over: the case this test is about does happen
     r = helical.solve(y, c0=-3.0 * c)
     assert r.converged

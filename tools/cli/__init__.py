@@ -81,7 +81,7 @@ def build_parser() -> argparse.ArgumentParser:
         )
         subparsers[name] = p
         importlib.import_module(module).add_arguments(p)
-        p.set_defaults(_module=module)
+        p.set_defaults(command_module=module)
     return parser
 
 
@@ -98,7 +98,7 @@ def main(argv: list[str] | None = None) -> int:
     if threading.current_thread() is threading.main_thread():
         old = signal.signal(signal.SIGTERM, _on_sigterm)
     try:
-        return int(importlib.import_module(args._module).run(args) or 0)
+        return int(importlib.import_module(args.command_module).run(args) or 0)
     except (ValueError, RuntimeError) as exc:
         print(f"stringsense {args.command}: error: {exc}", file=sys.stderr)
         return 2

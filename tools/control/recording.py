@@ -105,7 +105,7 @@ class RerunRecorder(gym.Wrapper):
             ),  # 5 mm per N (the tip wrench is world-frame; the base frame is the world's here)
             recording=rec,
         )
-        c = task._c
+        c = task.estimate
         if task.needs_estimate and c is not None:
             m = task.sensing
             self._disks("world/estimate/strings/disks", m.frames(c, task.disk_s), EST_RGB)

@@ -196,14 +196,9 @@ class Recorder:
         self._style[path] = (colors, radius)
 
     def _lines(self, robot) -> None:
-        m, d = robot.model, robot.data
-        B = robot.base_frame()
         strips, colors = [], []
         for ln in robot.spec.lines:
-            i = robot._tendon[ln.name]
-            adr, num = m.tendon_adr[i], m.tendon_num[i]
-            ids = m.wrap_objid[adr : adr + num]
-            strips.append((d.site_xpos[ids] - B[:3, 3]) @ B[:3, :3])
+            strips.append(robot.line_points(ln.name))
             colors.append(STRING_RGB if ln.role == "string" else TENDON_RGB)
         self._strip("world/true/lines", strips, colors, 0.0006)
 
