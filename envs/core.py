@@ -6,11 +6,11 @@ from __future__ import annotations
 import dataclasses
 import math
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 
-from models import PRESETS, RobotSpec, preset
+from models import RobotSpec
+from models.presets import resolve_robot
 
 from .physics import DYNAMICS, MODELS, RobotPhysics, make_robot, model_choice
 from .tasks import OBSERVATIONS, RobotTask, ShapeTrack, TipReach
@@ -19,22 +19,9 @@ TASKS: dict[str, type[RobotTask]] = {"TipReach": TipReach, "ShapeTrack": ShapeTr
 
 
 def resolve_spec(preset_or_spec) -> RobotSpec:
-    """A preset name, a RobotSpec, or a path to a RobotSpec TOML file."""
-    if isinstance(preset_or_spec, RobotSpec):
-        return preset_or_spec
-    if isinstance(preset_or_spec, str | Path):
-        name = str(preset_or_spec)
-        if name in PRESETS:
-            return preset(name)
-        if name.endswith(".toml"):
-            p = Path(name)
-            if not p.is_file():
-                raise ValueError(f"preset: no such TOML file {name!r}")
-            return RobotSpec.load(p)
-    raise ValueError(
-        f"preset: must be one of {sorted(PRESETS)}, a RobotSpec or a path to a .toml file, "
-        f"got {preset_or_spec!r}"
-    )
+    """A preset name, a RobotSpec, or a path to a RobotSpec TOML file (the project's one
+    resolver, :func:`models.presets.resolve_robot`; errors name the ``preset`` option)."""
+    return resolve_robot(preset_or_spec, field="preset")
 
 
 def _is_number(v) -> bool:

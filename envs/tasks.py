@@ -133,21 +133,21 @@ class RobotTask(control.Task):
         self.rng = np.random.default_rng(seed)
 
     @property
-    def estimate(self) -> np.ndarray | None:
+    def last_estimate(self) -> np.ndarray | None:
         """The modal coefficients (m,) 1/m of the last converged estimate, the next solve's
         warm start; None at the start of an episode.  A controller that solves on its own
         data may set it (a copy is kept)."""
         return None if self._c is None else self._c.copy()
 
-    @estimate.setter
-    def estimate(self, c) -> None:
+    @last_estimate.setter
+    def last_estimate(self, c) -> None:
         if c is None:
             self._c = None
             return
         c = np.asarray(c, dtype=float)
         if c.shape != (self.sensing.basis.m,) or not np.all(np.isfinite(c)):
             raise ValueError(
-                f"estimate: expected {self.sensing.basis.m} finite modal coefficients (1/m), "
+                f"last_estimate: expected {self.sensing.basis.m} finite modal coefficients (1/m), "
                 f"got shape {c.shape}"
             )
         self._c = c.copy()

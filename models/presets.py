@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from pathlib import Path
 
 from sensing.paper import (
     BELLOWS_KINEMATIC_RADIUS,
@@ -244,3 +245,23 @@ def preset(name: str) -> RobotSpec:
         return PRESETS[name]()
     except KeyError:
         raise ValueError(f"preset: unknown {name!r}; valid presets: {sorted(PRESETS)}") from None
+
+
+def resolve_robot(robot, field: str = "robot") -> RobotSpec:
+    """The one preset-or-file resolver: a RobotSpec as it is, a preset by name, or a RobotSpec
+    TOML file by path (``str`` or ``Path``).  Errors name ``field`` (the option or key that
+    gave it): a missing file, or a name that is neither a preset nor a ``.toml`` file."""
+    if isinstance(robot, RobotSpec):
+        return robot
+    if isinstance(robot, str | Path):
+        name = str(robot)
+        if name in PRESETS:
+            return PRESETS[name]()
+        p = Path(name)
+        if p.suffix == ".toml":
+            if not p.is_file():
+                raise ValueError(f"{field}: file {p} does not exist")
+            return RobotSpec.load(p)
+    raise ValueError(
+        f"{field}: {robot!r} is neither a preset {sorted(PRESETS)} nor a robot file (.toml)"
+    )

@@ -196,7 +196,7 @@ def test_second_divergence_is_caught_too():
 @pytest.mark.parametrize(
     "kwargs,match",
     [
-        ({"preset": "nope"}, r"preset: must be one of \['bellows', 'planar', 'soft_helical'\]"),
+        ({"preset": "nope"}, r"preset: 'nope' is neither a preset \['bellows', 'planar', 'soft_helical'\]"),
         ({"observation": "camera"}, r"observation: must be one of \['sensors', 'estimate'"),
         ({"control_hz": 33.0}, r"control_hz: must divide the 200 Hz physics rate .*50"),
         ({"control_hz": -1}, r"control_hz: must divide"),
@@ -205,7 +205,7 @@ def test_second_divergence_is_caught_too():
         ({"disturbance": -1.0}, r"disturbance: must be a number >= 0 N"),
         ({"noise": -1e-3}, r"noise: must be None \(the spec's\) or >= 0 m"),
         ({"colour": "red"}, r"unknown option\(s\) \['colour'\]; valid options"),
-        ({"preset": "missing.toml"}, r"preset: no such TOML file"),
+        ({"preset": "missing.toml"}, r"preset: file .*missing.toml does not exist"),
     ],
 )
 def test_bad_options_name_the_option(kwargs, match):

@@ -8,17 +8,18 @@ import numpy as np
 
 from tools.output import format_table
 
-from .framework import Goal, Suite, paired_rates, preset_spec
+from .framework import Goal, Suite, paired_rates
 
 
 def bench_design(repeats: int = 7, quick: bool = False) -> dict:
     """Section VI's noise sweep (20,000 designs, 32 configurations, 3 target disks): the whole
     sweep timed once, and designs/s of the fast path against a SensingModel per design, paired
     per repeat (the loop scores ``loop_n`` designs, the fast path a 2,000-design slice)."""
+    from models.presets import preset
     from sensing.design import score_noise, score_noise_loop
     from tools.design import build_problem
 
-    problem = build_problem(preset_spec("soft_helical"), "soft_helical")
+    problem = build_problem(preset("soft_helical"), "soft_helical")
     sp = problem.space
     args = (problem.configs, problem.s, problem.spec.char_length)
     slice_n = 400 if quick else 2000

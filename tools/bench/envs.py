@@ -18,7 +18,7 @@ from envs.physics import make_robot
 from models import preset
 from tools.output import format_table
 
-from .framework import Suite, median_rate
+from .framework import Suite, paired_samples
 
 ENV_ID = "stringsense/TipReach-v0"
 
@@ -48,14 +48,6 @@ def _raw_stepper(model: mujoco.MjModel, n: int):
     return run
 
 
-def _paired(fn, base, repeats: int, min_time: float):
-    a, b = [], []
-    for _ in range(repeats):
-        a.append(median_rate(fn, 1, min_time))
-        b.append(median_rate(base, 1, min_time))
-    return np.array(a), np.array(b)
-
-
 def bench_envs(repeats: int = 7, quick: bool = False) -> dict:
     """The figures of issue 11's speed and fidelity acceptance (see the module docstring)."""
     min_time = 0.05 if quick else 0.3
@@ -77,7 +69,7 @@ def bench_envs(repeats: int = 7, quick: bool = False) -> dict:
         u = env.unwrapped
         n_sub = u.n_sub_steps
         model = u.physics.robot.model
-        env_rate, raw_rate = _paired(
+        env_rate, raw_rate = paired_samples(
             _env_stepper(env, 10 if quick else 25), _raw_stepper(model, 100), repeats, min_time
         )
         # cost of one env step in units of one raw mj_step of the same (reduced) model
@@ -97,7 +89,7 @@ def bench_envs(repeats: int = 7, quick: bool = False) -> dict:
     # the full preset's raw mj_step, for scale: at 1 ms and 50 Hz an env step needs 20 of them
     full = make_robot(spec, "full").model
     red = make_robot(spec, "reduced").model
-    fr, rr = _paired(_raw_stepper(full, 20), _raw_stepper(red, 100), repeats, min_time)
+    fr, rr = paired_samples(_raw_stepper(full, 20), _raw_stepper(red, 100), repeats, min_time)
     doc["full_preset"] = {
         "nv": int(full.nv),
         "raw_mj_steps_per_s": float(np.median(fr)),
@@ -117,7 +109,7 @@ def bench_envs(repeats: int = 7, quick: bool = False) -> dict:
 
     single = gym.make(ENV_ID, max_episode_steps=10**9)
     single.reset(seed=0)
-    va, sa = _paired(vec_run, _env_stepper(single, n), repeats, min_time)
+    va, sa = paired_samples(vec_run, _env_stepper(single, n), repeats, min_time)
     vec.close()
     doc["vector_async"] = {
         "num_envs": 2,

@@ -85,12 +85,6 @@ def machine_line(before: dict, after: dict) -> str:
     )
 
 
-def preset_spec(name: str):
-    from models.presets import preset
-
-    return preset(name)
-
-
 def median_rate(fn: Callable[[], int], repeats: int, min_time: float = 0.05) -> float:
     """Median over ``repeats`` runs of items per second; ``fn`` returns the items it did.
 
@@ -110,15 +104,23 @@ def median_rate(fn: Callable[[], int], repeats: int, min_time: float = 0.05) -> 
     return float(np.median(rates))
 
 
-def paired_rates(
+def paired_samples(
     fn: Callable[[], int], base: Callable[[], int], repeats: int, min_time: float = 0.1
-) -> tuple[float, float, float]:
-    """Median rates of ``fn`` and of its baseline ``base``, run alternately in each repeat, and
-    the median of the per-repeat ratios.  Pairing cancels the slow drifts of a shared
-    machine's load, which would otherwise land on one side of the ratio only."""
+) -> tuple[np.ndarray, np.ndarray]:
+    """Per-repeat rates (repeats,) of ``fn`` and of its baseline ``base``, run alternately in
+    each repeat.  Pairing cancels the slow drifts of a shared machine's load, which would
+    otherwise land on one side of a ratio only: take ratios per repeat, then the median."""
     a, b = [], []
     for _ in range(repeats):
         a.append(median_rate(fn, 1, min_time))
         b.append(median_rate(base, 1, min_time))
-    a, b = np.array(a), np.array(b)
+    return np.array(a), np.array(b)
+
+
+def paired_rates(
+    fn: Callable[[], int], base: Callable[[], int], repeats: int, min_time: float = 0.1
+) -> tuple[float, float, float]:
+    """Median rates of ``fn`` and of ``base`` (:func:`paired_samples`) and the median of the
+    per-repeat ratios fn / base."""
+    a, b = paired_samples(fn, base, repeats, min_time)
     return float(np.median(a)), float(np.median(b)), float(np.median(a / b))

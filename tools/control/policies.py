@@ -146,8 +146,8 @@ def run_episode(env, policy: str, seed: int, controller: ResolvedRate | None):
                 tip = controller.tip(c)
             else:
                 tip = o[blocks["disk_positions"]][-3:]
-                c = u.task.sensing.solve(u.physics.true_channels(), c0=u.task.estimate).c
-                u.task.estimate = c
+                c = u.task.sensing.solve(u.physics.true_channels(), c0=u.task.last_estimate).c
+                u.task.last_estimate = c
             a = controller.action(c, tip, target, a, a_rest)
         o, _r, term, trunc, info = env.step(a.astype(np.float32))
         errs.append(info["tip_error"])

@@ -1,11 +1,12 @@
-"""rerun recordings of a scenario run (rerun-sdk 0.41).
+"""rerun recordings of robot state (rerun-sdk 0.41): the one logger of the true and the
+estimated robot, for scenario runs (one row per configuration, ``config`` timeline) and env
+episodes (one row per env step, ``env_step``; :mod:`tools.control.recording`).
 
-Data preparation stays in the runner; the recorder buffers each configuration's arrays and
-sends them as columns (``rr.send_columns``) every ``batch`` configurations: logging row by
-row made a 480-configuration run 47 MB in 36,793 chunks.  Static geometry is logged once;
-every configuration is one step of the ``config`` timeline.  The recording is written to a
-temporary file beside the target (named with the writer's pid, so a later run can remove one
-that a killed run left) and renamed when the run ends.
+Data preparation stays with the caller; the recorder buffers each row's arrays per entity and
+sends them as columns (``rr.send_columns``) every ``batch`` rows: logging row by row made a
+480-configuration run 47 MB in 36,793 chunks.  Static geometry is logged once.  The recording
+is written to a temporary file beside the target (named with the writer's pid, so a later
+run can remove one that a killed run left) and renamed when the run ends.
 """
 
 from __future__ import annotations
@@ -13,7 +14,6 @@ from __future__ import annotations
 import itertools
 import os
 import tempfile
-from collections import defaultdict
 from pathlib import Path
 
 import numpy as np
@@ -22,6 +22,7 @@ import rerun.blueprint as rrb
 from scipy.spatial.transform import Rotation
 
 from models.fileio import default_mode
+from models.units import to_display
 from tools.scenarios.estimators import slug  # entity-path-safe names: "tendon 1" -> "tendon_1"
 
 TRUE_RGB = [70, 130, 220]
@@ -31,6 +32,7 @@ BASE_RGB = [150, 150, 150]
 OTHER_RGB = [[60, 180, 90], [170, 90, 200], [220, 90, 140], [120, 200, 220]]
 STRING_RGB = [250, 170, 40]
 TENDON_RGB = [40, 40, 40]
+LOAD_RGB = [220, 40, 40]
 
 
 def clean_stale_temps(path: Path) -> list[Path]:
@@ -81,9 +83,20 @@ def blueprint(length: float | None = None) -> rrb.Blueprint:
 
 
 class Recorder:
-    """Collects a run into a rerun recording; :meth:`close` writes it whole."""
+    """Collects rows of robot state into a rerun recording; :meth:`close` writes it whole.
 
-    def __init__(self, path: str | os.PathLike, name: str, samples: int = 40, batch: int = 64):
+    A row: :meth:`begin` (its time on ``timeline``), then any of :meth:`robot_state`,
+    :meth:`estimate`, :meth:`arrows`, :meth:`points`, :meth:`scalar`, :meth:`text`, then
+    :meth:`end`.  Each entity keeps its own times, so one may skip rows."""
+
+    def __init__(
+        self,
+        path: str | os.PathLike,
+        name: str,
+        samples: int = 40,
+        batch: int = 64,
+        timeline: str = "config",
+    ):
         self.path = Path(path)
         self.path.parent.mkdir(parents=True, exist_ok=True)
         clean_stale_temps(self.path)
@@ -97,21 +110,29 @@ class Recorder:
         rr.log("config/name", rr.TextDocument(name), static=True, recording=self.rec)
         self.samples = samples
         self.batch = batch
+        self.timeline = timeline
         self._closed = False
+        self._rows = 0
+        self._t = 0
+        self._disks_logged: set[str] = set()
+        self._disk_geom = (0.002, 0.01)
+        self.s = None
         self._reset()
 
     def _reset(self) -> None:
-        self._times: list[int] = []
-        self._tf: dict[str, list] = defaultdict(list)  # path -> [(translation, xyzw)]
-        self._strips: dict[str, list] = defaultdict(list)  # path -> [[strip, ...] per row]
-        self._style: dict[str, tuple] = {}  # path -> (rgb per strip, radius)
-        self._scalars: dict[str, list[float]] = defaultdict(list)
-        self._points: list = []  # uncertainty (positions, radii) per row
-        self._arrows: list = []  # loads (origins, vectors) per row
-        self._text: list[str] = []
+        # path -> (kind, [time], [row value], style)
+        self._series: dict[str, tuple[str, list, list, object]] = {}
+
+    def _add(self, kind: str, path: str, value, style=None) -> None:
+        if path not in self._series:
+            self._series[path] = (kind, [], [], style)
+        _, times, rows, _ = self._series[path]
+        times.append(self._t)
+        rows.append(value)
 
     # -------------------------------------------------------------- static
-    def static(self, robot, model) -> None:
+    def static(self, robot, model=None) -> None:
+        """The blueprint, the base plate and the disks' geometry of ``robot``'s spec."""
         spec = robot.spec
         rr.send_blueprint(
             blueprint(spec.length), make_active=True, make_default=True, recording=self.rec
@@ -127,56 +148,66 @@ class Recorder:
             recording=self.rec,
         )
         self._disk_geom = (t, r)
-        self._disks_logged: set[str] = set()
-        self._s = np.linspace(0.0, spec.length, self.samples)
+        self.s = np.linspace(0.0, spec.length, self.samples)
 
-    # -------------------------------------------------------------- per configuration
-    def log(self, i, step, robot, ests, estimates, y, errors, channel_names) -> None:
-        """Buffer configuration ``i``: ``ests`` the runner's estimators (``.spec``, ``.model``),
-        ``estimates`` key -> SolveResult, ``y`` the channels read, ``errors`` (E, 4) SI."""
-        self._times.append(int(i))
-        spec = robot.spec
-        self._disks("world/true/disks", robot.disk_poses(), TRUE_RGB)
-        self._strip("world/true/backbone", [robot.backbone_points(self._s)], [TRUE_RGB], 0.0015)
-        others = itertools.cycle(OTHER_RGB)
-        primary = None
-        for e in ests:
-            if e.spec.data != "reading":
-                continue  # the error budget has no backbone of its own
-            r = estimates[e.spec.key]
-            P = e.model.frames(r.c, self._s)[:, :3, 3]
-            if e.spec.role == "primary":
-                primary = e
-                rgb = EST_RGB
-                T = e.model.frames(r.c, np.asarray(spec.disks))
-                self._disks(f"world/estimate/{e.spec.key}/disks", T, rgb)
-            else:
-                rgb = BASE_RGB if e.spec.role == "baseline" else next(others)
-            self._strip(f"world/estimate/{e.spec.key}/backbone", [P], [rgb], 0.0015)
-        # the estimate's uncertainty as a band of 2-sigma spheres along the backbone
-        c = estimates[primary.spec.key].c
-        sig = spec.encoder.noise or spec.encoder.resolution / np.sqrt(12)
-        cov = primary.model.position_covariance(c, self._s[1:], sig)
-        sd = np.sqrt(np.clip(np.linalg.eigvalsh(cov)[:, -1], 0, None))
-        P = primary.model.frames(c, self._s[1:])[:, :3, 3]
-        self._points.append((P, 2 * sd))
-        self._lines(robot)
-        self._loads(robot)
-        for e, vals in zip(ests, errors, strict=True):
-            for j, name in enumerate(("end_disk", "disk_k")):
-                self._scalars[f"errors/position/{e.spec.key}/{name}"].append(1e3 * vals[j])
-                self._scalars[f"errors/angle/{e.spec.key}/{name}"].append(np.degrees(vals[2 + j]))
-        pred = primary.model.measure(c)
-        for name, a, b in zip(channel_names, y, pred, strict=True):
-            n = slug(name)
-            self._scalars[f"lengths/measured/{n}"].append(float(a))
-            self._scalars[f"lengths/predicted/{n}"].append(float(b))
-            self._scalars[f"lengths/residual/{n}"].append(1e6 * (a - b))
-        self._text.append(step.label)
-        if len(self._times) >= self.batch:
+    # -------------------------------------------------------------- rows
+    def begin(self, t: int) -> None:
+        """Start the row at time ``t`` (an integer step of the timeline)."""
+        self._t = int(t)
+
+    def end(self) -> None:
+        """Finish the row; every ``batch`` rows the buffers are sent."""
+        self._rows += 1
+        if self._rows >= self.batch:
             self.flush()
 
-    def _disks(self, path, T, rgb) -> None:
+    def robot_state(self, robot, loads: bool = True) -> None:
+        """The simulated robot: disks, backbone, lines (strings and tendons) and, with
+        ``loads``, the wrenches in ``robot.loads`` (5 mm per N), all in the base frame."""
+        self.disks("world/true/disks", robot.disk_poses(), TRUE_RGB)
+        self._add(
+            "strips", "world/true/backbone", [robot.backbone_points(self.s)], ([TRUE_RGB], 0.0015)
+        )
+        strips, colors = [], []
+        for ln in robot.spec.lines:
+            strips.append(robot.line_points(ln.name))
+            colors.append(STRING_RGB if ln.role == "string" else TENDON_RGB)
+        self._add("strips", "world/true/lines", strips, (colors, 0.0006))
+        if loads:
+            d = robot.data
+            B = robot.base_frame()
+            origins, vectors = [], []
+            for ld in robot.loads:
+                R = d.xmat[ld.body].reshape(3, 3)
+                p = d.xpos[ld.body] + R @ ld.point
+                f = R @ ld.force if ld.frame == "body" else ld.force
+                origins.append((p - B[:3, 3]) @ B[:3, :3])
+                vectors.append(0.005 * (f @ B[:3, :3]))  # 5 mm per N
+            self.arrows("world/loads", origins, vectors, LOAD_RGB)
+
+    def estimate(
+        self,
+        key: str,
+        model,
+        c: np.ndarray,
+        rgb,
+        *,
+        disks=None,
+        sigma: float | None = None,
+    ) -> None:
+        """An estimate's backbone (``model``, coefficients ``c``); its disks at arc lengths
+        ``disks``; with ``sigma`` (the channels' noise, m), its 2-sigma band of position
+        uncertainty along the backbone (the largest axis of the position covariance)."""
+        P = model.frames(c, self.s)[:, :3, 3]
+        self._add("strips", f"world/estimate/{key}/backbone", [P], ([rgb], 0.0015))
+        if disks is not None:
+            self.disks(f"world/estimate/{key}/disks", model.frames(c, np.asarray(disks)), rgb)
+        if sigma is not None:
+            cov = model.position_covariance(c, self.s[1:], sigma)
+            sd = np.sqrt(np.clip(np.linalg.eigvalsh(cov)[:, -1], 0, None))
+            self.points("world/estimate/uncertainty", P[1:], 2 * sd, [*EST_RGB, 60])
+
+    def disks(self, path: str, T: np.ndarray, rgb) -> None:
         """One entity per disk: a static cylinder in the disk frame, moved by Transform3D."""
         if path not in self._disks_logged:
             t, r = self._disk_geom
@@ -189,93 +220,94 @@ class Recorder:
                 )
             self._disks_logged.add(path)
         for k, q in enumerate(_quat_xyzw(T[:, :3, :3])):
-            self._tf[f"{path}/disk{k + 1}"].append((T[k, :3, 3], q))
+            self._add("transform", f"{path}/disk{k + 1}", (T[k, :3, 3], q))
 
-    def _strip(self, path, strips, colors, radius) -> None:
-        self._strips[path].append([np.asarray(P, dtype=np.float32) for P in strips])
-        self._style[path] = (colors, radius)
+    def arrows(self, path: str, origins, vectors, rgb) -> None:
+        o, v = np.reshape(origins, (-1, 3)), np.reshape(vectors, (-1, 3))
+        self._add("arrows", path, (o, v), rgb)
 
-    def _lines(self, robot) -> None:
-        strips, colors = [], []
-        for ln in robot.spec.lines:
-            strips.append(robot.line_points(ln.name))
-            colors.append(STRING_RGB if ln.role == "string" else TENDON_RGB)
-        self._strip("world/true/lines", strips, colors, 0.0006)
+    def points(self, path: str, positions, radii, rgba) -> None:
+        P = np.reshape(positions, (-1, 3))
+        self._add("points", path, (P, np.broadcast_to(radii, len(P)).astype(float)), rgba)
 
-    def _loads(self, robot) -> None:
-        d = robot.data
-        B = robot.base_frame()
-        origins, vectors = [], []
-        for ld in robot.loads:
-            R = d.xmat[ld.body].reshape(3, 3)
-            p = d.xpos[ld.body] + R @ ld.point
-            f = R @ ld.force if ld.frame == "body" else ld.force
-            origins.append((p - B[:3, 3]) @ B[:3, :3])
-            vectors.append(0.005 * (f @ B[:3, :3]))  # 5 mm per N
-        self._arrows.append((np.reshape(origins, (-1, 3)), np.reshape(vectors, (-1, 3))))
+    def scalar(self, path: str, value: float) -> None:
+        self._add("scalar", path, float(value))
+
+    def text(self, path: str, text: str) -> None:
+        self._add("text", path, str(text))
+
+    # -------------------------------------------------------------- a scenario configuration
+    def log(self, i, step, robot, ests, estimates, y, errors, channel_names) -> None:
+        """Buffer configuration ``i``: ``ests`` the runner's estimators (``.spec``, ``.model``),
+        ``estimates`` key -> SolveResult, ``y`` the channels read, ``errors`` (E, 4) SI."""
+        self.begin(i)
+        spec = robot.spec
+        self.robot_state(robot)
+        others = itertools.cycle(OTHER_RGB)
+        primary = next(e for e in ests if e.spec.role == "primary")
+        sig = spec.encoder.noise or spec.encoder.resolution / np.sqrt(12)
+        for e in ests:
+            if e.spec.data != "reading":
+                continue  # the error budget has no backbone of its own
+            c = estimates[e.spec.key].c
+            if e is primary:
+                self.estimate(e.spec.key, e.model, c, EST_RGB, disks=spec.disks, sigma=sig)
+            else:
+                rgb = BASE_RGB if e.spec.role == "baseline" else next(others)
+                self.estimate(e.spec.key, e.model, c, rgb)
+        for e, vals in zip(ests, errors, strict=True):
+            for j, name in enumerate(("end_disk", "disk_k")):
+                self.scalar(f"errors/position/{e.spec.key}/{name}", to_display(vals[j], "m"))
+                self.scalar(f"errors/angle/{e.spec.key}/{name}", to_display(vals[2 + j], "rad"))
+        pred = primary.model.measure(estimates[primary.spec.key].c)
+        for name, a, b in zip(channel_names, y, pred, strict=True):
+            n = slug(name)
+            self.scalar(f"lengths/measured/{n}", a)
+            self.scalar(f"lengths/predicted/{n}", b)
+            self.scalar(f"lengths/residual/{n}", 1e6 * (a - b))
+        self.text("config/label", step.label)
+        self.end()
 
     # -------------------------------------------------------------- columns
     def flush(self) -> None:
-        """Send the buffered configurations as one chunk per entity."""
-        if not self._times:
-            return
+        """Send the buffered rows as one chunk per entity."""
         rec = self.rec
-        idx = [rr.TimeColumn("config", sequence=self._times)]
-        n = len(self._times)
-        for path, rows in self._tf.items():
-            rr.send_columns(
-                path,
-                indexes=idx,
-                columns=rr.Transform3D.columns(
+        for path, (kind, times, rows, style) in self._series.items():
+            idx = [rr.TimeColumn(self.timeline, sequence=times)]
+            n = len(rows)
+            if kind == "transform":
+                cols = rr.Transform3D.columns(
                     translation=np.array([t for t, _ in rows]),
                     quaternion=np.array([q for _, q in rows]),
-                ),
-                recording=rec,
-            )
-        for path, rows in self._strips.items():
-            colors, radius = self._style[path]
-            k = len(rows[0])
-            rr.send_columns(
-                path,
-                indexes=idx,
-                columns=rr.LineStrips3D.columns(
-                    strips=[P for row in rows for P in row],
+                )
+            elif kind == "strips":
+                colors, radius = style
+                k = len(rows[0])
+                cols = rr.LineStrips3D.columns(
+                    strips=[np.asarray(P, dtype=np.float32) for row in rows for P in row],
                     colors=np.tile(np.asarray(colors, dtype=np.uint8), (n, 1)),
                     radii=np.full(n * k, radius, dtype=np.float32),
-                ).partition([k] * n),
-                recording=rec,
-            )
-        pts = np.concatenate([P for P, _ in self._points])
-        rad = np.concatenate([r for _, r in self._points])
-        m = len(self._points[0][0])
-        rr.send_columns(
-            "world/estimate/uncertainty",
-            indexes=idx,
-            columns=rr.Points3D.columns(
-                positions=pts,
-                radii=rad,
-                colors=np.tile(np.array([[*EST_RGB, 60]], dtype=np.uint8), (n * m, 1)),
-            ).partition([m] * n),
-            recording=rec,
-        )
-        counts = [len(o) for o, _ in self._arrows]
-        rr.send_columns(
-            "world/loads",
-            indexes=idx,
-            columns=rr.Arrows3D.columns(
-                origins=np.concatenate([o for o, _ in self._arrows]).reshape(-1, 3),
-                vectors=np.concatenate([v for _, v in self._arrows]).reshape(-1, 3),
-                colors=np.tile(np.array([[220, 40, 40]], dtype=np.uint8), (sum(counts), 1)),
-            ).partition(counts),
-            recording=rec,
-        )
-        for path, vals in self._scalars.items():
-            rr.send_columns(
-                path, indexes=idx, columns=rr.Scalars.columns(scalars=vals), recording=rec
-            )
-        rr.send_columns(
-            "config/label", indexes=idx, columns=rr.TextLog.columns(text=self._text), recording=rec
-        )
+                ).partition([k] * n)
+            elif kind == "points":
+                counts = [len(P) for P, _ in rows]
+                cols = rr.Points3D.columns(
+                    positions=np.concatenate([P for P, _ in rows]),
+                    radii=np.concatenate([r for _, r in rows]),
+                    colors=np.tile(np.array([style], dtype=np.uint8), (sum(counts), 1)),
+                ).partition(counts)
+            elif kind == "arrows":
+                counts = [len(o) for o, _ in rows]
+                cols = rr.Arrows3D.columns(
+                    origins=np.concatenate([o for o, _ in rows]).reshape(-1, 3),
+                    vectors=np.concatenate([v for _, v in rows]).reshape(-1, 3),
+                    colors=np.tile(np.array([style], dtype=np.uint8), (sum(counts), 1)),
+                ).partition(counts)
+            elif kind == "scalar":
+                cols = rr.Scalars.columns(scalars=rows)
+            else:
+                cols = rr.TextLog.columns(text=rows)
+            rr.send_columns(path, indexes=idx, columns=cols, recording=rec)
+        self._rows = 0
         self._reset()
 
     # -------------------------------------------------------------- finish
