@@ -12,6 +12,7 @@ from pathlib import Path
 from sensing.paper import (
     BELLOWS_KINEMATIC_RADIUS,
     BELLOWS_LENGTH,
+    BELLOWS_ROUTINGS,
     BELLOWS_STRING_RADIUS,
     BELLOWS_TENDON_ANGLES,
     HELICAL_CHAR_LENGTH,
@@ -20,7 +21,6 @@ from sensing.paper import (
     HELICAL_ROUTINGS,
     HELICAL_TENDON_ANCHORS,
     HELICAL_TENDON_ANGLES,
-    ROUTINGS,
     STRING_ANGLES,
     helical_twist_rate,
 )
@@ -100,8 +100,8 @@ def bellows(routing: str = "end disk") -> RobotSpec:
     Disks: 75 mm radius, 8 mm, an effective 1100 kg/m^3 for hollowed aluminium with
     electronics, 0.155 kg each (assumed).  A revolute joint at the base tilts the segment.
     """
-    if routing not in ROUTINGS:
-        raise ValueError(f"routing: must be one of {sorted(ROUTINGS)}, got {routing!r}")
+    if routing not in BELLOWS_ROUTINGS:
+        raise ValueError(f"routing: must be one of {sorted(BELLOWS_ROUTINGS)}, got {routing!r}")
     L = BELLOWS_LENGTH
     n = 6
     Ls = L / n
@@ -115,7 +115,7 @@ def bellows(routing: str = "end disk") -> RobotSpec:
             mount="end",
             preload=3.3,
         )
-        for i, (a, d) in enumerate(zip(STRING_ANGLES, ROUTINGS[routing], strict=True))
+        for i, (a, d) in enumerate(zip(STRING_ANGLES, BELLOWS_ROUTINGS[routing], strict=True))
     ]
     cols = BELLOWS_TENDON_ANGLES
     lines += [

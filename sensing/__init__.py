@@ -47,7 +47,7 @@ from .metrics import (
     summarize,
 )
 from .model import SensingModel
-from .paths import ConstantPitch, CustomPath, Helical, Path, String
+from .paths import ConstantPitch, CustomPath, Helical, LinePath, String
 
 __all__ = [
     "BASES",
@@ -65,9 +65,9 @@ __all__ = [
     "Helical",
     "LayoutChannel",
     "LegendreBasis",
+    "LinePath",
     "ModalBasis",
     "MonomialBasis",
-    "Path",
     "RoutingFamily",
     "SensingModel",
     "SolveResult",

@@ -185,14 +185,6 @@ def exp_se3(xi: np.ndarray) -> np.ndarray:
     return out
 
 
-def left_jacobian_so3(w: np.ndarray) -> np.ndarray:
-    """SO(3) left Jacobian ``I + B w^ + C w^2``: ``(..., 3) -> (..., 3, 3)``."""
-    w = np.asarray(w, dtype=float)
-    W = hat3(w)
-    B, C = _coefficients(np.sum(w * w, axis=-1), "BC")
-    return np.eye(3) + B[..., None, None] * W + C[..., None, None] * (W @ W)
-
-
 def left_jacobian_se3(xi: np.ndarray) -> np.ndarray:
     """SE(3) left Jacobian ``sum_k ad(xi)^k / (k+1)!`` in closed form: ``(..., 6) -> (..., 6, 6)``.
 

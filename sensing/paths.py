@@ -13,7 +13,7 @@ from typing import Literal
 import numpy as np
 
 
-class Path:
+class LinePath:
     """Interface of a routing path."""
 
     constant_pitch = False  # True when r'(s) == 0 (eq. 41): J_lc is then constant if u_z == 0
@@ -36,7 +36,7 @@ def _finite(name: str, value: float) -> float:
 
 
 @dataclass(frozen=True)
-class ConstantPitch(Path):
+class ConstantPitch(LinePath):
     """Straight routing at a constant pitch radius, r = [rx, ry, 0] (eq. 41), metres."""
 
     rx: float
@@ -72,7 +72,7 @@ class ConstantPitch(Path):
 
 
 @dataclass(frozen=True)
-class Helical(Path):
+class Helical(LinePath):
     """Helix r = r_s [cos(w s + a), sin(w s + a), 0] (eq. 51).
 
     radius r_s in m, twist_rate w in rad per metre of arc length, phase a in rad.
@@ -106,7 +106,7 @@ class Helical(Path):
 
 
 @dataclass(frozen=True)
-class CustomPath(Path):
+class CustomPath(LinePath):
     """Any differentiable user path: ``r(s) -> (..., 2 or 3)`` and its derivative ``dr(s)``.
 
     Both callables take an array of arc lengths (m) and return [r_x, r_y] (or with a zero z).
@@ -156,7 +156,7 @@ class String:
     (Section V-B).  ``name`` and ``role`` are labels for tables and recordings.
     """
 
-    path: Path
+    path: LinePath
     anchor: float
     mount: Mount = "base"
     name: str = ""
@@ -188,7 +188,7 @@ class String:
         return max(a, 0.0), float(length)
 
 
-def length_integrand(path: Path, s: np.ndarray, u: np.ndarray) -> np.ndarray:
+def length_integrand(path: LinePath, s: np.ndarray, u: np.ndarray) -> np.ndarray:
     """|w'(s)| of eq. 12, with w' = u x r + r' + e_z (eq. 13): the rate (m/m) at which a line
     on ``path`` grows with arc length where the backbone's curvature is u.
 
@@ -200,3 +200,6 @@ def length_integrand(path: Path, s: np.ndarray, u: np.ndarray) -> np.ndarray:
     wp = np.cross(np.broadcast_to(u, r.shape), r) + dr
     wp[..., 2] += 1.0
     return np.linalg.norm(wp, axis=-1)
+
+
+Path = LinePath  # the old name (it clashed with pathlib.Path); use LinePath

@@ -9,7 +9,6 @@ equal the serial run's; a task lost with its worker is re-run by dask on another
 from __future__ import annotations
 
 import contextlib
-import itertools
 from collections.abc import Callable, Iterator, Sequence
 
 MapFn = Callable[[Callable, Sequence], list]
@@ -97,67 +96,3 @@ def executor(
     finally:
         client.close()
         cluster.close()
-
-
-# ----------------------------------------------------------------------------- scenarios
-def split_scenario(sc, n_chunks: int) -> list:
-    """The scenario's steps cut into at most ``n_chunks`` scenarios of whole step groups (the
-    groups that settle from their own start), in order."""
-    import dataclasses
-
-    groups: list[list] = []
-    for st in sc.steps:
-        if groups and groups[-1][0].group == st.group and st.group:
-            groups[-1].append(st)
-        else:
-            groups.append([st])
-    n = max(1, min(int(n_chunks), len(groups)))
-    bounds = [round(i * len(groups) / n) for i in range(n + 1)]
-    return [
-        dataclasses.replace(
-            sc, steps=[s for g in groups[a:b] for s in g], variants=[], name=sc.name
-        )
-        for a, b in itertools.pairwise(bounds)
-        if b > a
-    ]
-
-
-class _ScenarioTask:
-    """Picklable: runs one chunk of a scenario on a fresh robot (seed + chunk index)."""
-
-    def __init__(self, noise: bool, seed: int):
-        self.noise, self.seed = noise, seed
-
-    def __call__(self, item):
-        from tools.scenarios.runner import run_scenario
-
-        k, sc = item
-        return run_scenario(sc, noise=self.noise, seed=self.seed + k, progress=False)
-
-
-def run_scenario_chunks(sc, map_fn: MapFn, n_chunks: int, noise: bool = True, seed: int = 0):
-    """Run a scenario as independent chunks of step groups (each settles from the unloaded
-    robot and warm-starts its estimators afresh) and merge them into one RunResult; the
-    same chunks give the same result serially or on a cluster."""
-    import dataclasses
-
-    import numpy as np
-
-    parts = split_scenario(sc, n_chunks)
-    res = map_fn(_ScenarioTask(noise, seed), list(enumerate(parts)))
-    offsets = np.cumsum([0] + [len(part.steps) for part in parts[:-1]])
-    return dataclasses.replace(
-        res[0],
-        index=np.concatenate([r.index + o for r, o in zip(res, offsets, strict=True)]),
-        labels=[x for r in res for x in r.labels],
-        groups=[x for r in res for x in r.groups],
-        errors=np.concatenate([r.errors for r in res]),
-        converged=np.concatenate([r.converged for r in res]),
-        measured=np.concatenate([r.measured for r in res]),
-        skipped=[
-            {**sk, "index": sk["index"] + int(o)}
-            for r, o in zip(res, offsets, strict=True)
-            for sk in r.skipped
-        ],
-        solve_s=np.concatenate([r.solve_s for r in res]),
-    )

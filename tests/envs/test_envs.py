@@ -196,7 +196,7 @@ def test_second_divergence_is_caught_too():
 @pytest.mark.parametrize(
     "kwargs,match",
     [
-        ({"preset": "nope"}, r"preset: 'nope' is neither a preset \['bellows', 'planar', 'soft_helical'\]"),
+        ({"preset": "nope"}, r"preset: 'nope' is neither a preset \['bellows', 'planar'"),
         ({"observation": "camera"}, r"observation: must be one of \['sensors', 'estimate'"),
         ({"control_hz": 33.0}, r"control_hz: must divide the 200 Hz physics rate .*50"),
         ({"control_hz": -1}, r"control_hz: must divide"),

@@ -12,7 +12,7 @@ from sensing import (
     noise_amplification,
     task_jacobian,
 )
-from sensing.paper import ROUTINGS, bellows_segment, helical_segment, planar_segment
+from sensing.paper import BELLOWS_ROUTINGS, bellows_segment, helical_segment, planar_segment
 
 # Table I: r1/L, r2/L, sa1/L, sa2/L, aleph x 1e3, beta %; r3 = 0.25 L, sa3 = L; L = 1.
 TABLE_I = [
@@ -64,7 +64,7 @@ def test_bellows_singular_design_count_and_optimal_routings():
         J = bellows_segment(d).measurement_jacobian(np.zeros(6))
         singular += np.linalg.matrix_rank(J) < 6
     assert singular == 225
-    for d in ROUTINGS.values():
+    for d in BELLOWS_ROUTINGS.values():
         assert noise_amplification(bellows_segment(d).measurement_jacobian(np.zeros(6))) > 1e-5
 
 

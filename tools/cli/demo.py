@@ -22,7 +22,6 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--quick", action="store_true", help="every 8th configuration (default: all 480)"
     )
-    p.add_argument("--full", action="store_true", help=argparse.SUPPRESS)  # the old default
     p.add_argument("--limit", type=int, default=None, help="only the first N configurations")
     p.add_argument("--out", type=Path, default=Path("out") / "demo", help="run folder")
     p.add_argument("--no-save", action="store_true", help="no rerun recordings")
@@ -30,21 +29,21 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--json", action="store_true", help="print one JSON document instead")
 
 
+def scenario_args(args: argparse.Namespace) -> argparse.Namespace:
+    """The ``scenario`` command line that the demo is, parsed by that command's own parser
+    (so every option it does not set keeps the scenario command's default)."""
+    argv = ["soft-helical-loads", "--out", str(args.out), "--seed", "0"]
+    if args.quick:
+        argv += ["--every", str(DEFAULT_EVERY)]
+    if args.limit is not None:
+        argv += ["--limit", str(args.limit)]
+    if not args.no_save:
+        argv += ["--save"]
+    argv += [f for f, on in (("--quiet", args.quiet), ("--json", args.json)) if on]
+    p = argparse.ArgumentParser(prog="stringsense scenario")
+    scenario_cmd.add_arguments(p)
+    return p.parse_args(argv)
+
+
 def run(args: argparse.Namespace) -> int:
-    ns = argparse.Namespace(
-        name="soft-helical-loads",
-        preset=None,
-        routing=None,
-        strings=None,
-        noise=None,
-        no_noise=False,
-        every=DEFAULT_EVERY if args.quick and not args.full else 1,
-        limit=args.limit,
-        seed=0,
-        save=None if args.no_save else scenario_cmd.IN_RUN_FOLDER,
-        out=args.out,
-        plot=False,
-        quiet=args.quiet,
-        json=args.json,
-    )
-    return scenario_cmd.run(ns)
+    return scenario_cmd.run(scenario_args(args))

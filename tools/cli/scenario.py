@@ -77,11 +77,12 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         "--mismatch",
         default=None,
         help="estimate also on a perturbed geometry: a mismatch TOML file or 'default' "
-        "(see tools/mismatch.py); prints exact and mismatched tables side by side",
+        "(see models/perturbation.py); prints exact and mismatched tables side by side",
     )
 
 
-ROUTINGS = {
+#: the anchor routings each built-in scenario runs (its preset's string routings)
+SCENARIO_ROUTINGS = {
     "bellows-sweep": ("end disk", "third disk"),
     "soft-helical-loads": ("end disk", "fourth disk"),
 }
@@ -129,7 +130,7 @@ def _variants(args) -> tuple[list[tuple[str, object, str | None]], bool]:
     if args.strings is not None:
         kwargs["strings"] = args.strings
     sweep = args.name == "planar-wrenches" and args.strings is None
-    routings = ROUTINGS.get(args.name) if args.routing is None else None
+    routings = SCENARIO_ROUTINGS.get(args.name) if args.routing is None else None
     if kwargs and (args.name not in SCENARIOS or routings):
         # a scenario file, or a both-routings scenario, would ignore them silently
         flags = ", ".join(f"--{k}" for k in sorted(kwargs))
