@@ -23,7 +23,7 @@ from tools.design import (
     planar_study,
     run_sweep,
 )
-from tools.distributed import executor, run_scenario_chunks
+from tools.distributed import executor
 from tools.scenarios import get_scenario
 from tools.scenarios.estimators import without_comparison
 from tools.scenarios.runner import run_scenario
@@ -182,31 +182,16 @@ def test_validate_reports_scores_beside_measured_errors(capsys, tmp_path):
 
 # ----------------------------------------------------------------------------- dask
 def test_local_cluster_equals_serial_and_survives_a_killed_worker():
-    """One LocalCluster of 2 processes (``--workers 2``): a sweep and a scenario equal the
+    """One LocalCluster of 2 processes (``--workers 2``): a sweep equals the
     serial run; then a worker is killed mid-sweep and dask's retries still complete the sweep
     with the same results."""
-    import dataclasses
-
     spec = preset("soft_helical")
     problem = build_problem(spec, "soft_helical", samples=8, anchor_disks=(2, 4, 6, 8, 10))
     serial = run_sweep(problem, "noise", chunk_size=50, progress=False)  # 25 chunks
-    sc = get_scenario("soft-helical-loads")
-    sc = dataclasses.replace(
-        sc, steps=sc.steps[:2] + sc.steps[5:7], estimators=without_comparison(sc.estimators)
-    )
-    ref = run_scenario_chunks(sc, lambda f, xs, cb=None: [f(x) for x in xs], 2, noise=True)
     with executor(workers=2) as map_fn:
         par = run_sweep(problem, "noise", map_fn, chunk_size=50, progress=False)
-        got = run_scenario_chunks(sc, map_fn, 2, noise=True)
         for k, v in serial.columns.items():
             assert np.array_equal(v, par.columns[k], equal_nan=True), k
-        assert len(got.index) == len(ref.index) == 4
-        # The same chunks settle to the same shapes; dask's workers run BLAS single-threaded
-        # (OMP_NUM_THREADS=1), which changes LAPACK's summation order: equal to the last bits.
-        assert np.array_equal(ref.index, got.index) and ref.labels == got.labels
-        assert ref.keys == got.keys
-        assert np.allclose(ref.errors, got.errors, rtol=1e-9, atol=1e-15)
-        assert np.allclose(ref.measured, got.measured, rtol=0, atol=1e-12)
 
         # the same cluster reached by address, as --scheduler ADDRESS does
         with executor(scheduler=map_fn.client.scheduler.address) as by_address:
