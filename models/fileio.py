@@ -46,9 +46,23 @@ def atomic_write(path: str | os.PathLike, data: bytes | str) -> Path:
     return path
 
 
+def _probe(folder: Path) -> str | None:
+    """Why a file cannot be created in the existing ``folder`` (None: it can): a real create
+    and remove, since permission bits do not tell (root passes os.access on /proc and /sys,
+    where nothing can be created)."""
+    try:
+        fd, tmp = tempfile.mkstemp(prefix=".stringsense-probe.", dir=folder)
+    except OSError as exc:
+        return exc.strerror or str(exc)
+    os.close(fd)
+    os.unlink(tmp)
+    return None
+
+
 def check_target(path: str | os.PathLike, field: str) -> Path:
     """Refuse, before any work is done, an output path that cannot be written as a file: a
-    directory, or a path below an existing file.  The error names ``field`` (the argument)."""
+    directory, a path below an existing file, or one whose nearest existing folder takes no
+    new file (read-only, /proc, /sys).  The error names ``field`` (the argument)."""
     path = Path(path)
     if path.is_dir():
         raise ValueError(f"{field}: {path} is a directory; give a file name")
@@ -56,17 +70,39 @@ def check_target(path: str | os.PathLike, field: str) -> Path:
         if parent.exists():
             if not parent.is_dir():
                 raise ValueError(f"{field}: cannot write {path}: {parent} is not a directory")
-            if not os.access(parent, os.W_OK | os.X_OK):
-                raise ValueError(f"{field}: cannot write {path}: {parent} is not writable")
+            why = _probe(parent)
+            if why is not None:
+                raise ValueError(
+                    f"{field}: cannot write {path}: {parent} takes no new file ({why})"
+                )
             break
     return path
 
 
 def check_folder(path: str | os.PathLike, field: str) -> Path:
-    """Like :func:`check_target` for an output folder: it may exist (as a folder) or not."""
+    """Like :func:`check_target` for an output folder: it may exist (as a folder that takes
+    new files) or not (then its nearest existing parent must take one)."""
     path = Path(path)
     if path.exists() and not path.is_dir():
-        raise ValueError(f"{field}: {path} exists and is not a directory")
-    if not path.exists():
-        check_target(path, field)
+        raise ValueError(f"{field}: cannot write {path}: it exists and is not a directory")
+    if path.is_dir():
+        why = _probe(path)
+        if why is not None:
+            raise ValueError(f"{field}: cannot write {path}: it takes no new file ({why})")
+        return path
+    check_target(path, field)
     return path
+
+
+def read_toml(path: str | os.PathLike, what: str, where: str | None = None) -> dict:
+    """A TOML file as a dict, the one way the project reads one: errors start with ``what``
+    and the path (missing or unreadable, not text), or with ``where`` (default the path) for
+    invalid TOML."""
+    p = Path(path)
+    try:
+        text = p.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise ValueError(f"{what} {p}: cannot read it ({exc.strerror or exc})") from None
+    except UnicodeDecodeError as exc:
+        raise ValueError(f"{what} {p}: not a UTF-8 text file ({exc.reason})") from None
+    return parse_toml(text, str(p) if where is None else where)

@@ -37,7 +37,7 @@ import numpy as np
 
 from sensing.geometry import KINDS, LINE_KINDS, GeometryLayout, all_parameters
 
-from .fileio import parse_toml
+from .fileio import parse_toml, read_toml
 from .spec import PathSpec, RobotSpec
 from .units import parse_quantity
 
@@ -92,7 +92,12 @@ class Mismatch:
 
     @classmethod
     def from_toml(cls, text: str, where: str = "mismatch") -> Mismatch:
-        data = parse_toml(text, where)
+        return cls.from_dict(parse_toml(text, where), where)
+
+    @classmethod
+    def from_dict(cls, data: dict, where: str = "mismatch") -> Mismatch:
+        """A parsed mismatch file; errors start with ``where``."""
+        data = dict(data)
         seed = data.pop("seed", 0)
         if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
             raise ValueError(f"{where}.seed: must be an integer >= 0, got {seed!r}")
@@ -137,11 +142,7 @@ class Mismatch:
         p = Path(arg)
         if not p.is_file():
             raise ValueError(f"{field}: {p} is not a file (or use 'default')")
-        try:
-            text = p.read_text(encoding="utf-8")
-        except UnicodeDecodeError as exc:
-            raise ValueError(f"{field}: {p.name} is not a UTF-8 TOML file ({exc.reason})") from None
-        return cls.from_toml(text, p.name)
+        return cls.from_dict(read_toml(p, f"{field}: mismatch file", where=p.name), p.name)
 
     def offsets(self, spec: RobotSpec, check: bool = False) -> dict[str, float]:
         """Offsets of every geometry parameter of the spec's estimator model ({name: SI}).

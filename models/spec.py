@@ -37,7 +37,7 @@ from sensing import (
     make_basis,
 )
 
-from .fileio import atomic_write, parse_toml
+from .fileio import atomic_write, parse_toml, read_toml
 from .units import parse_quantity
 
 #: the estimator's string length models: the paper's continuous routing, or hole to hole
@@ -844,13 +844,7 @@ class RobotSpec(_Spec):
     def load(cls, path: str | FsPath) -> RobotSpec:
         """A robot file; a missing or unreadable file is a ValueError naming it."""
         p = FsPath(path)
-        try:
-            text = p.read_text()
-        except OSError as exc:
-            raise ValueError(f"robot file {p}: cannot read it ({exc.strerror or exc})") from None
-        except UnicodeDecodeError as exc:
-            raise ValueError(f"robot file {p}: not a text file ({exc.reason})") from None
-        return cls.from_toml(text, where=p.name)
+        return cls.from_dict(read_toml(p, "robot file", where=p.name), p.name)
 
     def replace(self, **changes) -> RobotSpec:
         """A copy with ``changes``, checked like a new spec; an unknown field is named."""

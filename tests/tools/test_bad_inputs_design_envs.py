@@ -179,8 +179,9 @@ CONTROL_CASES = [
     (["--policy", "x"], ["--policy"]),
     (["--save", "{tmp}"], ["--save", ".rrd"]),  # a folder
     (["--save", "{tmp}/run.txt"], ["--save", ".rrd"]),
-    (["--save", "{tmp}/afile/x.rrd"], ["--save", "is a file"]),
-    (["--save", "{tmp}/dir.rrd"], ["--save", "is a folder"]),
+    (["--save", "{tmp}/afile/x.rrd"], ["--save", "is not a directory"]),
+    (["--save", "{tmp}/dir.rrd"], ["--save", "is a directory"]),
+    (["--save", "/proc/x.rrd"], ["--save", "cannot write", "takes no new file"]),
     (["--table", "--disturbance", "1"], ["--table", "--disturbance"]),  # would be ignored
     (["--table", "--noise", "10 um"], ["--table", "--noise"]),
     (["--table", "--save", "{tmp}/x.rrd"], ["--table", "--save"]),

@@ -11,6 +11,7 @@ import math
 from pathlib import Path
 
 import envs  # registers the ids
+from models.fileio import check_target
 from models.units import quantity_type
 from tools.control import POLICIES, RR_ENV_IDS, evaluate, study
 from tools.control.evaluate import control_text
@@ -57,13 +58,7 @@ def check_save(path: Path) -> None:
     """Refuse a --save path that cannot take a recording, before any episode runs."""
     if path.suffix != ".rrd":
         raise ValueError(f"--save: give a rerun recording file ending in .rrd, got {str(path)!r}")
-    if path.is_dir():
-        raise ValueError(f"--save: {path} is a folder; give a .rrd file")
-    for q in path.parents:
-        if q.exists():
-            if not q.is_dir():
-                raise ValueError(f"--save: {q} is a file, so {path} cannot be written")
-            break
+    check_target(path, "--save")
 
 
 def run(args: argparse.Namespace) -> int:

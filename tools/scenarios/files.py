@@ -9,7 +9,7 @@ import math
 import typing
 from pathlib import Path
 
-from models.fileio import parse_toml
+from models.fileio import read_toml
 from models.presets import preset
 from models.spec import (
     BasisSpec,
@@ -112,13 +112,7 @@ def load_scenario_file(path: Path) -> Scenario:
     start with the file and name the key (``steps[21].load_disk``).
     """
     path = Path(path)
-    try:
-        text = path.read_text()
-    except OSError as exc:
-        raise ValueError(f"scenario file {path}: cannot read it ({exc.strerror or exc})") from None
-    except UnicodeDecodeError as exc:
-        raise ValueError(f"{path}: not valid TOML: {exc}") from None
-    data = parse_toml(text, str(path))
+    data = read_toml(path, "scenario file")
     try:
         return _scenario_from_dict(data, path)
     except ValueError as exc:
