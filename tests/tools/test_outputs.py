@@ -64,9 +64,36 @@ def test_rerun_is_bit_identical_and_says_what_made_it(tmp_path, capsys):
     other = _run(tmp_path / "c", "--seed", "1", capsys=capsys)
     assert other["run_id"] != doc["run_id"]
     assert _files(tmp_path / "c")["end_disk.csv"] != first["end_disk.csv"]
-    # the replaced run's folder is gone: only the three published ones are left
-    hidden = sorted(p.name for p in tmp_path.iterdir() if p.name.startswith("."))
-    assert hidden == sorted(os.readlink(tmp_path / n) for n in "abc")
+    # the replaced run's folder is gone; the three published ones are real folders
+    assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".")] == []
+    assert all((tmp_path / n).is_dir() and not (tmp_path / n).is_symlink() for n in "abc")
+
+
+def test_a_run_folder_copies_and_archives_whole(tmp_path):
+    import shutil
+    import tarfile
+
+    out = tmp_path / "r"
+    _run(out)
+    copy = tmp_path / "copy"
+    shutil.copytree(out, copy)  # what cp -r does
+    assert _files(copy) == _files(out) and (copy / "end_disk.csv").stat().st_size > 0
+    with tarfile.open(tmp_path / "r.tar", "w") as tar:
+        tar.add(out, arcname="r")
+    with tarfile.open(tmp_path / "r.tar") as tar:
+        names = tar.getnames()
+    assert "r/manifest.json" in names and "r/end_disk.csv" in names
+
+
+def test_publishing_without_an_atomic_exchange_still_replaces_whole(tmp_path, monkeypatch):
+    import tools.output.rundir as rundir
+
+    out = tmp_path / "r"
+    _run(out)
+    monkeypatch.setattr(rundir, "_exchange", lambda a, b: False)  # two renames instead
+    _run(out, "--seed", "4")
+    _assert_complete(out)
+    assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".")] == []
 
 
 def test_dots_in_out_and_routings_never_share_files(tmp_path):
@@ -107,14 +134,18 @@ def test_injected_failures_leave_the_old_set(tmp_path, monkeypatch):
             raise OSError("rename failed (injected)")
         return real(src, dst)
 
+    def no_exchange(a, b):
+        raise OSError("rename failed (injected)")
+
     monkeypatch.setattr(output.os, "replace", no_replace)
+    monkeypatch.setattr(output, "_exchange", no_exchange)
     with pytest.raises(OSError):
         main([*QUICK, "--limit", "3", "--out", str(out), "--seed", "6"])
     monkeypatch.undo()
     assert _files(out) == old
     _assert_complete(out)
     left = [p.name for p in tmp_path.iterdir() if p.name.startswith(".")]
-    assert left == [os.readlink(out)], left  # only the published folder itself
+    assert left == [], left  # the new folder was removed; the published one is a real folder
 
 
 def _spawn(out: Path, *extra: str) -> subprocess.Popen:
@@ -147,15 +178,15 @@ def test_killed_run_leaves_the_old_set(tmp_path, sig):
     hidden = sorted(p.name for p in tmp_path.iterdir() if p.name.startswith("."))
     if sig == signal.SIGTERM:
         assert proc.returncode == 128 + signal.SIGTERM and "terminated" in err
-        assert hidden == [os.readlink(out)]  # cleaned up on the way out
+        assert hidden == []  # cleaned up on the way out
         assert not rrd.exists()
     else:
         assert proc.returncode == -signal.SIGKILL
-        assert len(hidden) == 3  # published folder, the killed run's folder and recording
+        assert len(hidden) == 2  # the killed run's folder and its recording
         # the next run removes what the killed one left
         assert main([*QUICK, "--limit", "2", "--out", str(out), "--save", str(rrd)]) == 0
         hidden = sorted(p.name for p in tmp_path.iterdir() if p.name.startswith("."))
-        assert hidden == [os.readlink(out)] and rrd.exists()
+        assert hidden == [] and rrd.exists()
         assert _files(out) != old
 
 
