@@ -36,6 +36,18 @@ COMMANDS: dict[str, tuple[str, str]] = {
 }
 
 
+def kept() -> str:
+    """What an interrupted command left: files are written whole or not at all, so nothing
+    new; the run folders it was replacing keep their last complete run."""
+    rundir = sys.modules.get("tools.output.rundir")  # never import here: an interrupt may
+    if rundir is None:  # have left numpy half-imported; no run folder exists without it
+        return "nothing was written"
+    folders = [str(t) for t, had in rundir.interrupted_targets() if had]
+    if folders:
+        return f"nothing new was written; {', '.join(folders)} keeps its last complete run"
+    return "nothing was written"
+
+
 class Terminated(BaseException):
     """SIGTERM, raised in the main thread so that every ``with`` and ``finally`` block runs
     (temporary run folders and recordings are removed) before the process exits."""
@@ -87,26 +99,33 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     """Run one subcommand: its exit code; 2 for a bad input or a failed run (the message
-    names the argument), 143 after SIGTERM (partial outputs removed)."""
-    parser = build_parser()
-    # parse_args would report a subcommand's unknown option with the top-level usage; the
-    # subcommand's own parser reports it with its usage (exit 2 either way)
-    args, extra = parser.parse_known_args(argv)
-    if extra:
-        parser.subcommand_parsers[args.command].error(f"unrecognized arguments: {' '.join(extra)}")
+    names the argument), 130 after Ctrl-C and 143 after SIGTERM (one line saying so; partial
+    outputs removed, previous results kept), also while the command's modules load."""
     old = None
     if threading.current_thread() is threading.main_thread():
         old = signal.signal(signal.SIGTERM, _on_sigterm)
+    words = sys.argv[1:] if argv is None else list(argv)
+    first = next((w for w in words if not w.startswith("-")), None)
+    name = f"stringsense {first}" if first in COMMANDS else "stringsense"
     try:
+        parser = build_parser()
+        # parse_args would report a subcommand's unknown option with the top-level usage; the
+        # subcommand's own parser reports it with its usage (exit 2 either way)
+        args, extra = parser.parse_known_args(argv)
+        name = f"stringsense {args.command}"
+        if extra:
+            parser.subcommand_parsers[args.command].error(
+                f"unrecognized arguments: {' '.join(extra)}"
+            )
         return int(importlib.import_module(args.command_module).run(args) or 0)
     except (ValueError, RuntimeError) as exc:
-        print(f"stringsense {args.command}: error: {exc}", file=sys.stderr)
+        print(f"{name}: error: {exc}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:
+        print(f"{name}: interrupted (Ctrl-C); {kept()}", file=sys.stderr)
+        return 128 + signal.SIGINT
     except Terminated:
-        print(
-            f"stringsense {args.command}: terminated (SIGTERM); nothing was published",
-            file=sys.stderr,
-        )
+        print(f"{name}: terminated (SIGTERM); {kept()}", file=sys.stderr)
         return 128 + signal.SIGTERM
     finally:
         if old is not None:

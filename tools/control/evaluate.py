@@ -36,12 +36,17 @@ def evaluate(
         from tqdm import tqdm
 
         it = tqdm(it, desc=f"{policy} on {env_id}", unit="episode", file=sys.stderr)
-    for s in it:
-        f, m, _clip, fail = run_episode(env, policy, s, ctrl)
-        final.append(f)
-        mean.append(m)
-        if fail:
-            failures.append({"seed": s, "failure": fail})
+    try:
+        for s in it:
+            f, m, _clip, fail = run_episode(env, policy, s, ctrl)
+            final.append(f)
+            mean.append(m)
+            if fail:
+                failures.append({"seed": s, "failure": fail})
+    except BaseException:  # an error, Ctrl-C or SIGTERM: no partial recording is left
+        if save is not None:
+            env.recorder.close(keep=False)
+        raise
     env.close()
     final, mean = np.array(final), np.array(mean)
     extra = {"recording": str(env.path)} if save is not None else {}

@@ -65,4 +65,4 @@ class RerunRecorder(gym.Wrapper):
 
     def close(self):
         super().close()
-        self.recorder.close()
+        self.recorder.close()  # a recorder already closed (discarded) stays so

@@ -98,7 +98,9 @@ class Recorder:
         timeline: str = "config",
     ):
         self.path = Path(path)
-        self.path.parent.mkdir(parents=True, exist_ok=True)
+        parent = self.path.parent
+        self._made = [p for p in [parent, *parent.parents] if not p.exists()]  # innermost first
+        parent.mkdir(parents=True, exist_ok=True)
         clean_stale_temps(self.path)
         fd, tmp = tempfile.mkstemp(
             prefix=f".{self.path.name}.{os.getpid()}-", suffix=".tmp", dir=self.path.parent
@@ -327,4 +329,9 @@ class Recorder:
             os.replace(self._tmp, self.path)
             return self.path
         self._tmp.unlink(missing_ok=True)
+        for p in self._made:  # a discarded recording leaves no folder it created
+            try:
+                p.rmdir()
+            except OSError:
+                break
         return None

@@ -80,6 +80,15 @@ def pid_alive(pid: int) -> bool:
 
 
 _ACTIVE: set[Path] = set()  # this process's unfinished run folders (never stale)
+_INTERRUPTED: list[tuple[Path, bool]] = []  # (target, it holds a previous run) left unpublished
+
+
+def interrupted_targets() -> list[tuple[Path, bool]]:
+    """The run folders this process left without publishing (an error or an interrupt), each
+    with whether the target keeps a previous complete run."""
+    return list(_INTERRUPTED)
+
+
 _MARK = "stringsense.run/"  # the manifest's "format" of a run folder this project made
 _RENAME_EXCHANGE = 2  # renameat2 flag (Linux >= 3.15): swap two paths atomically
 
@@ -210,6 +219,7 @@ class RunDir:
         if self.path is not None:
             _ACTIVE.discard(self.path.absolute())
             if not self.committed:
+                _INTERRUPTED.append((self.target, self.kept))
                 shutil.rmtree(self.path, ignore_errors=True)
                 for p in self._made:  # an interrupted first run leaves no empty out/
                     try:

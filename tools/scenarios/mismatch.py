@@ -1,36 +1,16 @@
-"""Model mismatch: the estimator on a perturbed routing geometry while MuJoCo keeps the true one.
-
-A mismatch file (TOML) gives, per parameter kind, how far the estimator's geometry is off:
-
-```toml
-seed = 7                                   # seeds every random draw below
-radius = { offset = "0.3 mm" }             # every line's pitch radius +0.3 mm
-phase  = { offset = "2 deg" }              # every line's angular position +2 deg
-bias   = { offset = "100 um", random_sign = true }   # each channel +-100 um, seeded signs
-scale  = { sigma = 1e-3 }                  # each channel's gain error ~ N(0, 1e-3)
-```
-
-Kinds: ``radius``, ``phase`` (every line: a helix's radius and phase; a constant-pitch line is
-moved radially and around the axis by the same amounts), ``rx``, ``ry`` (constant-pitch lines),
-``anchor`` (arc offset of every anchor; continuous model only), ``bias`` (encoder zero, m) and
-``scale`` (encoder gain error, 1) per channel.  Each kind is a table with ``offset`` (the same
-signed value for every line or channel), ``random_sign`` (multiply the offset by a seeded +-1
-each) and ``sigma`` (add a seeded Gaussian draw each); quantities carry units ("0.3 mm",
-"2 deg", "100 um") or are SI numbers.  Unknown keys are errors that name them.  The offsets are
-what the estimator believes minus the truth.
-
-``default`` is a preset of manufacturing-sized tolerances (:data:`DEFAULT_MISMATCH`).
-
-One thing past 400 lines: a mismatch file and what it does to a scenario (parsing, the
-perturbed estimator, the side-by-side run, the first-order sensitivity), all from one
-parameter layout.
+"""The mismatch run: a scenario's configurations estimated with the exact and with a
+perturbed routing geometry (:class:`models.perturbation.Mismatch`) while MuJoCo keeps the
+true one, side by side per length model, with the first-order sensitivity of the end-disk
+error to each geometry parameter (eq. 20) and its check against the measured displacement.
 """
 
 from __future__ import annotations
 
 import dataclasses
+import sys
 
 import numpy as np
+from tqdm import tqdm
 
 from models.perturbation import (  # noqa: F401  (re-exported for callers of the old home)
     DEFAULT_MISMATCH,
@@ -133,35 +113,39 @@ def run_mismatch(
     moved = {e["length_model"]: [] for e in ests}
     warm: dict[str, np.ndarray | None] = {}
     skipped = []
-    for out in StepRunner(robot, noise=noise).run_all(steps):
-        i, step = out.index, out.step
-        if not out.settled:
-            skipped.append({"index": i, "label": step.label, "reason": out.reason})
-            continue
-        truth = out.disks[idx]
-        y = out.reading.channels
-        for e in ests:
-            m0, m1 = e["exact"].nominal, e["layout"].model(e["g"])
-            key0, key1 = e["label"] + "0", e["label"] + "1"
-            r0 = m0.solve(y, c0=warm.get(key0))
-            r1 = m1.solve(e["layout"].correct(y, e["g"]), c0=warm.get(key1))
-            warm[key0] = r0.c if r0.converged else None
-            warm[key1] = r1.c if r1.converged else None
-            errors[f"{e['label']}, exact"].append(pose_errors(m0.frames(r0.c, s), truth))
-            errors[f"{e['label']}, mismatch"].append(pose_errors(m1.frames(r1.c, s), truth))
-            C[e["length_model"]].append(r0.c)
-            p0 = m0.frames(r0.c, s[1:])[0, :3, 3]
-            p1 = m1.frames(r1.c, s[1:])[0, :3, 3]
-            moved[e["length_model"]].append(float(np.linalg.norm(p1 - p0)))
-        if progress:
-            import sys
-
-            sys.stderr.write(f"\rmismatch {sc.name}: {i + 1}/{len(steps)}")
-            sys.stderr.flush()
-    if progress:
-        import sys
-
-        sys.stderr.write("\n")
+    bar = tqdm(
+        total=len(steps),
+        desc=f"mismatch {sc.name}",
+        unit="config",
+        disable=not progress,
+        file=sys.stderr,
+        mininterval=0.1 if sys.stderr.isatty() else 5.0,
+    )
+    try:
+        for out in StepRunner(robot, noise=noise).run_all(steps):
+            i, step = out.index, out.step
+            if not out.settled:
+                skipped.append({"index": i, "label": step.label, "reason": out.reason})
+                bar.update()
+                continue
+            truth = out.disks[idx]
+            y = out.reading.channels
+            for e in ests:
+                m0, m1 = e["exact"].nominal, e["layout"].model(e["g"])
+                key0, key1 = e["label"] + "0", e["label"] + "1"
+                r0 = m0.solve(y, c0=warm.get(key0))
+                r1 = m1.solve(e["layout"].correct(y, e["g"]), c0=warm.get(key1))
+                warm[key0] = r0.c if r0.converged else None
+                warm[key1] = r1.c if r1.converged else None
+                errors[f"{e['label']}, exact"].append(pose_errors(m0.frames(r0.c, s), truth))
+                errors[f"{e['label']}, mismatch"].append(pose_errors(m1.frames(r1.c, s), truth))
+                C[e["length_model"]].append(r0.c)
+                p0 = m0.frames(r0.c, s[1:])[0, :3, 3]
+                p1 = m1.frames(r1.c, s[1:])[0, :3, 3]
+                moved[e["length_model"]].append(float(np.linalg.norm(p1 - p0)))
+            bar.update()
+    finally:
+        bar.close()  # before any message about an interrupt
     if not any(C.values()):
         raise RuntimeError(f"mismatch: no configuration of {sc.name} settled")
     summary = {}

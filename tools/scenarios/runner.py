@@ -238,48 +238,50 @@ def run_scenario(
         file=sys.stderr,
     )
     runner = StepRunner(robot, noise=noise)
-    for out in runner.run_all((sc.steps[i] for i in order), order):
-        i, step = out.index, out.step
-        if not out.settled:
-            skipped.append({"index": i, "label": step.label, "reason": out.reason})
+    try:
+        for out in runner.run_all((sc.steps[i] for i in order), order):
+            i, step = out.index, out.step
+            if not out.settled:
+                skipped.append({"index": i, "label": step.label, "reason": out.reason})
+                bar.update()
+                bar.set_postfix(skipped=len(skipped))
+                continue
+            truth = out.disks[idx]
+            reading = out.reading
+            y = reading.channels
+            data = {}
+            if "exact continuous" in exact:
+                cont = robot.continuous_lengths()
+                data["exact continuous"] = primary.model.channels_from_lengths(
+                    np.array([cont[ln.name] for ln in primary.model.lines])
+                )
+            if "exact hole-to-hole" in exact:
+                data["exact hole-to-hole"] = robot.true_channels()
+            E = np.empty((len(live), 4))
+            C = np.empty(len(live), dtype=bool)
+            estimates = {}
+            for j, x in enumerate(live):
+                yy = y[x.select] if x.select is not None else data[x.spec.data]
+                t0 = time.perf_counter()
+                r = x.model.solve(yy, c0=x.c)
+                if x is primary:
+                    solve_s.append(time.perf_counter() - t0)
+                x.c = r.c if r.converged else (x.c if x.spec.data == "reading" else None)
+                E[j] = _errors(x.model, r.c, truth, s)
+                C[j] = bool(r.converged)
+                estimates[x.spec.key] = r
+            rows_i.append(i)
+            labels.append(step.label)
+            groups.append(step.group)
+            errs.append(E)
+            conv.append(C)
+            meas.append(y)
+            if recorder is not None:
+                recorder.log(i, step, robot, live, estimates, y, E, reading.names)
             bar.update()
-            bar.set_postfix(skipped=len(skipped))
-            continue
-        truth = out.disks[idx]
-        reading = out.reading
-        y = reading.channels
-        data = {}
-        if "exact continuous" in exact:
-            cont = robot.continuous_lengths()
-            data["exact continuous"] = primary.model.channels_from_lengths(
-                np.array([cont[ln.name] for ln in primary.model.lines])
-            )
-        if "exact hole-to-hole" in exact:
-            data["exact hole-to-hole"] = robot.true_channels()
-        E = np.empty((len(live), 4))
-        C = np.empty(len(live), dtype=bool)
-        estimates = {}
-        for j, x in enumerate(live):
-            yy = y[x.select] if x.select is not None else data[x.spec.data]
-            t0 = time.perf_counter()
-            r = x.model.solve(yy, c0=x.c)
-            if x is primary:
-                solve_s.append(time.perf_counter() - t0)
-            x.c = r.c if r.converged else (x.c if x.spec.data == "reading" else None)
-            E[j] = _errors(x.model, r.c, truth, s)
-            C[j] = bool(r.converged)
-            estimates[x.spec.key] = r
-        rows_i.append(i)
-        labels.append(step.label)
-        groups.append(step.group)
-        errs.append(E)
-        conv.append(C)
-        meas.append(y)
-        if recorder is not None:
-            recorder.log(i, step, robot, live, estimates, y, E, reading.names)
-        bar.update()
-        bar.set_postfix(skipped=len(skipped), refresh=False)
-    bar.close()
+            bar.set_postfix(skipped=len(skipped), refresh=False)
+    finally:
+        bar.close()  # before any message about an interrupt
     ne = len(live)
     return RunResult(
         scenario=sc.name,
