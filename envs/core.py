@@ -11,6 +11,7 @@ import numpy as np
 
 from models import RobotSpec
 from models.presets import resolve_robot
+from models.units import format_quantity
 
 from .physics import DYNAMICS, MODELS, RobotPhysics, make_robot, model_choice
 from .tasks import OBSERVATIONS, RobotTask, ShapeTrack, TipReach
@@ -55,7 +56,10 @@ class EnvOptions:
         if self.noise is not None and not (
             _is_number(self.noise) and math.isfinite(self.noise) and self.noise >= 0
         ):
-            raise ValueError(f"noise: must be None (the spec's) or >= 0 m, got {self.noise!r}")
+            raise ValueError(
+                f"noise: must be None (the spec's) or >= 0 m, got "
+                f"{format_quantity(self.noise, 'length')}"
+            )
         if not (
             _is_number(self.disturbance)
             and math.isfinite(self.disturbance)

@@ -73,6 +73,34 @@ def display_step(si_unit: str) -> float:
     return UNITS[display_unit(si_unit)][1]
 
 
+# units a message writes a quantity in, largest first (no cm: people write mm)
+_WRITE = {
+    "length": ("m", "mm", "um"),
+    "angle": ("rad", "deg"),
+    "force": ("kN", "N", "mN"),
+    "moment": ("N*m", "N*mm"),
+    "mass": ("kg", "g"),
+    "time": ("s", "ms"),
+}
+
+
+def format_quantity(value: float, dimension: str) -> str:
+    """``value`` (SI) as a person writes it: ``-9.999999999999999e-06`` m -> ``-10 um``,
+    0.002 -> ``2 mm``; angles in deg; 4 significant digits at most."""
+    v = float(value)
+    if dimension == "angle":
+        return f"{math.degrees(v):.4g} deg"
+    units = _WRITE.get(dimension)
+    if units is None or not math.isfinite(v) or v == 0:
+        si = next((u for u, (d, f) in UNITS.items() if d == dimension and f == 1.0), "")
+        return f"{v:.4g} {si}".strip()
+    for u in units:
+        x = v / UNITS[u][1]
+        if abs(float(f"{x:.4g}")) >= 1:
+            return f"{x:.4g} {u}"
+    return f"{v / UNITS[units[-1]][1]:.4g} {units[-1]}"
+
+
 _QTY = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(\S*)\s*$")
 
 

@@ -413,3 +413,23 @@ def test_missing_keys_are_named():
         RobotSpec.from_toml(text, "a.toml")
     with pytest.raises(ValueError, match=r"missing key\(s\) \['rod'\]"):
         RobotSpec.from_toml('name = "x"\nlength = 0.3\n')
+
+
+@pytest.mark.parametrize(
+    ("value", "dim", "text"),
+    [
+        (-9.999999999999999e-06, "length", "-10 um"),
+        (0.002, "length", "2 mm"),
+        (0.293, "length", "293 mm"),
+        (1.5, "length", "1.5 m"),
+        (0.0, "length", "0 m"),
+        (0.03490658503988659, "angle", "2 deg"),
+        (5.0, "force", "5 N"),
+        (1e-3, "time", "1 ms"),
+    ],
+)
+def test_format_quantity_writes_numbers_as_people_do(value, dim, text):
+    from models.units import format_quantity, parse_quantity
+
+    assert format_quantity(value, dim) == text
+    assert parse_quantity("x", text, dim) == pytest.approx(value, rel=1e-3)  # and reads back

@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import importlib
 import os
+import re
 import signal
 import sys
 import threading
@@ -75,13 +76,55 @@ class HelpFormatter(argparse.ArgumentDefaultsHelpFormatter):
         return super()._get_help_string(action)
 
 
+class CommandParser(argparse.ArgumentParser):
+    """A subcommand's parser that remembers which options take one value (argparse keeps
+    its actions private)."""
+
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        self.value_options: set[str] = set()
+
+    def add_argument(self, *args, **kwargs):
+        action = super().add_argument(*args, **kwargs)
+        if action.option_strings and action.nargs is None:
+            self.value_options.update(action.option_strings)
+        return action
+
+
+_NEGATIVE = re.compile(r"^-\.?\d")  # "-10um", "-1e-3", "-.5": a value, not an option
+
+
+def join_negative_values(parser: argparse.ArgumentParser, argv: list[str]) -> list[str]:
+    """``--noise -10um`` as ``--noise=-10um``: argparse reads a token that starts with "-" as
+    an option unless it is a plain number, so a negative quantity with a unit would be
+    "expected one argument" instead of the option's own range error."""
+    words = list(argv)
+    first = next((i for i, w in enumerate(words) if not w.startswith("-")), None)
+    sub = parser.subcommand_parsers.get(words[first]) if first is not None else None
+    if sub is None:
+        return words
+    takes_one = getattr(sub, "value_options", set())
+    out, i = [], 0
+    while i < len(words):
+        w = words[i]
+        if w in takes_one and i + 1 < len(words) and _NEGATIVE.match(words[i + 1]):
+            out.append(f"{w}={words[i + 1]}")
+            i += 2
+            continue
+        out.append(w)
+        i += 1
+    return out
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="stringsense",
         description="Shape sensing of continuum robots with string encoders: a virtual testbed.",
     )
     parser.add_argument("--version", action="version", version=f"stringsense {_version()}")
-    sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
+    sub = parser.add_subparsers(
+        dest="command", metavar="COMMAND", required=True, parser_class=CommandParser
+    )
     subparsers: dict[str, argparse.ArgumentParser] = {}
     parser.subcommand_parsers = subparsers  # for main(): a subcommand's errors show its usage
     for name, (module, help_text) in COMMANDS.items():
@@ -111,7 +154,7 @@ def main(argv: list[str] | None = None) -> int:
         parser = build_parser()
         # parse_args would report a subcommand's unknown option with the top-level usage; the
         # subcommand's own parser reports it with its usage (exit 2 either way)
-        args, extra = parser.parse_known_args(argv)
+        args, extra = parser.parse_known_args(join_negative_values(parser, words))
         name = f"stringsense {args.command}"
         if extra:
             parser.subcommand_parsers[args.command].error(

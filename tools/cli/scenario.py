@@ -20,7 +20,7 @@ from pathlib import Path
 
 from models.fileio import check_folder, check_target
 from models.presets import PRESETS, preset
-from models.units import quantity_type
+from models.units import format_quantity, quantity_type
 from tools.output import RunDir, code_version, emit, format_table, machine, sha256_file, sha256_text
 from tools.scenarios import SCENARIOS, get_scenario
 from tools.scenarios.estimators import slug
@@ -241,7 +241,8 @@ def run(args: argparse.Namespace) -> int:
     if args.noise is not None:
         if not (math.isfinite(args.noise) and args.noise >= 0):
             raise ValueError(
-                f"--noise: encoder noise std must be finite and >= 0 m, got {args.noise}"
+                "--noise: encoder noise std must be finite and >= 0 m, got "
+                f"{format_quantity(args.noise, 'length')}"
             )
         if args.no_noise:
             raise ValueError("--noise and --no-noise: give one or the other")

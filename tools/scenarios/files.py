@@ -119,8 +119,36 @@ def load_scenario_file(path: Path) -> Scenario:
         raise ValueError(f"{path}: {exc}") from None
 
 
+def _robot_file_hint(data: dict, path: Path) -> str | None:
+    """When ``data`` is a robot file (RobotSpec keys, no steps), how to run a scenario on it."""
+    import dataclasses
+
+    robot_keys = {f.name for f in dataclasses.fields(RobotSpec)}
+    if "steps" in data or not {"lines", "disks"} <= set(data) or not set(data) <= robot_keys:
+        return None
+    try:
+        spec = RobotSpec.from_dict(data, path.name)
+    except ValueError:
+        step = "tensions = [...]"
+    else:
+        if spec.actuation.mode == "capstan":
+            step = f"capstan_deg = [{', '.join('0' for _ in spec.actuation.capstans)}]"
+        else:
+            pre = [ln.preload for ln in spec.lines if ln.role == "tendon"]
+            step = f"tensions = [{', '.join(f'{p:g}' for p in pre)}]"
+    return (
+        f"this is a robot file, not a scenario file.  To run it, write a scenario file beside "
+        f'it, e.g. my_run.toml:\n  robot = "{path.name}"\n  [[steps]]\n  {step}\n'
+        f"and run: stringsense scenario my_run.toml  (or a built-in scenario on a preset: "
+        f"stringsense scenario soft-helical-loads --preset NAME)"
+    )
+
+
 def _scenario_from_dict(data: dict, path: Path) -> Scenario:
     unknown = sorted(set(data) - FILE_KEYS)
+    hint = _robot_file_hint(data, path) if unknown else None
+    if hint is not None:
+        raise ValueError(hint)
     if unknown:
         raise ValueError(f"unknown key(s) {unknown}; allowed: {sorted(FILE_KEYS)}")
     if ("preset" in data) == ("robot" in data):

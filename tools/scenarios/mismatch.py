@@ -21,7 +21,7 @@ from models.perturbation import (  # noqa: F401  (re-exported for callers of the
     mismatched_estimator,
     perturbed_spec,
 )
-from models.units import display_step, display_unit, to_display
+from models.units import display_step, display_unit, format_quantity, to_display
 from sensing.geometry import KINDS, GeometryLayout, tip_sensitivity
 from sensing.metrics import METRIC_UNITS, POSE_METRICS, pose_errors
 
@@ -89,7 +89,9 @@ def run_mismatch(
     spec = sc.spec
     if noise_std is not None:
         if not noise_std >= 0:
-            raise ValueError(f"noise: encoder noise must be >= 0 m, got {noise_std}")
+            raise ValueError(
+                f"noise: encoder noise must be >= 0 m, got {format_quantity(noise_std, 'length')}"
+            )
         spec = spec.replace(encoder=dataclasses.replace(spec.encoder, noise=float(noise_std)))
     offsets = mismatch.offsets(spec, check=True)
     robot = VirtualRobot(spec, seed=seed)

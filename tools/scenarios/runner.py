@@ -31,6 +31,7 @@ from tqdm import tqdm
 
 from models.robot import VirtualRobot
 from models.steps import StepRunner, apply_step  # noqa: F401  (apply_step: re-exported)
+from models.units import format_quantity
 from sensing import SensingModel
 from sensing.metrics import METRIC_UNITS, POSE_METRICS, pose_errors
 
@@ -204,7 +205,9 @@ def run_scenario(
     spec = sc.spec
     if noise_std is not None:
         if not noise_std >= 0:
-            raise ValueError(f"noise: encoder noise must be >= 0 m, got {noise_std}")
+            raise ValueError(
+                f"noise: encoder noise must be >= 0 m, got {format_quantity(noise_std, 'length')}"
+            )
         spec = spec.replace(
             encoder=spec.encoder.__class__(**{**spec.encoder.to_dict(), "noise": float(noise_std)})
         )
