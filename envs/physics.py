@@ -25,6 +25,7 @@ from dm_control.mujoco import engine
 from dm_control.mujoco.wrapper import core
 
 from models import RobotSpec, SettleError, VirtualRobot
+from models.robot import MAX_STEP_ROTATION
 
 # Importing dm_control routes MuJoCo's warnings to absl logging for the whole process; hand
 # them back to MuJoCo (which prints them and appends them to its log file, whose location the
@@ -160,23 +161,22 @@ class RobotPhysics(engine.Physics):
             d.time = t + nstep * m.opt.timestep
             return
         num = d.warning.number  # a live view of MuJoCo's warning counters
-        count = int(num.sum())
+        limit = MAX_STEP_ROTATION / m.opt.timestep
         for _ in range(int(nstep)):
             # MuJoCo's ball spring is isotropic; the torsion difference (GJ - EI)/h comes from
             # the robot (VirtualRobot.step does the same, with per-call overheads we avoid)
             if self._has_ball:
                 d.qfrc_applied[:] = self.torsion_correction(d.qpos)
             t = d.time
+            num[:] = 0
             mujoco.mj_step(m, d)
-            # on divergence MuJoCo resets mjData (time back to 0, counters zeroed) and counts
-            # the warning, then carries on: a changed count catches a divergence at t = 0, the
-            # time going back one after a previous divergence (when the count can repeat)
-            if not d.time > t or int(num.sum()) != count:
-                names = [mujoco.mjtWarning(i).name for i in np.flatnonzero(num)]
-                self.failure = (
-                    f"simulation diverged at t = {t:.4g} s (MuJoCo warnings {names}; it reset "
-                    "its data)"
-                )
+            # the robot's own check, in the step in which it happens (MuJoCo would flag a
+            # blown-up state only a step or more later, or reset its data and carry on)
+            if d.time > t and not num.any() and float(np.abs(d.qvel).max()) <= limit:
+                continue
+            why = r.step_failure(t, num)
+            if why:
+                self.failure = f"simulation diverged at t = {t:.4g} s ({why})"
                 return
         if not np.all(np.isfinite(d.qpos)):
             self.failure = f"simulation diverged at t = {d.time:.4g} s (non-finite state)"

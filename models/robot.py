@@ -72,6 +72,12 @@ __all__ = [
 ]
 
 
+#: the most a joint may turn in one timestep (rad) before the step counts as diverged: 57 deg
+#: per step is far past what any integrator resolves (the presets' fastest legitimate motion,
+#: full-range command jumps, turns a joint by at most 0.23 rad per step)
+MAX_STEP_ROTATION = 1.0
+
+
 class SimulationDiverged(RuntimeError):
     """The dynamics diverged: MuJoCo warned, reset its data, or the state is not finite.  The
     robot's commands are re-applied to MuJoCo's reset state before this is raised."""
@@ -479,12 +485,35 @@ class VirtualRobot:
         return out
 
     # ------------------------------------------------------------------ dynamics
+    def step_failure(self, t0: float, warnings: np.ndarray) -> str:
+        """Why the step that started at time ``t0`` diverged ("" when it did not): a MuJoCo
+        warning during it (``warnings``: mjData's counters, zeroed before the step), time not
+        advancing by one timestep (MuJoCo reset its data), a non-finite qpos, qvel or qacc,
+        or a joint turning more than :data:`MAX_STEP_ROTATION` rad in the step (its speed
+        times the timestep): no integrator resolves that, and MuJoCo would only flag the
+        state one or more steps later, after the disks had folded onto the base."""
+        d, dt = self.data, self.model.opt.timestep
+        bad = [mujoco.mjtWarning(i).name for i in np.flatnonzero(warnings)]
+        if abs(d.time - (t0 + dt)) > 0.5 * dt:
+            bad.append(f"time went from {t0:.6g} to {d.time:.6g} s")
+        finite = [k for k in ("qpos", "qvel", "qacc") if not np.isfinite(getattr(d, k)).all()]
+        if finite:
+            bad.append(f"non-finite {', '.join(finite)}")
+        elif d.qvel.size:
+            turn = float(np.abs(d.qvel).max()) * dt
+            if turn > MAX_STEP_ROTATION:
+                j = int(np.abs(d.qvel).argmax())
+                bad.append(
+                    f"dof {j} turned {turn:.3g} rad in one {1e3 * dt:g} ms step, more than the "
+                    f"{MAX_STEP_ROTATION:g} rad a step resolves"
+                )
+        return "; ".join(bad)
+
     def step(self, n: int = 1) -> None:
-        """Advance the dynamics n >= 0 steps (an integer).  Raise SimulationDiverged on any
-        divergence, however many in a row: MuJoCo resets mjData silently (and its warning
-        counters with it), so the state itself is checked after every step: a warning raised
-        during that step (the counters are zeroed before it), time not advancing by one
-        timestep, or a non-finite qpos, qvel or qacc."""
+        """Advance the dynamics n >= 0 steps (an integer).  Raise SimulationDiverged in the
+        call in which the simulation diverges (:meth:`step_failure`, checked after every
+        step); the robot is then reset to the straight robot with its commands and loads
+        (what MuJoCo's own reset leaves, made whole), so call settle() to go on."""
         if isinstance(n, bool) or not isinstance(n, numbers.Integral) or n < 0:
             raise ValueError(f"n: must be an integer number of steps >= 0, got {n!r}")
         m, d = self.model, self.data
@@ -492,6 +521,7 @@ class VirtualRobot:
         self._adopt_commands()
         warnings = d.warning.number  # a view of mjData's counters (iterating the structs
         # costs 0.4 ms per pass, longer than the step)
+        limit = MAX_STEP_ROTATION / dt
         for _ in range(int(n)):
             warnings[:] = 0
             t0 = d.time
@@ -500,19 +530,20 @@ class VirtualRobot:
                 d.qfrc_applied += self.torsion_correction(d.qpos)
             mujoco.mj_step(m, d)
             moved = abs(d.time - (t0 + dt)) <= 0.5 * dt
-            if moved and not warnings.any() and math.isfinite(d.qacc.sum() + d.qpos.sum()):
+            fast = d.qvel.size and float(np.abs(d.qvel).max()) > limit
+            if (
+                moved
+                and not fast
+                and not warnings.any()
+                and math.isfinite(d.qacc.sum() + d.qpos.sum())
+            ):
                 continue
-            bad = [mujoco.mjtWarning(i).name for i in np.flatnonzero(warnings)]
-            if not moved:
-                bad.append(f"time went from {t0:.6g} to {d.time:.6g} s")
-            finite = [k for k in ("qpos", "qvel", "qacc") if not np.isfinite(getattr(d, k)).all()]
-            if finite:
-                bad.append(f"non-finite {', '.join(finite)}")
-            if bad:
-                self._push_commands()  # MuJoCo's reset zeroed the controls
+            why = self.step_failure(t0, warnings)
+            if why:
+                self.reset()  # MuJoCo's reset (if it made one) zeroed the controls
                 raise SimulationDiverged(
-                    f"step: the simulation diverged at t = {t0:.6g} s (MuJoCo warning or reset: "
-                    f"{'; '.join(bad)}); the state is MuJoCo's reset, call reset() and settle()"
+                    f"step: the simulation diverged at t = {t0:.6g} s ({why}); the robot is "
+                    "reset to straight with its commands: call settle() to go on"
                 )
 
     # ------------------------------------------------------------------ read-outs

@@ -173,6 +173,18 @@ def test_divergence_truncates_with_reason():
     assert not trunc
 
 
+def test_a_tip_force_that_blows_the_chain_up_truncates_in_that_step():
+    """1e7 N at the tip folds the chain inside the first MuJoCo step; MuJoCo itself would
+    flag it a step later.  The env ends the episode in the step in which it happens, every
+    time, with the robot's reason."""
+    env = gym.make("stringsense/TipReach-v0").unwrapped
+    for seed in range(10):
+        env.reset(seed=seed)
+        env.physics.set_tip_wrench(np.array([1e7, 0, 0, 0, 0, 0]))
+        *_, trunc, info = env.step(np.zeros(4, dtype=np.float32))
+        assert trunc and "diverged" in info["failure"], info["failure"]
+
+
 def test_divergence_ends_dm_episode_as_truncation():
     d = dm.load("TipReach", seed=0)
     d.reset()

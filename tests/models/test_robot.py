@@ -213,8 +213,46 @@ def test_dynamics_settles_where_statics_does():
 def test_divergence_raises():
     r = VirtualRobot(preset("soft_helical"))
     r.apply_load(force=(1e12, 0, 0), disk=10)
-    with pytest.raises(SimulationDiverged, match="warning"):
+    with pytest.raises(SimulationDiverged, match="diverged"):
         r.step(50)
+
+
+@pytest.mark.parametrize("n", [1, 2])
+def test_every_divergence_raises_in_the_call_in_which_it_happens(n):
+    """Under a 1e7 N tip force the chain blows up inside the first step, while MuJoCo flags
+    the state only a step or two later: 10 of 10 calls of step(n) raise, each leaves the
+    straight robot with its commands (never the folded state), and reading it works."""
+    spec = preset("soft_helical")
+    r = VirtualRobot(spec)
+    r.actuate(tensions=[25.0] * 4)
+    r.settle()
+    r.apply_load(force=(1e7, 0, 0), disk=len(spec.disks), name="huge")
+    raised = 0
+    for _ in range(10):
+        with pytest.raises(SimulationDiverged, match=r"diverged.*rad in one 1 ms step"):
+            r.step(n)
+        raised += 1
+        assert np.isclose(r.tip_pose()[2, 3], spec.length, rtol=1e-9)  # straight, not folded
+        assert np.all(np.isfinite(r.read(noise=False).channels))
+        assert np.allclose(r.tensions()["tendon1"], 25.0)  # the commands survive the reset
+    assert raised == 10
+
+
+def test_legitimate_fast_motion_is_not_called_a_divergence():
+    """Full-range tension jumps every 0.1 s on the soft segment: the fastest legitimate
+    motion stays far below the per-step rotation bound."""
+    from models.robot import MAX_STEP_ROTATION
+
+    spec = preset("soft_helical")
+    r = VirtualRobot(spec)
+    rng = np.random.default_rng(0)
+    fastest = 0.0
+    for _ in range(5):
+        r.actuate(tensions=rng.uniform(25, spec.actuation.max_tension, 4))
+        for _ in range(100):
+            r.step(1)
+            fastest = max(fastest, np.abs(r.data.qvel).max() * r.model.opt.timestep)
+    assert 0 < fastest < MAX_STEP_ROTATION / 10
 
 
 def test_settle_failure_restores_state_and_raises():
