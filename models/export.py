@@ -61,13 +61,36 @@ def _fmt(x: float) -> str:
     return f"{x:.4g}"
 
 
+def _user_derivation(spec: RobotSpec, source: str) -> str:
+    """What a user's robot is, in words, from its spec (its own description first)."""
+    roles = [ln.role for ln in spec.lines]
+    act = spec.actuation
+    drive = (
+        f"{len(act.capstans)} capstan(s) in displacement control"
+        if act.mode == "capstan"
+        else f"{roles.count('tendon')} tendon(s) in tension control (up to "
+        f"{_fmt(act.max_tension)} N)"
+    )
+    parts = [spec.description.strip()] if spec.description.strip() else []
+    parts.append(
+        f"A segment of L = {_fmt(spec.length)} m with {len(spec.disks)} disks on a "
+        f"{_fmt(spec.rod.diameter * 1e3)} mm rod (E = {_fmt(spec.rod.youngs_modulus)} Pa), "
+        f"{roles.count('string')} string encoder(s) and {drive}, as given in `{source}`. "
+        "Every value below is computed from that file with the formula beside it; the backbone "
+        "between disks is cut into rigid elements joined by springs of beam theory's stiffness."
+    )
+    return "\n\n".join(parts)
+
+
 def readme(name: str, spec: RobotSpec, source: str | None = None) -> str:
     """The folder's README: the derivation (the preset's docstring, or for a user's robot its
     description) and a computed table.  ``source``: the robot file it was exported from."""
     if source is None:
         doc = inspect.getdoc(PRESETS[name]) or ""
+        given = ("paper", "paper / handbook", "assumed")
     else:
-        doc = spec.description or "(the robot file gives no description)"
+        doc = _user_derivation(spec, source)
+        given = ("robot file",) * 3
     model, _ = build_model(spec)
     rod = spec.rod
     h = np.diff(spec.element_boundaries())
@@ -83,11 +106,11 @@ def readme(name: str, spec: RobotSpec, source: str | None = None) -> str:
         "planar": "none (hinges about y)",
     }.get(spec.torsion) or span(GJ / h, "N m/rad")
     rows = [
-        ("segment length L", "paper", f"{_fmt(spec.length)} m"),
+        ("segment length L", given[0], f"{_fmt(spec.length)} m"),
         ("disks", f"{n} at s_k = k L / {n}", f"{disks} m"),
         (
             "rod diameter, E, nu, rho",
-            "paper / handbook",
+            given[1],
             f"{_fmt(rod.diameter)} m, {_fmt(rod.youngs_modulus)} Pa, {_fmt(rod.poisson)}, "
             f"{_fmt(rod.density)} kg/m^3",
         ),
@@ -125,7 +148,7 @@ def readme(name: str, spec: RobotSpec, source: str | None = None) -> str:
         ),
         (
             "encoder noise, bias",
-            "assumed",
+            given[2],
             f"{_fmt(enc.noise * 1e6)} um, {_fmt(enc.bias * 1e6)} um",
         ),
         ("characteristic length c_l", "Section III", f"{_fmt(spec.char_length)} m"),

@@ -81,7 +81,11 @@ def test_export_a_users_robot(tmp_path, capsys):
         "scene.xml",
     ]
     m = mujoco.MjModel.from_xml_path(str(folder / "scene.xml"))
-    assert m.nbody > 2 and "mine.toml" in (folder / "README.md").read_text()
+    text = (folder / "README.md").read_text()
+    assert m.nbody > 2 and "mine.toml" in text
+    # the README speaks of this robot: what it is, and its values credited to its file
+    assert "no description" not in text and "| paper" not in text and "assumed" not in text
+    assert "A segment of L = " in text and "| robot file |" in text
     assert main(["export-models", "--robot", str(f), "--check"]) == 0
     (folder / "robot.xml").write_text("<mujoco/>")
     assert main(["export-models", "--robot", str(f), "--check"]) == 1

@@ -76,6 +76,7 @@ def run(args: argparse.Namespace) -> int:
         doc = {
             "env": args.env,
             "episodes": args.episodes,
+            "seed": args.seed,
             "study": study(args.env, args.episodes, args.seed, progress),
         }
         emit(doc, control_text(doc), args.json)

@@ -85,6 +85,7 @@ def control_text(doc: dict) -> str:
         rows = [
             (
                 r["policy"],
+                r["episodes"],
                 r["disturbance_N"],
                 "spec (10 um)" if r["noise_m"] is None else f"{1e6 * r['noise_m']:g} um",
                 f"{100 * r['success_rate']:.0f} %",
@@ -95,9 +96,20 @@ def control_text(doc: dict) -> str:
             for r in doc["study"]
         ]
         return format_table(
-            ["policy", "disturbance (N)", "noise", "success", "final mm", "final max", "mean mm"],
+            [
+                "policy",
+                "episodes",
+                "disturbance (N)",
+                "noise",
+                "success",
+                "final mm",
+                "final max",
+                "mean mm",
+            ],
             rows,
-            title=f"control study on {doc['env']}, {doc['episodes']} seeded episodes per row",
+            title=f"control study on {doc['env']}: seeds {doc.get('seed', 0)} to "
+            f"{doc.get('seed', 0) + doc['episodes'] - 1} in every row "
+            f"(stringsense control --table --episodes {doc['episodes']})",
         )
     r = doc
     lines = [
