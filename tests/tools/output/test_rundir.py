@@ -210,7 +210,7 @@ def test_stale_cleanup_spares_a_live_writer(tmp_path):
 
 def test_a_users_robot_file_is_named_and_hashed(tmp_path, capsys):
     robot = tmp_path / "r.toml"
-    robot.write_text((Path(__file__).resolve().parents[2] / "models/planar/robot.toml").read_text())
+    robot.write_text((Path(__file__).resolve().parents[3] / "models/planar/robot.toml").read_text())
     sc = tmp_path / "s.toml"
     sc.write_text('robot = "r.toml"\n[[steps]]\ntensions = [5]\n')
     capsys.readouterr()

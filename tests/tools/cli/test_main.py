@@ -78,7 +78,7 @@ def test_readme_examples_run(tmp_path, monkeypatch):
     import pathlib
     import re
 
-    text = (pathlib.Path(__file__).resolve().parents[2] / "README.md").read_text()
+    text = (pathlib.Path(__file__).resolve().parents[3] / "README.md").read_text()
     blocks = re.findall(r"```python\n(.*?)```", text, re.S)
     toml = re.findall(r"```toml\n(.*?)```", text, re.S)
     assert len(blocks) == 4 and len(toml) == 3

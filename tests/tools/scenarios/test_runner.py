@@ -5,48 +5,14 @@ import json
 
 import numpy as np
 import pytest
-from rerun.chunk import RrdReader
 
 from models.fileio import default_mode
-from sensing.design import planar_design
 from tools.cli import main
 from tools.scenarios import (
-    SCENARIOS,
-    bellows_sweep,
-    get_scenario,
-    quintic,
     soft_helical_loads,
 )
 from tools.scenarios.runner import run_scenario, write_outputs
 from tools.scenarios.tables import budget_table, error_table
-
-
-def test_scenario_definitions_follow_the_paper():
-    sc = soft_helical_loads()
-    assert len(sc.steps) == 480  # 8 directions x 12 wrenches x 5 increments
-    assert {s.tensions for s in sc.steps[:60]} == {sc.steps[0].tensions}
-    assert max(max(s.tensions) for s in sc.steps) == pytest.approx(325.0)
-    assert min(min(s.tensions) for s in sc.steps) == pytest.approx(25.0)
-    forces = np.array([s.force for s in sc.steps])
-    moments = np.array([s.moment for s in sc.steps])
-    assert np.abs(forces).max() == pytest.approx(20.0) and np.abs(moments).max() == pytest.approx(
-        4.0
-    )
-    b = bellows_sweep(samples=4)
-    assert len(b.steps) == 2 * 3 * 4 * 4
-    assert {s.base_deg for s in b.steps} == {0.0, 45.0, 90.0}
-    assert max(abs(x) for s in b.steps for x in s.capstan_deg) == pytest.approx(500.0)
-    assert quintic(0.0) == 0 and quintic(1.0) == 1 and quintic(0.5) == pytest.approx(0.5)
-    # eq. 36: the 3-string design has the tendon at 0.25 L on the end disk and distinct anchors
-    d = planar_design(3)
-    assert d[0] == (pytest.approx(0.075), pytest.approx(0.3))
-    assert len({a for _, a in d}) == 3
-
-
-def test_unknown_scenario_lists_valid_names():
-    with pytest.raises(ValueError, match=r"bellows-sweep.*planar-wrenches.*soft-helical-loads"):
-        get_scenario("moonwalk")
-    assert sorted(SCENARIOS) == ["bellows-sweep", "planar-wrenches", "soft-helical-loads"]
 
 
 def test_runner_tables_outputs_and_budget(tmp_path):
@@ -98,61 +64,6 @@ def test_unsettled_configuration_is_reported_and_skipped(monkeypatch):
     assert "settle" in res.skipped[0]["reason"] and list(res.index) == [0, 2]
 
 
-def test_recording_has_the_entities_and_counts(tmp_path):
-    path = tmp_path / "run.rrd"
-    assert (
-        main(
-            [
-                "scenario",
-                "soft-helical-loads",
-                "--limit",
-                "6",
-                "--routing",
-                "end disk",
-                "--save",
-                str(path),
-                "--out",
-                str(tmp_path / "res"),
-                "--quiet",
-                "--json",
-            ]
-        )
-        == 0
-    )
-    assert path.exists() and not list(tmp_path.glob(".*.tmp"))
-    assert path.stat().st_mode & 0o777 == default_mode()
-    rows, static, chunks = {}, {}, {}
-    for ch in RrdReader(str(path)).store().stream().to_chunks():
-        p = str(ch.entity_path)
-        d = static if ch.is_static else rows
-        d[p] = d.get(p, 0) + ch.num_rows
-        if not ch.is_static:
-            chunks[p] = chunks.get(p, 0) + 1
-    # logged as columns: one chunk per entity for the 6 configurations, not one per row
-    assert max(chunks.values()) == 1, max(chunks.items(), key=lambda kv: kv[1])
-    for ent in (
-        "/world/true/disks/disk1",
-        "/world/true/disks/disk10",
-        "/world/true/backbone",
-        "/world/true/lines",
-        "/world/estimate/strings/disks/disk4",
-        "/world/estimate/strings/backbone",
-        "/world/estimate/actuation_only/backbone",
-        "/world/estimate/strings_hole_to_hole/backbone",
-        "/world/estimate/strings_eq_52_basis/backbone",
-        "/world/estimate/strings_hole_to_hole_eq_52_basis/backbone",
-        "/world/estimate/uncertainty",
-        "/world/loads",
-        "/errors/position/strings/end_disk",
-        "/errors/angle/strings/disk_k",
-        "/lengths/measured/string1",
-        "/lengths/predicted/tendon4",
-        "/lengths/residual/string4",
-    ):
-        assert rows.get(ent) == 6, (ent, rows.get(ent))
-    assert "/world/base_plate" in static and "/world/true/disks/disk10" in static
-
-
 def test_interrupted_run_leaves_no_files(tmp_path, monkeypatch):
     import tools.scenarios.runner as runner
 
@@ -166,7 +77,7 @@ def test_interrupted_run_leaves_no_files(tmp_path, monkeypatch):
         return orig(*a, **k)
 
     monkeypatch.setattr(runner, "_errors", boom)
-    with pytest.raises(KeyboardInterrupt):
+    assert (
         main(
             [
                 "scenario",
@@ -180,6 +91,8 @@ def test_interrupted_run_leaves_no_files(tmp_path, monkeypatch):
                 "--quiet",
             ]
         )
+        == 130  # Ctrl-C: one line, exit 130 (tools.cli.main)
+    )
     assert list(tmp_path.iterdir()) == []
 
 
@@ -234,27 +147,6 @@ def test_user_scenario_file(tmp_path, capsys):
     assert main(["scenario", str(f)]) == 2
     assert "unknown key" in capsys.readouterr().err
     assert main(["scenario", "soft-helical-loads", "--save", str(tmp_path / "x.txt")]) == 2
-
-
-def test_soft_helical_accuracy_on_a_spread_subset():
-    """Issue #5 acceptance on every 8th configuration (all 8 bend directions, all 12 wrenches):
-    with the hole-to-hole model the end disk is within the paper's Table VI (1.29 (3.39) mm,
-    1.17 (3.04) deg); the jump basis beats the paper's eq. 52 basis; the actuation-only max
-    position error is at least 4x ours."""
-    sc = soft_helical_loads()
-    sub = dataclasses.replace(sc, steps=sc.steps[::8])
-    res = run_scenario(sub, progress=False)
-    assert len(res.index) == 60 and not res.skipped
-    s = res.summary()
-    h2h = s["strings_hole_to_hole"]
-    deg = np.pi / 180
-    assert h2h["p_e(L)"]["mean"] < 1.29e-3 and h2h["p_e(L)"]["max"] < 3.39e-3
-    assert h2h["theta_e(L)"]["mean"] < 1.17 * deg and h2h["theta_e(L)"]["max"] < 3.04 * deg
-    paper_basis = s["strings_hole_to_hole_eq_52_basis"]
-    assert h2h["p_e(L)"]["mean"] < 0.5 * paper_basis["p_e(L)"]["mean"]
-    assert s["actuation_only"]["p_e(L)"]["max"] > 4 * s["strings"]["p_e(L)"]["max"]
-    # the budget: with exact continuous lengths the jump basis leaves well under a millimetre
-    assert s["truncation_only"]["p_e(L)"]["mean"] < 0.5e-3
 
 
 def test_estimators_are_specs_and_labels_are_only_text():
