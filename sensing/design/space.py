@@ -1,0 +1,273 @@
+"""Design spaces (Section III, eq. 27): a family of candidate string routings, every design it
+holds for fixed lines and a fixed basis, their numbering and the shared candidate bank.
+
+Every string slot i takes one candidate line (an anchor arc length and a pitch radius of its
+own; a twist rate and helical sense shared by all strings, as the paper's helical strings share
+one to stay parallel).  Designs are scored in independent chunks of design numbers
+(:func:`chunks`), the unit of parallel work.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..basis import ModalBasis
+from ..model import Channel, SensingModel, line_channel
+from ..paths import ConstantPitch, Helical, Path, String
+
+__all__ = ["DesignSpace", "RoutingFamily", "chunks"]
+
+
+@dataclass(frozen=True)
+class RoutingFamily:
+    """Candidate string routings (the design parameters k of eq. 27).
+
+    angles: the polar angle (rad) of each string slot at s = 0 (one entry per string);
+    anchors: candidate anchor arc lengths s_a (m), one tuple for all slots or one per slot;
+    radii: candidate pitch radii (m), one tuple for all slots or one per slot (a negative
+    radius puts the line on the opposite side, as in the planar eq. 38);
+    twist_rates: helix twist rates w (rad/m of arc, eq. 51), shared by all strings; 0 gives a
+    straight constant-pitch line (eq. 41); senses: +1 and/or -1, the helix's handedness (the
+    sign multiplying w); mount: where the encoders sit ("base" or "end", Section V-B).
+    """
+
+    angles: tuple[float, ...]
+    anchors: tuple[float, ...] | tuple[tuple[float, ...], ...]
+    radii: tuple[float, ...] | tuple[tuple[float, ...], ...]
+    twist_rates: tuple[float, ...] = (0.0,)
+    senses: tuple[int, ...] = (1,)
+    mount: str = "base"
+
+    def __post_init__(self) -> None:
+        angles = _reals(self.angles, "angles")
+        object.__setattr__(self, "angles", angles)
+        n = len(angles)
+        if n < 1:
+            raise ValueError("angles: a routing family needs at least one string slot")
+        object.__setattr__(self, "twist_rates", _reals(self.twist_rates, "twist_rates"))
+        for name in ("anchors", "radii"):
+            v = getattr(self, name)
+            per = _per_slot(v, n, name)
+            object.__setattr__(self, name, per)
+            for i, c in enumerate(per):
+                if len(c) == 0:
+                    raise ValueError(f"{name}[{i}]: no candidates (give at least one value)")
+                if not all(math.isfinite(x) for x in c):
+                    raise ValueError(f"{name}[{i}]: candidates must be finite, got {c}")
+        if any(r == 0 for c in self.radii for r in c):
+            raise ValueError("radii: a pitch radius of 0 m carries no shape information")
+        if not self.twist_rates or not self.senses:
+            raise ValueError("twist_rates, senses: give at least one value each")
+        if any(isinstance(s, bool) or s not in (1, -1) for s in self.senses):
+            raise ValueError(f"senses: each must be +1 or -1, got {self.senses}")
+        if self.mount not in ("base", "end"):
+            raise ValueError(f"mount: must be 'base' or 'end', got {self.mount!r}")
+
+    @property
+    def n_slots(self) -> int:
+        return len(self.angles)
+
+    @property
+    def shared(self) -> list[float]:
+        """The shared signed twist rates w * sense (rad/m), in enumeration order."""
+        return [w * s for w in self.twist_rates for s in self.senses]
+
+    def slot_choices(self, i: int) -> list[tuple[int, int]]:
+        """(anchor index, radius index) pairs of slot i, in enumeration order."""
+        return list(itertools.product(range(len(self.anchors[i])), range(len(self.radii[i]))))
+
+    @property
+    def n_designs(self) -> int:
+        return len(self.shared) * math.prod(len(self.slot_choices(i)) for i in range(self.n_slots))
+
+    def path(self, i: int, radius: float, twist: float) -> Path:
+        """The path r(s) of slot i with pitch radius ``radius`` (m) and twist ``twist``."""
+        a = self.angles[i] + (math.pi if radius < 0 else 0.0)
+        if twist == 0.0:
+            return ConstantPitch.polar(abs(radius), a)
+        return Helical(abs(radius), twist, a)
+
+
+def _reals(v, name: str) -> tuple[float, ...]:
+    """A sequence of finite real numbers as floats, else a ValueError naming ``name``."""
+    if isinstance(v, str) or not isinstance(v, Sequence | np.ndarray):
+        raise ValueError(f"{name}: must be a sequence of numbers, got {v!r}")
+    out = []
+    for i, x in enumerate(v):
+        ok = isinstance(x, int | float | np.integer | np.floating) and not isinstance(x, bool)
+        if not (ok and math.isfinite(x)):
+            raise ValueError(f"{name}[{i}]: must be a finite number, got {x!r}")
+        out.append(float(x))
+    return tuple(out)
+
+
+def _per_slot(v, n: int, name: str) -> tuple[tuple[float, ...], ...]:
+    if isinstance(v, str) or not isinstance(v, Sequence | np.ndarray):
+        raise ValueError(f"{name}: must be a sequence of candidates (or one per slot), got {v!r}")
+    v = tuple(v)
+    nested = [isinstance(x, Sequence | np.ndarray) and not isinstance(x, str) for x in v]
+    if v and all(nested):
+        if len(v) != n:
+            raise ValueError(f"{name}: {len(v)} per-slot tuples for {n} string slots")
+        return tuple(_reals_or_nan(c, f"{name}[{i}]") for i, c in enumerate(v))
+    if any(nested):
+        raise ValueError(f"{name}: give numbers, or one tuple per slot, not a mix: {v!r}")
+    return tuple(_reals_or_nan(v, name) for _ in range(n))
+
+
+def _reals_or_nan(v, name: str) -> tuple[float, ...]:
+    """Numbers as floats (non-finite ones kept: the caller names them per slot)."""
+    out = []
+    for i, x in enumerate(v):
+        if isinstance(x, bool) or not isinstance(x, int | float | np.integer | np.floating):
+            raise ValueError(f"{name}[{i}]: must be a number, got {x!r}")
+        out.append(float(x))
+    return tuple(out)
+
+
+class DesignSpace:
+    """Every design of a :class:`RoutingFamily` for fixed lines, channels and basis.
+
+    fixed_lines: lines every design has (tendons), fixed_channels: their measurement channels
+    (indices into fixed_lines; default one per line).  A design's channels are its strings in
+    slot order, then the fixed channels (the order of ``RobotSpec.channels``).
+
+    Designs are numbered g * prod(choices) + a mixed-radix index over the slots' (anchor,
+    radius) choices, g the shared twist index: :meth:`line_index` maps design numbers to the
+    rows of the candidate bank (:meth:`candidate_lines`).
+    """
+
+    def __init__(
+        self,
+        basis: ModalBasis,
+        family: RoutingFamily,
+        fixed_lines: Sequence[String] = (),
+        fixed_channels: Sequence[Channel] | None = None,
+        **model_kwargs,
+    ) -> None:
+        if not isinstance(family, RoutingFamily):
+            raise ValueError(f"family: must be a RoutingFamily, got {type(family).__name__}")
+        if not (hasattr(basis, "length") and hasattr(basis, "m")):
+            raise ValueError(f"basis: must be a ModalBasis, got {type(basis).__name__}")
+        self.basis = basis
+        self.family = family
+        self.length = float(basis.length)
+        self.fixed_lines = tuple(fixed_lines)
+        if fixed_channels is None:
+            fixed_channels = [line_channel(i, ln.name) for i, ln in enumerate(self.fixed_lines)]
+        self.fixed_channels = tuple(fixed_channels)
+        self.model_kwargs = model_kwargs
+        L = self.length
+        for i, anchors in enumerate(family.anchors):
+            for a in anchors:
+                ok = 0 < a <= L * (1 + 1e-12) if family.mount == "base" else 0 <= a < L
+                if not ok:
+                    side = "(0, L]" if family.mount == "base" else "[0, L)"
+                    raise ValueError(
+                        f"anchors[{i}]: {a:g} m is off the segment; a {family.mount}-mounted "
+                        f"string needs s_a in {side} = {L:g} m"
+                    )
+        self._choices = [family.slot_choices(i) for i in range(family.n_slots)]
+        # candidate bank: for each shared twist g, slot i, choice k -> one line
+        self._offset = np.zeros((len(family.shared), family.n_slots), dtype=int)
+        lines = []
+        for g, w in enumerate(family.shared):
+            for i, ch in enumerate(self._choices):
+                self._offset[g, i] = len(lines)
+                for ia, ir in ch:
+                    lines.append(
+                        String(
+                            family.path(i, family.radii[i][ir], w),
+                            family.anchors[i][ia],
+                            mount=family.mount,
+                            name=f"string{i + 1}",
+                        )
+                    )
+        self._candidates = lines
+        self._radix = np.array([len(c) for c in self._choices])
+
+    # -------------------------------------------------------------- numbering
+    @property
+    def n_designs(self) -> int:
+        return self.family.n_designs
+
+    @property
+    def n_slots(self) -> int:
+        return self.family.n_slots
+
+    def candidate_lines(self) -> list[String]:
+        return list(self._candidates)
+
+    def decode(self, designs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Design numbers (D,) -> shared twist index (D,) and per-slot choice index (D, S)."""
+        d = np.asarray(designs)
+        if d.dtype.kind not in "iu" or d.ndim != 1:
+            raise ValueError(
+                f"designs: must be a 1-D array of integer design numbers, got shape {d.shape} "
+                f"dtype {d.dtype}"
+            )
+        d = d.astype(np.int64)
+        if d.size and (d.min() < 0 or d.max() >= self.n_designs):
+            raise ValueError(f"designs: numbers must be in [0, {self.n_designs - 1}]")
+        per = int(np.prod(self._radix))
+        g, rest = np.divmod(d, per)
+        choice = np.zeros((d.size, self.n_slots), dtype=np.int64)
+        for i in range(self.n_slots - 1, -1, -1):
+            rest, choice[:, i] = np.divmod(rest, self._radix[i])
+        return g, choice
+
+    def line_index(self, designs: np.ndarray) -> np.ndarray:
+        """Rows of the candidate bank each design uses: (D,) -> (D, S)."""
+        g, choice = self.decode(designs)
+        return self._offset[g] + choice
+
+    def table(self, designs: np.ndarray | None = None) -> dict[str, np.ndarray]:
+        """Design parameters as columns: twist (rad/m), per slot anchor (m) and radius (m)."""
+        d = np.arange(self.n_designs) if designs is None else np.asarray(designs)
+        g, choice = self.decode(d)
+        out = {"design": d, "twist_rate": np.asarray(self.family.shared)[g]}
+        for i, ch in enumerate(self._choices):
+            ia = np.array([c[0] for c in ch])[choice[:, i]]
+            ir = np.array([c[1] for c in ch])[choice[:, i]]
+            out[f"anchor{i + 1}"] = np.asarray(self.family.anchors[i])[ia]
+            out[f"radius{i + 1}"] = np.asarray(self.family.radii[i])[ir]
+        return out
+
+    def design_strings(self, design: int) -> list[String]:
+        idx = self.line_index(np.array([design]))[0]
+        return [self._candidates[k] for k in idx]
+
+    def model(self, design: int) -> SensingModel:
+        """A SensingModel of one design (the slow path; fixed lines first, strings' channels
+        first as in ``RobotSpec.channels``)."""
+        strings = self.design_strings(design)
+        F = len(self.fixed_lines)
+        chans = [line_channel(F + i, ln.name) for i, ln in enumerate(strings)]
+        chans += list(self.fixed_channels)
+        return SensingModel(
+            self.basis, [*self.fixed_lines, *strings], channels=chans, **self.model_kwargs
+        )
+
+    def bank_model(self) -> SensingModel:
+        """One SensingModel over the fixed lines and every candidate line: candidate channels
+        first (one per line), then the fixed channels."""
+        F = len(self.fixed_lines)
+        chans = [line_channel(F + k) for k in range(len(self._candidates))]
+        chans += list(self.fixed_channels)
+        return SensingModel(
+            self.basis, [*self.fixed_lines, *self._candidates], channels=chans, **self.model_kwargs
+        )
+
+
+def chunks(n: int, size: int) -> list[np.ndarray]:
+    """Design numbers 0..n-1 in consecutive chunks of ``size`` (the unit of parallel work)."""
+    if size < 1:
+        raise ValueError(f"chunk size: must be >= 1, got {size}")
+    if n < 0:
+        raise ValueError(f"n: the number of designs must be >= 0, got {n}")
+    return [np.arange(a, min(a + size, n)) for a in range(0, n, size)]
