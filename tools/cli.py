@@ -23,7 +23,10 @@ COMMANDS: dict[str, tuple[str, str]] = {
         "tools.calibrate",
         "identify routing geometry and encoder offsets from tracked data (or simulate a set)",
     ),
-    "design": ("tools.design", "rank string routings by noise amplification and aliasing (eq. 27)"),
+    "design": (
+        "tools.design.command",
+        "rank string routings by noise amplification and aliasing (eq. 27)",
+    ),
     "export-models": (
         "tools.export_models",
         "write the presets' (or a TOML robot's) MuJoCo folders (models/<preset>)",
