@@ -1,0 +1,212 @@
+"""The ``stringsense design`` command: its tables, files and --apply on the bellows sweep, and
+hostile inputs (issue 10): every bad option or file is refused with a message naming the
+option and what is allowed (exit 2, no traceback), before any work and with nothing written;
+valid neighbours must still pass, so a check that refuses everything fails."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+
+import numpy as np
+import pyarrow.parquet as pq
+import pytest
+
+from models import RobotSpec, preset
+from models.spec import BasisSpec
+from tests.tools.cli_helpers import files_under, refused
+from tools.cli import main
+
+
+def _json(capsys):
+    return json.loads(capsys.readouterr().out)
+
+
+def test_bellows_sweep_cli_tables_files_and_apply(capsys, tmp_path):
+    out = tmp_path / "bell"
+    rc = main(["design", "bellows", "--json", "--no-progress", "--out", str(out), "--apply", "456"])
+    assert rc == 0
+    doc = _json(capsys)
+    assert doc["designs"] == 625 and doc["singular"] == 225
+    ties6 = {tuple(r) for r in _routings(out, doc["best"]["6"]["tied_designs"])}
+    ties3 = {tuple(r) for r in _routings(out, doc["best"]["3"]["tied_designs"])}
+    assert (4, 4, 2, 2) in ties6  # the paper's end-disk routing (and its mirror images)
+    assert (1, 1, 3, 3) in ties3  # the paper's third-disk routing
+    table = pq.read_table(out / "designs.parquet")
+    assert table.num_rows == 625
+    assert int(np.sum(table.column("singular").to_numpy())) == 225
+    csv = (out / "designs.csv").read_text().splitlines()
+    assert len(csv) == 626 and "aleph_g_Jlxi_disk6" in csv[0]
+    assert (out / "sorted_indices.png").stat().st_size > 1000
+    spec = RobotSpec.load(out / "bellows_design456.toml")
+    assert [ln.anchor_disk for ln in spec.lines if ln.role == "string"] == [4, 4, 2, 2]
+
+
+def _routings(out, designs):
+    table = pq.read_table(out / "designs.parquet")
+    cols = [table.column(f"anchor_disk{i}").to_numpy() for i in range(1, 5)]
+    return [tuple(int(c[d]) for c in cols) for d in designs]
+
+
+@pytest.mark.parametrize(
+    "args, match",
+    [
+        (["bellows", "--epsilon", "0"], "epsilon"),
+        (["bellows", "--epsilon", "-1"], "epsilon"),
+        (["bellows", "--target-disk", "7"], "--target-disk: disk 7 is off the segment"),
+        (["bellows", "--target-disk", "0"], "--target-disk"),
+        (["bellows", "--anchor-disks", "6"], "--anchor-disks"),
+        (
+            ["bellows", "--scheduler", "tcp://127.0.0.1:9", "--connect-timeout", "1"],
+            "--scheduler: cannot reach",
+        ),
+        (["bellows", "--workers", "1", "--scheduler", "tcp://x:1"], "--workers, --scheduler"),
+        (["nonsense"], "robot: unknown"),
+        (["bellows", "--epsilon", "1"], "every design is singular"),
+    ],
+)
+def test_bad_input_names_the_option(args, match, capsys):
+    argv = ["design", *args, "--no-progress", "--samples", "4"]
+    if "every design" in match:
+        argv += ["--score", "both"]
+    assert main(argv) == 2
+    assert match in capsys.readouterr().err
+
+
+def test_no_candidates_is_refused(tmp_path, capsys):
+    spec = preset("bellows")
+    # no strings to route; one mode per remaining (capstan) channel so the spec itself is valid
+    spec = spec.replace(
+        lines=tuple(ln for ln in spec.lines if ln.role != "string"),
+        basis=dataclasses.replace(spec.basis, orders=(1, 1, 0)),
+    )
+    path = spec.save(tmp_path / "no_strings.toml")
+    assert main(["design", str(path), "--no-progress"]) == 2
+    assert "no candidates" in capsys.readouterr().err
+
+
+# ----------------------------------------------------------------------------- bad inputs
+SMALL = ["--samples", "4", "--no-progress"]  # bellows, 4 configurations: ~0.3 s a sweep
+
+DESIGN_CASES = [
+    (["--target-disk", "0"], ["--target-disk", "1..6"]),
+    (["--target-disk", "99"], ["--target-disk", "off the segment"]),
+    (["--target-disk", "-1"], ["--target-disk"]),
+    (["--target-disk", "x"], ["--target-disk"]),
+    (["--samples", "0"], ["--samples", ">= 1"]),
+    (["--samples", "-3"], ["--samples"]),
+    (["--samples", "2.5"], ["--samples"]),
+    (["--epsilon", "nan"], ["epsilon", "> 0"]),
+    (["--epsilon", "-1"], ["epsilon"]),
+    (["--epsilon", "inf"], ["epsilon"]),
+    (["--epsilon", "0"], ["epsilon"]),
+    (["--score", "x"], ["--score", "noise"]),
+    (["--top", "0"], ["--top", ">= 1"]),
+    (["--top", "-1"], ["--top"]),
+    (["--basis", "x"], ["--basis", "paper"]),
+    (["--apply", "-1"], ["--apply", "[0, 624]"]),
+    (["--apply", "99999"], ["--apply", "[0, 624]"]),
+    (["--apply", "1.5"], ["--apply"]),
+    (["--anchor-disks", "0"], ["--anchor-disks", "1..5"]),
+    (["--anchor-disks", "99"], ["--anchor-disks"]),
+    (["--anchor-disks", "-1"], ["--anchor-disks"]),
+    (["--radii", "-0.01"], ["--radii", "> 0 m"]),
+    (["--radii", "0"], ["--radii"]),
+    (["--radii", "nan"], ["--radii"]),
+    (["--radii", "inf"], ["radii", "finite"]),
+    (["--radii", "10"], ["admissible configurations"]),
+    (["--twist-rates", "nan"], ["twist_rate", "finite"]),
+    (["--twist-rates", "inf"], ["twist_rate"]),
+    (["--twist-rates", "1e9"], ["singular", "--twist-rates"]),  # every design singular
+    (["--shapes", "0", "--score", "aliasing"], ["--shapes", ">= 1"]),
+    (["--shapes", "-1", "--score", "both"], ["--shapes"]),
+    (["--shapes", "4"], ["--shapes", "--score aliasing"]),  # ignored by the noise score
+    (["--loads", "bellows-sweep"], ["--loads", "--score aliasing"]),
+    (["--loads", "nosuch", "--score", "aliasing"], ["--loads", "nosuch"]),
+    (["--alias-top", "-1"], ["--alias-top", ">= 0"]),
+    (["--seed", "-1"], ["--seed", ">= 0"]),
+    (["--limit", "3"], ["--limit", "--validate"]),  # would be silently ignored
+    (["--validate-configs", "3"], ["--validate-configs", "--validate"]),
+    (["--validate-scenario", "bellows-sweep"], ["--validate-scenario", "--validate"]),
+    (["--validate", "--limit", "0"], ["--limit", ">= 1"]),
+    (["--validate", "--limit", "-1"], ["--limit"]),
+    (["--validate", "--validate-configs", "0"], ["--validate-configs", ">= 1"]),
+    (["--validate", "--validate-configs", "-2"], ["--validate-configs"]),
+    (["--validate", "--validate-scenario", "nosuch"], ["--validate-scenario", "nosuch"]),
+    (["--workers", "0"], ["--workers", ">= 1"]),
+    (["--workers", "-1"], ["--workers"]),
+    (["--workers", "2", "--scheduler", "x:1"], ["--workers", "--scheduler", "not both"]),
+    (["--scheduler", "x:1", "--connect-timeout", "-1"], ["--connect-timeout", "> 0"]),
+    (["--scheduler", "x:1", "--connect-timeout", "nan"], ["--connect-timeout"]),
+    (["--scheduler", "x:1", "--connect-timeout", "0"], ["--connect-timeout"]),
+    (["--scheduler", "tcp://127.0.0.1:9", "--connect-timeout", "0.3"], ["--scheduler", "reach"]),
+    (["--nosuch"], ["unrecognized"]),
+    (["--target-disk", "3", "3"], ["--target-disk", "repeat"]),
+    (["--anchor-disks", "2", "2"], ["--anchor-disks", "repeat"]),
+    (["--radii", "0.01", "0.01"], ["--radii", "repeat"]),
+    (["--twist-rates", "1", "1"], ["--twist-rates", "repeat"]),
+    (["--anchor-disks", "2"], ["singular"]),  # one anchor for every string: all singular
+]
+
+
+@pytest.mark.parametrize("extra,words", DESIGN_CASES, ids=lambda v: " ".join(v)[:40])
+def test_design_refuses(extra, words, tmp_path, capsys):
+    out = tmp_path / "out"
+    refused(["design", "bellows", *SMALL, "--out", str(out), *extra], capsys, *words)
+    assert files_under(tmp_path) == []
+
+
+def test_design_refuses_robot_files(tmp_path, capsys):
+    out = ["--out", str(tmp_path / "o")]
+    refused(["design", "nosuch", *SMALL, *out], capsys, "robot", "nosuch")
+    refused(["design", str(tmp_path / "none.toml"), *SMALL, *out], capsys, "does not exist")
+    (tmp_path / "afile").write_text("x")
+    refused(["design", str(tmp_path / "afile"), *SMALL, *out], capsys, "robot", ".toml")
+    bad = tmp_path / "bad.toml"
+    bad.write_text("this is = not [ toml")
+    refused(["design", str(bad), *SMALL, *out], capsys, "bad.toml")
+    spec = preset("bellows")
+    rest = [ln for ln in spec.lines if ln.role != "string"]
+    nostr = spec.replace(name="nostr", lines=rest, basis=BasisSpec("chebyshev", (1, 0, 0)))
+    refused(["design", str(nostr.save(tmp_path / "nostr.toml")), *SMALL, *out], capsys, "string")
+    assert not (tmp_path / "o").exists()
+
+
+def test_design_reads_scenario_files_first(tmp_path, capsys):
+    """A missing or broken --loads/--validate-scenario file is named before any sweep."""
+    bad = tmp_path / "bad.toml"
+    bad.write_text("robot = 3\n[[steps]]\nrepeat = -1\n")
+    out = ["--out", str(tmp_path / "o")]
+    for opt, extra in (
+        ("--loads", ["--score", "aliasing"]),
+        ("--validate-scenario", ["--validate"]),
+    ):
+        for f in (tmp_path / "none.toml", bad):
+            refused(["design", "bellows", *SMALL, *out, *extra, opt, str(f)], capsys, opt)
+    assert not (tmp_path / "o").exists()
+
+
+def test_design_out_must_be_a_folder(tmp_path, capsys):
+    f = tmp_path / "afile"
+    f.write_text("x")
+    for out in (f, f / "sub"):
+        refused(["design", "bellows", *SMALL, "--out", str(out)], capsys, "--out", "is a file")
+    assert files_under(tmp_path) == [f] and f.read_text() == "x"
+
+
+def test_design_valid_neighbours(tmp_path, capsys):
+    """One string (fewer than the preset's), --samples 1, --apply at the top of the range and
+    --validate-configs with --validate are accepted: the checks above refuse only bad input."""
+    spec = preset("bellows")
+    strings = [ln for ln in spec.lines if ln.role == "string"]
+    rest = [ln for ln in spec.lines if ln.role != "string"]
+    one = spec.replace(
+        name="onestr", lines=rest + strings[:1], basis=BasisSpec("chebyshev", (1, 1, 0))
+    )
+    f = one.save(tmp_path / "onestr.toml")
+    assert main(["design", str(f), *SMALL, "--out", str(tmp_path / "a"), "--apply", "0"]) == 0
+    assert (tmp_path / "a" / "summary.json").is_file()
+    out = tmp_path / "b"
+    assert main(["design", "bellows", "--samples", "1", "--no-progress", "--out", str(out)]) == 0
+    assert main(["design", "bellows", *SMALL, "--out", str(out), "--apply", "624"]) == 0
+    capsys.readouterr()
