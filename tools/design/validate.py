@@ -8,8 +8,8 @@ import dataclasses
 
 import numpy as np
 
-from tools.estimators import without_comparison
 from tools.output import format_table
+from tools.scenarios.estimators import without_comparison
 
 from .problem import PRESET_DEFAULTS, apply_design, reference_designs
 from .progress import progress_bar
@@ -154,6 +154,6 @@ def agreement(doc: dict, t: int) -> str:
 
 class _ValidateTask:
     def __call__(self, sc):
-        from tools.runner import run_scenario
+        from tools.scenarios.runner import run_scenario
 
         return run_scenario(sc, progress=False)

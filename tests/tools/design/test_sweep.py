@@ -12,9 +12,9 @@ import numpy as np
 from models import preset
 from tools.design import build_problem, pick_steps, reference_designs, run_sweep
 from tools.distributed import executor, run_scenario_chunks
-from tools.estimators import without_comparison
-from tools.runner import run_scenario
 from tools.scenarios import get_scenario
+from tools.scenarios.estimators import without_comparison
+from tools.scenarios.runner import run_scenario
 
 
 def test_aliasing_score_equals_the_runners_truncation_only_error():

@@ -4,9 +4,9 @@ import numpy as np
 
 
 def test_bench_design_quick_reports_both_rates():
-    from tools.bench import SUITES
+    from tools.bench import get_suite
 
-    fn, text = SUITES["design"].fn, SUITES["design"].text
+    fn, text = get_suite("design").fn, get_suite("design").text
     doc = fn(repeats=1, quick=True)
     assert any("SensingModel per design" in g.name for g in doc["goals"])
     assert doc["designs"] == 20000 and doc["configurations"] == 32
