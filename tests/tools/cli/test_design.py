@@ -210,3 +210,21 @@ def test_design_valid_neighbours(tmp_path, capsys):
     assert main(["design", "bellows", "--samples", "1", "--no-progress", "--out", str(out)]) == 0
     assert main(["design", "bellows", *SMALL, "--out", str(out), "--apply", "624"]) == 0
     capsys.readouterr()
+
+
+def test_library_messages_are_given_in_option_words():
+    from tools.cli.design import in_option_words
+
+    got = in_option_words(ValueError("targets: disk 9 is off the segment (disks 1..6)"))
+    assert str(got) == "--target-disk: disk 9 is off the segment (disks 1..6)"
+    assert str(in_option_words(ValueError("scenario: x"))) == "--validate-scenario: x"
+    for msg in ("radii[0]: candidates must be finite", "no colon here", "robot: unknown 'x'"):
+        e = ValueError(msg)
+        assert in_option_words(e) is e
+
+
+def test_validate_without_a_matching_scenario_names_the_option(tmp_path, capsys):
+    out = tmp_path / "o"
+    argv = ["design", "planar", "--samples", "4", "--no-progress", "--validate"]
+    refused([*argv, "--out", str(out)], capsys, "--validate-scenario", "no matching scenario")
+    assert files_under(tmp_path) == []
