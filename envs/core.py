@@ -56,10 +56,12 @@ class EnvOptions:
         if self.noise is not None and not (
             _is_number(self.noise) and math.isfinite(self.noise) and self.noise >= 0
         ):
-            raise ValueError(
-                f"noise: must be None (the spec's) or >= 0 m, got "
-                f"{format_quantity(self.noise, 'length')}"
+            got = (
+                format_quantity(self.noise, "length")
+                if _is_number(self.noise)
+                else repr(self.noise)
             )
+            raise ValueError(f"noise: must be None (the spec's) or >= 0 m, got {got}")
         if not (
             _is_number(self.disturbance)
             and math.isfinite(self.disturbance)
