@@ -1,0 +1,244 @@
+"""``stringsense calibrate``: identify a robot's routing geometry and encoder offsets from data
+(``ROBOT DATA.csv --out CALIBRATED.toml``), or write a simulated data set (``--simulate PRESET
+--perturb FILE.toml --configs N --out DATA.csv``).
+
+The command: its arguments, the calls into the library and what it prints.  The data file is
+:mod:`tools.calibration.data`, the simulated data :mod:`tools.calibration.simulate`, the fit
+:mod:`sensing.calibration` (through :mod:`tools.calibration.fit`), the reports and files
+:mod:`tools.calibration.report`; the perturbation file is :class:`models.perturbation.Mismatch`.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+from pathlib import Path
+
+from models.fileio import atomic_write, check_target
+from models.presets import PRESETS, preset
+from models.spec import RobotSpec
+from models.units import parse_quantity
+from sensing.calibration import CalibrationFailed, CalibrationRefused, CalibrationStatus
+from sensing.geometry import DEFAULT_KINDS
+from tools.calibration.data import data_csv, read_data
+from tools.calibration.fit import calibrate
+from tools.calibration.report import (
+    identifiability_text,
+    result_doc,
+    result_text,
+    sidecar_path,
+    write_calibration,
+)
+from tools.calibration.simulate import CannotSimulate, simulate
+from tools.mismatch import Mismatch
+from tools.output import emit, format_table
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("robot", nargs="?", help="ROBOT.toml (a RobotSpec file) or a preset name")
+    p.add_argument("data", nargs="?", type=Path, help="DATA.csv (see the module help)")
+    p.add_argument("--out", type=Path, default=None, help="CALIBRATED.toml (or DATA.csv)")
+    p.add_argument(
+        "--params",
+        default=",".join(DEFAULT_KINDS),
+        help="comma-separated kinds (radius, phase, rx, ry, anchor, bias, scale), names "
+        "(string1.phase), patterns (tendon*.rx) or 'default' (%(default)s, the default); "
+        "-ENTRY leaves out what ENTRY matches, e.g. 'default,-tendon3.ry,-string*.phase' "
+        "(only exclusions: from the default; write --params=-ENTRY)",
+    )
+    p.add_argument("--position-only", action="store_true", help="the tracker gives no rotation")
+    p.add_argument(
+        "--routing",
+        choices=("discrete", "continuous"),
+        default="discrete",
+        help="length model of the fit (discrete: hole to hole)",
+    )
+    p.add_argument("--tracker-sigma", default="0.1 mm", help="tracker position std")
+    p.add_argument("--tracker-angle-sigma", default="0.1 deg", help="tracker rotation std")
+    p.add_argument(
+        "--channel-sigma", default=None, help="encoder std (default: from the robot's encoder)"
+    )
+    p.add_argument(
+        "--simulate", default=None, help=f"write a data set from a preset {sorted(PRESETS)}"
+    )
+    p.add_argument(
+        "--perturb",
+        default=None,
+        help="with --simulate: mismatch TOML or 'default' (see models/perturbation.py); "
+        "without it the data come from the nominal geometry (a note says so)",
+    )
+    p.add_argument("--configs", type=int, default=None, help="with --simulate: configurations (20)")
+    p.add_argument(
+        "--seed", type=int, default=None, help="with --simulate: load and noise seed (0)"
+    )
+    p.add_argument("--json", action="store_true", help="print one JSON document instead")
+
+
+def _robot(arg: str, field: str = "robot") -> RobotSpec:
+    if arg in PRESETS:
+        return preset(arg)
+    p = Path(arg)
+    if not p.is_file():
+        raise ValueError(f"{field}: {arg!r} is neither a preset {sorted(PRESETS)} nor a file")
+    return RobotSpec.load(p)
+
+
+def _std(flag: str, value: str, dimension: str) -> float:
+    """A standard deviation from the command line: finite and > 0, named by its flag."""
+    v = parse_quantity(flag, value, dimension)
+    if not (math.isfinite(v) and v > 0):
+        raise ValueError(f"{flag}: a standard deviation must be finite and > 0, got {value!r}")
+    return v
+
+
+def _leave_out(params: list[str] | None, undetermined: list[str]) -> str:
+    """The --params value that fits what ``params`` did minus ``undetermined``."""
+    keep = [e.strip() for e in (params or []) if e.strip()]
+    if not keep or keep[0].startswith("-"):  # argparse reads "--params -x" as a flag
+        keep.insert(0, "default")
+    return "'" + ",".join(keep + [f"-{n}" for n in undetermined]) + "'"
+
+
+def _refusal_text(exc: CalibrationRefused, params: list[str]) -> str:
+    """The refusal in the command's words: the --params value that leaves out what the data
+    cannot determine (and, after a fit, the identifiability report)."""
+    und = exc.undetermined
+    text = (
+        "calibrate: the data cannot determine " + ", ".join(und) + "; leave them out with "
+        f"--params {_leave_out(params, und)}, or add configurations that move them"
+    )
+    if exc.result.status is CalibrationStatus.UNDETERMINED:
+        text += ".\n" + identifiability_text(exc.result)
+    return text
+
+
+def _run_simulate(args) -> int:
+    ignored = [
+        flag
+        for flag, on in (
+            ("ROBOT", args.robot is not None),
+            ("DATA", args.data is not None),
+            ("--params", args.params != ",".join(DEFAULT_KINDS)),
+            ("--routing", args.routing != "discrete"),
+            ("--channel-sigma", args.channel_sigma is not None),
+        )
+        if on
+    ]
+    if ignored:
+        raise ValueError(f"--simulate: writes a data set and takes no {ignored}")
+    args.configs = 20 if args.configs is None else args.configs
+    args.seed = 0 if args.seed is None else args.seed
+    if args.out is None:
+        raise ValueError("--out: required: where to write the simulated data set (.csv)")
+    if args.out.suffix != ".csv":
+        raise ValueError(f"--out: --simulate writes a .csv data set, got {args.out}")
+    if args.configs < 1:
+        raise ValueError(f"--configs: must be >= 1, got {args.configs}")
+    if args.seed < 0:
+        raise ValueError(f"--seed: must be an integer >= 0, got {args.seed}")
+    check_target(args.out, "--out")
+    sigma_p = _std("--tracker-sigma", args.tracker_sigma, "length")
+    sigma_a = _std("--tracker-angle-sigma", args.tracker_angle_sigma, "angle")
+    spec = _robot(args.simulate, "--simulate")
+    mm = Mismatch.load(args.perturb, "--perturb") if args.perturb else Mismatch()
+    offsets = mm.offsets(spec, check=True)
+    try:
+        data, _ = simulate(
+            spec,
+            offsets,
+            args.configs,
+            seed=args.seed,
+            tracker_sigma=sigma_p,
+            tracker_angle_sigma=sigma_a,
+            progress=not args.json,
+        )
+    except CannotSimulate as exc:
+        raise ValueError(f"--simulate: {exc}") from None
+    if args.position_only:
+        data.Q = None
+    try:
+        atomic_write(args.out, data_csv(data))
+    except OSError as exc:
+        raise ValueError(f"--out: cannot write {args.out}: {exc.strerror or exc}") from None
+    true = {n: v for n, v in offsets.items() if v}
+    doc = {"out": str(args.out), "configurations": data.n_configs, "true_offsets": true}
+    text = f"wrote {args.out}: {data.n_configs} configurations of {spec.name}\n"
+    if true:
+        text += format_table(["true offset", "value"], [[n, f"{v:+.4g}"] for n, v in true.items()])
+    else:  # a data set of the nominal geometry: calibration should find nothing to correct
+        note = (
+            "note: no perturbation (no --perturb, or one with all offsets 0): the data come "
+            "from the nominal geometry"
+        )
+        doc["note"] = note
+        text += note
+    emit(doc, text, args.json)
+    return 0
+
+
+def run(args: argparse.Namespace) -> int:
+    if args.simulate is not None:
+        return _run_simulate(args)
+    only_sim = [
+        flag
+        for flag, v in (
+            ("--perturb", args.perturb),
+            ("--configs", args.configs),
+            ("--seed", args.seed),
+        )
+        if v is not None
+    ]
+    if only_sim:
+        raise ValueError(f"{', '.join(only_sim)}: only with --simulate (the fit takes data)")
+    if args.robot is None or args.data is None:
+        raise ValueError(
+            "calibrate: give ROBOT.toml DATA.csv --out CALIBRATED.toml (or --simulate)"
+        )
+    if args.out is None:
+        raise ValueError("--out: required: where to write the calibrated robot (.toml)")
+    if args.out.suffix != ".toml":
+        raise ValueError(f"--out: the calibrated robot is a .toml file, got {args.out}")
+    side = sidecar_path(args.out)
+    check_target(args.out, "--out")  # before the fit: a failing write must not waste it
+    check_target(side, "--out (its .calibration.toml sidecar)")
+    sigma_p = _std("--tracker-sigma", args.tracker_sigma, "length")
+    sigma_a = _std("--tracker-angle-sigma", args.tracker_angle_sigma, "angle")
+    sy = None
+    if args.channel_sigma is not None:
+        sy = _std("--channel-sigma", args.channel_sigma, "length")
+    spec = _robot(args.robot)
+    names = [ch.name for ch in spec.channels()]
+    data = read_data(args.data, names, args.position_only)
+    if args.position_only:
+        data.Q = None
+    params = [s for s in args.params.split(",") if s.strip()]
+    if not params:
+        raise ValueError(f"--params: selects nothing ({args.params!r}); give kinds or names")
+    try:
+        res = calibrate(
+            spec,
+            data,
+            params=params,
+            routing=args.routing,
+            sigma_channels=sy,
+            sigma_position=sigma_p,
+            sigma_angle=sigma_a,
+        )
+    except CalibrationRefused as exc:
+        text = _refusal_text(exc, params)
+        if not args.json:
+            raise ValueError(text) from None
+        # a refusal is a result with --json: one document on stdout (argument errors above
+        # stay plain text on stderr)
+        emit({"error": text, "undetermined": exc.undetermined}, "", True)
+        return 2
+    except CalibrationFailed as exc:
+        raise RuntimeError(f"calibrate: {exc}") from None
+    try:
+        write_calibration(args.out, spec, res)
+    except OSError as exc:
+        raise ValueError(f"--out: cannot write {args.out}: {exc.strerror or exc}") from None
+    doc = result_doc(res)
+    doc["files"] = [str(args.out), str(side)]
+    emit(doc, result_text(res) + f"\n\nwrote {args.out}, {side}", args.json)
+    return 0
