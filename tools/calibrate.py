@@ -7,9 +7,9 @@ from __future__ import annotations
 import numpy as np
 
 from models.presets import preset
-from models.spec import RobotSpec
 from sensing.calibration import CalibrationRefused, CalibrationResult, resolve_params
 from tools.calibration.data import CalibrationData, data_csv, read_data
+from tools.calibration.evaluate import tip_errors
 from tools.calibration.fit import calibrate
 from tools.calibration.report import load_calibration
 from tools.calibration.simulate import simulate
@@ -27,31 +27,8 @@ __all__ = [
     "read_data",
     "resolve_params",
     "simulate",
+    "tip_errors",
 ]
-
-
-# ----------------------------------------------------------------------------- evaluation
-def tip_errors(
-    spec: RobotSpec,
-    offsets: dict[str, float],
-    data: CalibrationData,
-    truth: list[np.ndarray],
-    routing: str,
-) -> np.ndarray:
-    """End-disk position error (N,) m of the estimator whose geometry carries ``offsets``
-    (from the nominal ``spec``), on readings ``data.Y`` against the true poses."""
-    from .mismatch import mismatched_estimator
-
-    layout, g = mismatched_estimator(spec, offsets, routing)
-    model = layout.model(g)
-    Y = layout.correct(data.Y, g)
-    out, c = [], None
-    for y, T in zip(Y, truth, strict=True):
-        r = model.solve(y, c0=c)
-        c = r.c if r.converged else None
-        p = model.frames(r.c, np.array([model.length]))[0, :3, 3]
-        out.append(np.linalg.norm(p - T[:3, 3]))
-    return np.array(out)
 
 
 # ----------------------------------------------------------------------------- benchmark

@@ -1,0 +1,38 @@
+"""Calibration data sets shared by the tests of tools.calibration and of the calibrate command
+(simulated once per session: each costs a few seconds of MuJoCo settling)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from models import preset
+from models.perturbation import Mismatch
+from tests.tools.calibration.acceptance import ACCEPTANCE
+from tools.calibration.data import CalibrationData, data_csv
+from tools.calibration.simulate import simulate
+
+
+@pytest.fixture(scope="session")
+def calib_data() -> CalibrationData:
+    """20 configurations of soft_helical with the acceptance perturbation (seed 3)."""
+    spec = preset("soft_helical")
+    data, _ = simulate(spec, Mismatch.from_toml(ACCEPTANCE).offsets(spec), 20, seed=3)
+    return data
+
+
+@pytest.fixture(scope="session")
+def eval_data():
+    """16 other configurations of the same robot, with their true end-disk poses."""
+    spec = preset("soft_helical")
+    return simulate(spec, Mismatch.from_toml(ACCEPTANCE).offsets(spec), 16, seed=1000)
+
+
+@pytest.fixture(scope="session")
+def planar_csv(tmp_path_factory) -> Path:
+    """A small valid calibration data set of the planar preset (6 settled configurations)."""
+    data, _ = simulate(preset("planar"), {}, 6, seed=0)
+    p = tmp_path_factory.mktemp("cal") / "data.csv"
+    p.write_text(data_csv(data))
+    return p
