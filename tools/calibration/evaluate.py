@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from models.perturbation import mismatched_estimator
 from models.spec import RobotSpec
 
 from .data import CalibrationData
@@ -21,8 +22,6 @@ def tip_errors(
 ) -> np.ndarray:
     """End-disk position error (N,) m of the estimator whose geometry carries ``offsets``
     (from the nominal ``spec``), on readings ``data.Y`` against the true poses."""
-    from tools.mismatch import mismatched_estimator
-
     layout, g = mismatched_estimator(spec, offsets, routing)
     model = layout.model(g)
     Y = layout.correct(data.Y, g)

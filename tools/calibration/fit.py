@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import math
 
+from models.perturbation import layout_for
 from models.spec import RobotSpec
 from sensing.calibration import (
     CalibrationFailed,
@@ -13,7 +14,6 @@ from sensing.calibration import (
     CalibrationResult,
     fit_geometry,
 )
-from tools.mismatch import layout_for
 
 from .data import CalibrationData
 

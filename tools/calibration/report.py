@@ -8,9 +8,9 @@ import math
 from pathlib import Path
 
 from models.fileio import atomic_write
+from models.perturbation import perturbed_spec
 from models.spec import RobotSpec
 from sensing.calibration import WEAK_TOL, CalibrationResult
-from tools.mismatch import perturbed_spec
 from tools.output import format_table
 
 __all__ = [

@@ -11,10 +11,10 @@ import sys
 import numpy as np
 from scipy.spatial.transform import Rotation
 
+from models.perturbation import channel_encoder, perturbed_spec
 from models.robot import VirtualRobot
 from models.spec import RobotSpec
 from models.steps import Step, StepRunner
-from tools.mismatch import channel_encoder, perturbed_spec
 
 from .data import CalibrationData
 

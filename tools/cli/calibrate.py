@@ -15,6 +15,7 @@ import math
 from pathlib import Path
 
 from models.fileio import atomic_write, check_target
+from models.perturbation import Mismatch
 from models.presets import PRESETS, preset
 from models.spec import RobotSpec
 from models.units import parse_quantity
@@ -30,7 +31,6 @@ from tools.calibration.report import (
     write_calibration,
 )
 from tools.calibration.simulate import CannotSimulate, simulate
-from tools.mismatch import Mismatch
 from tools.output import emit, format_table
 
 

@@ -44,4 +44,3 @@ def test_random_loads_respect_the_tension_limit():
     assert T.min() >= 25.0 and T.max() <= spec.actuation.max_tension
     assert max(np.linalg.norm(ld["force"]) for ld in loads) <= 10.0
     assert loads[0]["tensions"].tolist() == random_loads(spec, 1, seed=2)[0]["tensions"].tolist()
-

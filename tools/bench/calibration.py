@@ -1,37 +1,20 @@
-"""Compatibility module for the old home of calibration (``tools.calibrate``): the command is
-:mod:`tools.cli.calibrate`, the fit :mod:`sensing.calibration`, the data, simulated data sets and
-reports :mod:`tools.calibration`.  The benchmark below moves to ``tools/bench/calibration.py``."""
+"""``bench calibration``: the calibration acceptance run (soft_helical perturbed by radius,
+phase and encoder bias; calibrated, exact and nominal end-disk errors on other loads)."""
 
 from __future__ import annotations
 
 import numpy as np
 
+from models.perturbation import Mismatch, layout_for
 from models.presets import preset
-from sensing.calibration import CalibrationRefused, CalibrationResult, resolve_params
-from tools.calibration.data import CalibrationData, data_csv, read_data
+from sensing.calibration import CalibrationRefused
 from tools.calibration.evaluate import tip_errors
 from tools.calibration.fit import calibrate
-from tools.calibration.report import load_calibration
 from tools.calibration.simulate import simulate
+from tools.output import format_table
 
-from .mismatch import Mismatch, layout_for
-from .output import format_table
+from .framework import Goal, Suite
 
-__all__ = [
-    "CalibrationData",
-    "CalibrationRefused",
-    "CalibrationResult",
-    "calibrate",
-    "data_csv",
-    "load_calibration",
-    "read_data",
-    "resolve_params",
-    "simulate",
-    "tip_errors",
-]
-
-
-# ----------------------------------------------------------------------------- benchmark
 BENCH_PERTURBATION = """
 seed = 1
 radius = { offset = "0.3 mm" }
@@ -94,8 +77,6 @@ def bench_calibration(repeats: int = 1, quick: bool = False, seeds=None) -> dict
                 },
             }
         )
-    from .bench import Goal
-
     done = [r for r in runs if "refused" not in r]
     goals = [Goal("calibrated sets (not refused)", len(done), len(runs), ">=", "", "accuracy")]
     for r in ("continuous", "discrete"):
@@ -157,3 +138,6 @@ def bench_calibration_text(doc: dict) -> str:
 
 def _mmtext(d: dict) -> str:
     return f"{d['mean']:.3g} ({d['max']:.3g})"
+
+
+SUITE = Suite(bench_calibration, bench_calibration_text)
