@@ -36,3 +36,11 @@ def planar_csv(tmp_path_factory) -> Path:
     p = tmp_path_factory.mktemp("cal") / "data.csv"
     p.write_text(data_csv(data))
     return p
+
+
+@pytest.fixture(scope="session")
+def calib_result(calib_data):
+    """The default fit (hole to hole, every default parameter) of ``calib_data``."""
+    from tools.calibration.fit import calibrate
+
+    return calibrate(preset("soft_helical"), calib_data)

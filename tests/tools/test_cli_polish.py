@@ -5,16 +5,12 @@ what the commands accept."""
 from __future__ import annotations
 
 import argparse
-import json
 import re
-import shlex
-from pathlib import Path
 
 import pytest
 
 import envs
 from models.units import UNITS, parse_quantity, quantity_type, units_of
-from tools.calibrate import resolve_params
 from tools.cli import build_parser, main
 from tools.scenarios.mismatch import Mismatch
 
@@ -93,22 +89,6 @@ def test_scenario_wrote_line_gives_outside_recordings_by_their_path(tmp_path, ca
 
 
 # ----------------------------------------------------------------------------- 3, 6: perturb files
-def test_perturb_missing_file_names_perturb(tmp_path, capsys):
-    err = refused(
-        [
-            "calibrate",
-            "--simulate",
-            "soft_helical",
-            "--perturb",
-            str(tmp_path / "nosuch.toml"),
-            "--out",
-            str(tmp_path / "x.csv"),
-        ],
-        capsys,
-        "--perturb: ",
-        "is not a file",
-    )
-    assert "--mismatch" not in err
 
 
 @pytest.mark.parametrize(
@@ -152,110 +132,7 @@ def test_mismatch_in_millimetres_still_passes(tmp_path):
     assert off["string1.radius"] == pytest.approx(3e-4)
 
 
-# ----------------------------------------------------------------------- 4, 5, 11, 12: calibrate
-@pytest.fixture(scope="module")
-def nominal_csv(tmp_path_factory) -> tuple[Path, str]:
-    """A position-only data set of soft_helical without --perturb (20 configurations)."""
-    d = tmp_path_factory.mktemp("polish")
-    csv = d / "nom.csv"
-    code = main(
-        [
-            *("calibrate", "--simulate", "soft_helical", "--configs", "20"),
-            *("--out", str(csv), "--position-only", "--json"),
-        ]
-    )
-    assert code == 0
-    return csv
-
-
-def test_simulate_without_perturb_says_the_data_are_nominal(tmp_path, capsys):
-    out = tmp_path / "d.csv"
-    code, text, _ = run_cli(
-        ["calibrate", "--simulate", "planar", "--configs", "2", "--out", str(out)], capsys
-    )
-    assert code == 0 and out.is_file()
-    assert "note: no perturbation" in text and "nominal geometry" in text
-    code, text, _ = run_cli(
-        ["calibrate", "--simulate", "planar", "--configs", "2", "--out", str(out), "--json"],
-        capsys,
-    )
-    assert "nominal geometry" in json.loads(text)["note"]
-    sim = ["calibrate", "--simulate", "planar", "--configs", "2", "--out", str(out)]
-    code, text, _ = run_cli(
-        [*sim, "--perturb", "default"],
-        capsys,
-    )
-    assert code == 0 and "note: no perturbation" not in text
-    assert "nominal geometry" in help_text("calibrate", capsys)  # --help says so too
-
-
-def test_calibrate_without_out_says_it_is_required(nominal_csv, capsys):
-    refused(
-        ["calibrate", "soft_helical", str(nominal_csv)],
-        capsys,
-        "--out: required: where to write the calibrated robot (.toml)",
-    )
-    refused(
-        ["calibrate", "--simulate", "planar", "--configs", "1"],
-        capsys,
-        "--out: required: where to write the simulated data set (.csv)",
-    )
-
-
-def test_refusal_suggests_an_exclusion_that_works(nominal_csv, tmp_path, capsys):
-    out = tmp_path / "cal.toml"
-    base = ["calibrate", "soft_helical", str(nominal_csv), "--out", str(out), "--position-only"]
-    err = refused(base, capsys, "cannot determine", "leave them out with --params '")
-    assert not out.exists()
-    suggested = re.search(r"--params ('[^']*')", err).group(1)
-    params = shlex.split(suggested)[0]
-    dropped = [e[1:] for e in params.split(",") if e.startswith("-")]
-    assert dropped and all(d in err.split("; leave")[0] for d in dropped)
-    code, text, err2 = run_cli([*base, "--params", params, "--json"], capsys)
-    assert code == 0, err2
-    fitted = set(json.loads(text)["parameters"])
-    assert fitted and not fitted & set(dropped)
-    assert out.is_file()
-
-
-def test_json_refusal_is_one_document_on_stdout(nominal_csv, tmp_path, capsys):
-    out = tmp_path / "cal.toml"
-    argv = ["calibrate", "soft_helical", str(nominal_csv), "--out", str(out)]
-    code, text, err = run_cli([*argv, "--position-only", "--json"], capsys)
-    assert code == 2 and err == ""
-    doc = json.loads(text)
-    assert set(doc) == {"error", "undetermined"}
-    assert doc["undetermined"] and all(n in doc["error"] for n in doc["undetermined"])
-    assert not out.exists()
-    # an argument error stays plain text on stderr
-    code, text, err = run_cli(
-        [*argv, "--json", "--tracker-sigma", "-1 mm", "--position-only"], capsys
-    )
-    assert code == 2 and text == "" and "--tracker-sigma" in err
-
-
-def test_params_exclusions_resolve_against_the_model():
-    from models import preset
-
-    model = preset("soft_helical").sensing_model()
-    default = resolve_params(model, None)
-    assert resolve_params(model, ["default"]) == default
-    assert resolve_params(model, ["radius", "phase", "rx", "ry", "bias"]) == default
-    less = resolve_params(model, ["default", "-string1.radius", "-*.bias"])
-    assert "string1.radius" not in less and not [n for n in less if n.endswith(".bias")]
-    assert set(less) < set(default)
-    assert resolve_params(model, ["-string1.radius"]) == [
-        n for n in default if n != "string1.radius"
-    ]
-    with pytest.raises(ValueError, match="'nosuch' matches no parameter"):
-        resolve_params(model, ["default", "-nosuch"])
-    with pytest.raises(ValueError, match="leaves no parameter"):
-        resolve_params(model, ["bias", "-*.bias"])
-
-
-def test_calibrate_help_documents_the_exclusion_form(capsys):
-    text = help_text("calibrate", capsys)
-    assert "-ENTRY leaves out what ENTRY matches" in text and "'default'" in text
+# 4, 5, 11, 12 (calibrate): tests/tools/cli/test_calibrate.py
 
 
 # ----------------------------------------------------------------------------- 7, 10: units

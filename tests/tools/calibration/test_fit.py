@@ -33,8 +33,8 @@ def _z(res, truth):
     return (res.g - true) / res.std
 
 
-def test_calibration_meets_the_acceptance_on_a_smaller_set(spec, truth, calib_data, eval_data):
-    res = calibrate(spec, calib_data)
+def test_calibration_meets_the_acceptance_on_a_smaller_set(spec, truth, calib_result, eval_data):
+    res = calib_result  # calibrate(spec, calib_data), shared with the report tests
     assert res.converged
     assert res.identifiability["joint_rank"] == res.identifiability["joint_columns"]
     z = _z(res, truth)

@@ -1,0 +1,318 @@
+"""The calibrate command (tools.cli.calibrate): it writes the calibrated robot and its encoder
+offsets, or a simulated data set with the documented columns; every bad argument, file or
+combination is refused with exit code 2 and a message naming the argument (argparse's own
+refusals exit 2 too), no traceback, and nothing is written; a refusal of the fit suggests the
+--params exclusion that works, and with --json it is one document on stdout."""
+
+from __future__ import annotations
+
+import json
+import re
+import shlex
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from models import RobotSpec, preset
+from tests.tools.calibration.acceptance import ACCEPTANCE
+from tests.tools.cli_helpers import files_under, refused
+from tools.calibration.data import CalibrationData, data_csv, read_data
+from tools.cli import main
+
+
+def run_cli(argv: list[str], capsys) -> tuple[int, str, str]:
+    try:
+        code = main(argv)
+    except SystemExit as exc:  # argparse: usage error or --help
+        code = exc.code
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def help_text(command: str, capsys) -> str:
+    code, out, _ = run_cli([command, "--help"], capsys)
+    assert code == 0
+    return " ".join(out.split())  # argparse wraps lines
+
+
+@pytest.fixture(scope="module")
+def spec():
+    return preset("soft_helical")
+
+
+@pytest.fixture(scope="module")
+def truth(spec):
+    from models.perturbation import Mismatch
+
+    return Mismatch.from_toml(ACCEPTANCE).offsets(spec)
+
+
+# ----------------------------------------------------------------------------- results
+def test_cli_refuses_bad_data_and_writes_nothing(tmp_path, spec, calib_data, capsys):
+    few = CalibrationData(calib_data.names, calib_data.Y[:3], calib_data.P[:3], calib_data.Q[:3])
+    d = tmp_path / "few.csv"
+    d.write_text(data_csv(few))
+    out = tmp_path / "cal.toml"
+    assert main(["calibrate", "soft_helical", str(d), "--out", str(out)]) == 2
+    assert "need at least" in capsys.readouterr().err
+    # a robot whose channels do not match the data's
+    d.write_text(data_csv(calib_data))
+    assert main(["calibrate", "planar", str(d), "--out", str(out)]) == 2
+    assert "missing column" in capsys.readouterr().err
+    assert list(tmp_path.iterdir()) == [d]
+
+
+def test_cli_calibrate_writes_the_robot_and_its_encoder_offsets(tmp_path, calib_data, truth):
+    d = tmp_path / "data.csv"
+    d.write_text(data_csv(calib_data))
+    out = tmp_path / "cal.toml"
+    assert main(["calibrate", "soft_helical", str(d), "--out", str(out), "--json"]) == 0
+    cal = RobotSpec.load(out)
+    side = json.loads(json.dumps(_toml(tmp_path / "cal.calibration.toml")))
+    s3 = next(ln for ln in cal.lines if ln.name == "string3").path
+    nominal = next(ln for ln in preset("soft_helical").lines if ln.name == "string3").path
+    p = side["parameters"]["string3.radius"]
+    assert s3.radius - nominal.radius == pytest.approx(p["offset"])
+    assert abs(p["offset"] - truth["string3.radius"]) < 3 * p["std"]
+    assert "tendon1.bias" in side["parameters"]
+
+
+def _toml(path):
+    import tomllib
+
+    return tomllib.loads(path.read_text())
+
+
+def test_cli_simulate_writes_the_documented_columns(tmp_path, spec, capsys):
+    pert = tmp_path / "p.toml"
+    pert.write_text(ACCEPTANCE)
+    out = tmp_path / "d.csv"
+    args = ["calibrate", "--simulate", "soft_helical", "--perturb", str(pert), "--configs", "3"]
+    assert main([*args, "--out", str(tmp_path / "d.txt")]) == 2  # not a .csv: nothing written
+    assert main([*args, "--out", str(out), "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["true_offsets"]["string1.radius"] == pytest.approx(3e-4)
+    header = out.read_text().splitlines()[0].split(",")
+    assert header == [ch.name for ch in spec.channels()] + [
+        "tip_x", "tip_y", "tip_z", "tip_qw", "tip_qx", "tip_qy", "tip_qz",
+    ]  # fmt: skip
+    data = read_data(out, header[:-7], position_only=False)
+    assert data.n_configs == 3
+    assert np.all(np.abs(data.P[:, 2]) > 0.2)  # the tip is about L above the base
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["d.csv", "p.toml"]
+
+
+# ----------------------------------------------------------------------------- bad arguments
+CAL_ARGS = [
+    ([], ["calibrate: give"]),
+    (["planar", "{data}"], ["--out"]),
+    (["planar", "{data}", "--out", "{tmp}/x.json"], ["--out", ".toml"]),
+    (["nosuch", "{data}", "--out", "{tmp}/x.toml"], ["robot", "nosuch"]),
+    (["planar", "{tmp}/missing.csv", "--out", "{tmp}/x.toml"], ["does not exist"]),
+    (["planar", "{data}", "--out", "{tmp}/x.toml", "--params", "nosuch"], ["params", "nosuch"]),
+    (["planar", "{data}", "--out", "{tmp}/x.toml", "--params", ","], ["params"]),
+    (["planar", "{data}", "--out", "{tmp}/x.toml", "--routing", "x"], ["--routing"]),
+    (["planar", "{data}", "--out", "{tmp}/x.toml", "--tracker-sigma", "-1 mm"], ["tracker"]),
+    (["planar", "{data}", "--out", "{tmp}/x.toml", "--tracker-sigma", "0"], ["tracker"]),
+    (["planar", "{data}", "--out", "{tmp}/x.toml", "--tracker-sigma", "abc"], ["tracker"]),
+    (["planar", "{data}", "--out", "{tmp}/x.toml", "--tracker-sigma", "1 deg"], ["tracker"]),
+    (["planar", "{data}", "--out", "{tmp}/x.toml", "--tracker-sigma", "nan mm"], ["tracker"]),
+    (["planar", "{data}", "--out", "{tmp}/x.toml", "--tracker-angle-sigma", "-1 deg"], ["angle"]),
+    (["planar", "{data}", "--out", "{tmp}/x.toml", "--tracker-angle-sigma", "1 mm"], ["angle"]),
+    (["planar", "{data}", "--out", "{tmp}/x.toml", "--channel-sigma", "0 m"], ["channel"]),
+    (["planar", "{data}", "--out", "{tmp}/x.toml", "--channel-sigma", "inf m"], ["channel"]),
+    (["planar", "{data}", "--out", "{tmp}/x.toml", "--channel-sigma", "1 N"], ["channel"]),
+    (["planar", "{data}", "--out", "{tmp}/x.toml", "--params", "string1.anchor"], ["anchor"]),
+    (["planar", "{data}", "--out", "{tmp}/x.toml", "--perturb", "default"], ["--perturb"]),
+    (["planar", "{data}", "--out", "{tmp}/x.toml", "--configs", "5"], ["--configs", "--simulate"]),
+    (["planar", "{data}", "--out", "{tmp}/x.toml", "--seed", "1"], ["--seed", "--simulate"]),
+]
+
+
+@pytest.mark.parametrize("argv, words", CAL_ARGS)
+def test_calibrate_bad_arguments(argv, words, tmp_path, planar_csv, capsys):
+    argv = [a.format(data=planar_csv, tmp=tmp_path) for a in argv]
+    refused(["calibrate", *argv], capsys, *words)
+    assert files_under(tmp_path) == []
+
+
+def test_calibrate_refused_fit_writes_nothing(tmp_path, planar_csv, capsys):
+    """Every row the same configuration: the offsets are not determined; nothing is written."""
+    lines = planar_csv.read_text().splitlines()
+    data = tmp_path / "same.csv"
+    data.write_text("\n".join([lines[0]] + [lines[1]] * 6) + "\n")
+    out = tmp_path / "out" / "cal.toml"
+    refused(["calibrate", "planar", str(data), "--out", str(out)], capsys, "cannot determine")
+    assert not (tmp_path / "out").exists()
+
+
+def test_calibrate_unwritable_out_leaves_no_sidecar(tmp_path, planar_csv, capsys):
+    """--out names a directory: refused before the fit, and the sidecar is not left behind."""
+    out = tmp_path / "cal.toml"
+    out.mkdir()
+    refused(["calibrate", "planar", str(planar_csv), "--out", str(out)], capsys, "--out")
+    assert files_under(tmp_path) == []
+    blocker = tmp_path / "file"
+    blocker.write_text("x")
+    out = blocker / "cal.toml"  # parent is a file
+    refused(["calibrate", "planar", str(planar_csv), "--out", str(out)], capsys, "--out")
+    assert files_under(tmp_path) == [blocker]
+
+
+SIM_ARGS = [
+    (["--simulate", "planar"], ["--out", ".csv"]),
+    (["--simulate", "planar", "--out", "{tmp}/x.toml"], ["--out", ".csv"]),
+    (["--simulate", "planar", "--out", "{tmp}/x.csv", "--configs", "0"], ["--configs", ">= 1"]),
+    (["--simulate", "planar", "--out", "{tmp}/x.csv", "--configs", "-3"], ["--configs"]),
+    (["--simulate", "planar", "--out", "{tmp}/x.csv", "--configs", "2.5"], ["--configs"]),
+    (["--simulate", "planar", "--out", "{tmp}/x.csv", "--seed", "-1"], ["--seed", ">= 0"]),
+    (["--simulate", "planar", "--out", "{tmp}/x.csv", "--seed", "x"], ["--seed"]),
+    (["--simulate", "nosuch", "--out", "{tmp}/x.csv"], ["--simulate", "nosuch"]),
+    (["--simulate", "bellows", "--out", "{tmp}/x.csv"], ["--simulate", "capstan"]),
+    (["--simulate", "planar", "--out", "{tmp}/x.csv", "--perturb", "{tmp}/no.toml"], ["--perturb"]),
+    (["--simulate", "planar", "--out", "{tmp}/x.csv", "--tracker-sigma", "-1 mm"], ["--tracker"]),
+    (["--simulate", "planar", "--out", "{tmp}/x.csv", "--tracker-sigma", "nan mm"], ["--tracker"]),
+    (
+        ["--simulate", "planar", "--out", "{tmp}/x.csv", "--tracker-angle-sigma", "-2 deg"],
+        ["angle"],
+    ),
+    (["--simulate", "planar", "--out", "{tmp}/x.csv", "--tracker-angle-sigma", "2 m"], ["angle"]),
+    (["planar", "--simulate", "planar", "--out", "{tmp}/x.csv"], ["--simulate", "ROBOT"]),
+    (["--simulate", "planar", "--out", "{tmp}/x.csv", "--routing", "continuous"], ["--routing"]),
+    (["--simulate", "planar", "--out", "{tmp}/x.csv", "--channel-sigma", "1 um"], ["--channel"]),
+    (["--simulate", "planar", "--out", "{tmp}/x.csv", "--params", "bias"], ["--params"]),
+]
+
+
+@pytest.mark.parametrize("argv, words", SIM_ARGS)
+def test_simulate_bad_arguments(argv, words, tmp_path, capsys):
+    argv = [a.format(tmp=tmp_path) for a in argv]
+    refused(["calibrate", *argv], capsys, *words)
+    assert files_under(tmp_path) == []
+
+
+def test_simulate_bad_perturb_file_is_named(tmp_path, capsys):
+    bad = tmp_path / "mm.toml"
+    bad.write_text("radius = 3\n")
+    out = tmp_path / "x.csv"
+    refused(
+        ["calibrate", "--simulate", "planar", "--out", str(out), "--perturb", str(bad)],
+        capsys,
+        "mm.toml.radius",
+    )
+    assert not out.exists()
+
+
+def test_simulate_unwritable_out(tmp_path, capsys):
+    blocker = tmp_path / "file"
+    blocker.write_text("x")
+    out = blocker / "x.csv"
+    refused(
+        ["calibrate", "--simulate", "planar", "--configs", "1", "--out", str(out)], capsys, "--out"
+    )
+
+
+# ------------------------------------------------------------ perturb files, --out, refusals
+def test_perturb_missing_file_names_perturb(tmp_path, capsys):
+    err = refused(
+        [
+            "calibrate",
+            "--simulate",
+            "soft_helical",
+            "--perturb",
+            str(tmp_path / "nosuch.toml"),
+            "--out",
+            str(tmp_path / "x.csv"),
+        ],
+        capsys,
+        "--perturb: ",
+        "is not a file",
+    )
+    assert "--mismatch" not in err
+
+
+@pytest.fixture(scope="module")
+def nominal_csv(tmp_path_factory) -> tuple[Path, str]:
+    """A position-only data set of soft_helical without --perturb (20 configurations)."""
+    d = tmp_path_factory.mktemp("polish")
+    csv = d / "nom.csv"
+    code = main(
+        [
+            *("calibrate", "--simulate", "soft_helical", "--configs", "20"),
+            *("--out", str(csv), "--position-only", "--json"),
+        ]
+    )
+    assert code == 0
+    return csv
+
+
+def test_simulate_without_perturb_says_the_data_are_nominal(tmp_path, capsys):
+    out = tmp_path / "d.csv"
+    code, text, _ = run_cli(
+        ["calibrate", "--simulate", "planar", "--configs", "2", "--out", str(out)], capsys
+    )
+    assert code == 0 and out.is_file()
+    assert "note: no perturbation" in text and "nominal geometry" in text
+    code, text, _ = run_cli(
+        ["calibrate", "--simulate", "planar", "--configs", "2", "--out", str(out), "--json"],
+        capsys,
+    )
+    assert "nominal geometry" in json.loads(text)["note"]
+    sim = ["calibrate", "--simulate", "planar", "--configs", "2", "--out", str(out)]
+    code, text, _ = run_cli(
+        [*sim, "--perturb", "default"],
+        capsys,
+    )
+    assert code == 0 and "note: no perturbation" not in text
+    assert "nominal geometry" in help_text("calibrate", capsys)  # --help says so too
+
+
+def test_calibrate_without_out_says_it_is_required(nominal_csv, capsys):
+    refused(
+        ["calibrate", "soft_helical", str(nominal_csv)],
+        capsys,
+        "--out: required: where to write the calibrated robot (.toml)",
+    )
+    refused(
+        ["calibrate", "--simulate", "planar", "--configs", "1"],
+        capsys,
+        "--out: required: where to write the simulated data set (.csv)",
+    )
+
+
+def test_refusal_suggests_an_exclusion_that_works(nominal_csv, tmp_path, capsys):
+    out = tmp_path / "cal.toml"
+    base = ["calibrate", "soft_helical", str(nominal_csv), "--out", str(out), "--position-only"]
+    err = refused(base, capsys, "cannot determine", "leave them out with --params '")
+    assert not out.exists()
+    suggested = re.search(r"--params ('[^']*')", err).group(1)
+    params = shlex.split(suggested)[0]
+    dropped = [e[1:] for e in params.split(",") if e.startswith("-")]
+    assert dropped and all(d in err.split("; leave")[0] for d in dropped)
+    code, text, err2 = run_cli([*base, "--params", params, "--json"], capsys)
+    assert code == 0, err2
+    fitted = set(json.loads(text)["parameters"])
+    assert fitted and not fitted & set(dropped)
+    assert out.is_file()
+
+
+def test_json_refusal_is_one_document_on_stdout(nominal_csv, tmp_path, capsys):
+    out = tmp_path / "cal.toml"
+    argv = ["calibrate", "soft_helical", str(nominal_csv), "--out", str(out)]
+    code, text, err = run_cli([*argv, "--position-only", "--json"], capsys)
+    assert code == 2 and err == ""
+    doc = json.loads(text)
+    assert set(doc) == {"error", "undetermined"}
+    assert doc["undetermined"] and all(n in doc["error"] for n in doc["undetermined"])
+    assert not out.exists()
+    # an argument error stays plain text on stderr
+    code, text, err = run_cli(
+        [*argv, "--json", "--tracker-sigma", "-1 mm", "--position-only"], capsys
+    )
+    assert code == 2 and text == "" and "--tracker-sigma" in err
+
+
+def test_calibrate_help_documents_the_exclusion_form(capsys):
+    text = help_text("calibrate", capsys)
+    assert "-ENTRY leaves out what ENTRY matches" in text and "'default'" in text
