@@ -18,6 +18,10 @@ determine are named and the fit is refused: :func:`fit_geometry` returns a
 
 Pure numpy/scipy: the caller builds the nominal :class:`~sensing.model.SensingModel`
 (continuous or hole-to-hole) and gives the encoders' standard deviation.
+
+Past 400 lines because it is one thing: the fit, its status and the identifiability analysis
+that decides its refusals share one residual layout (channels, tip position, tip rotation per
+configuration) and one block Jacobian.
 """
 
 from __future__ import annotations
