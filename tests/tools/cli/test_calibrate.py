@@ -316,3 +316,34 @@ def test_json_refusal_is_one_document_on_stdout(nominal_csv, tmp_path, capsys):
 def test_calibrate_help_documents_the_exclusion_form(capsys):
     text = help_text("calibrate", capsys)
     assert "-ENTRY leaves out what ENTRY matches" in text and "'default'" in text
+
+
+def test_a_fit_that_does_not_converge_is_an_error_and_writes_nothing(
+    tmp_path, calib_data, capsys, monkeypatch
+):
+    """One function evaluation: the fit stops unconverged; the command must not report it."""
+    import tools.calibration.fit as fit_module
+    from sensing.calibration import fit_geometry
+
+    monkeypatch.setattr(
+        fit_module, "fit_geometry", lambda *a, **kw: fit_geometry(*a, **{**kw, "max_nfev": 1})
+    )
+    d = tmp_path / "data.csv"
+    d.write_text(data_csv(calib_data))
+    out = tmp_path / "out" / "cal.toml"
+    for extra in ([], ["--json"]):
+        refused(
+            [
+                "calibrate",
+                "soft_helical",
+                str(d),
+                "--out",
+                str(out),
+                "--params",
+                "string*.bias",
+                *extra,
+            ],
+            capsys,
+            "calibrate: least squares did not converge",
+        )
+    assert files_under(tmp_path) == [d]
