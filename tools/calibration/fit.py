@@ -60,7 +60,7 @@ def fit(
 
 
 def calibrate(spec: RobotSpec, data: CalibrationData, **kwargs) -> CalibrationResult:
-    """:func:`fit` that returns only a converged result: raises
+    """:func:`fit` (same keywords) that returns only a converged result: raises
     :class:`~sensing.calibration.CalibrationRefused` naming the parameters that the data
     cannot determine, or :class:`~sensing.calibration.CalibrationFailed`."""
     return fit(spec, data, **kwargs).raise_for_status()
