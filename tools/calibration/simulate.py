@@ -104,25 +104,30 @@ def simulate(
     ]
     runner = StepRunner(robot, noise=noise, on_failure="reset")
     Y, P, Q, truth = [], [], [], []
-    for out in runner.run_all(steps):
-        if not out.settled:
-            continue
-        y = out.reading.channels
-        Y.append(y + scale * (y - home) + bias)  # gain error on the change from home
-        T = out.disks[-1]
-        truth.append(T)
-        P.append(T[:3, 3] + tracker_sigma * rng.normal(size=3))
-        Rm = Rotation.from_matrix(T[:3, :3]) * Rotation.from_rotvec(
-            tracker_angle_sigma * rng.normal(size=3)
-        )
-        Q.append(Rm.as_quat(scalar_first=True))
-        if progress:
-            sys.stderr.write(f"\rsimulate {len(Y)}/{n}")
+    shown = False
+    try:
+        for out in runner.run_all(steps):
+            if not out.settled:
+                continue
+            y = out.reading.channels
+            Y.append(y + scale * (y - home) + bias)  # gain error on the change from home
+            T = out.disks[-1]
+            truth.append(T)
+            P.append(T[:3, 3] + tracker_sigma * rng.normal(size=3))
+            Rm = Rotation.from_matrix(T[:3, :3]) * Rotation.from_rotvec(
+                tracker_angle_sigma * rng.normal(size=3)
+            )
+            Q.append(Rm.as_quat(scalar_first=True))
+            if progress:
+                sys.stderr.write(f"\rsimulate {len(Y)}/{n}")
+                sys.stderr.flush()
+                shown = True
+            if len(Y) == n:
+                break
+    finally:  # the progress line is ended before anything else is printed (also Ctrl-C)
+        if shown:
+            sys.stderr.write("\n")
             sys.stderr.flush()
-        if len(Y) == n:
-            break
     if len(Y) < n:
         raise CannotSimulate(f"only {len(Y)} of {n} random loads settled")
-    if progress:
-        sys.stderr.write("\n")
     return CalibrationData(names, np.array(Y), np.array(P), np.array(Q)), truth

@@ -44,3 +44,8 @@ def test_random_loads_respect_the_tension_limit():
     assert T.min() >= 25.0 and T.max() <= spec.actuation.max_tension
     assert max(np.linalg.norm(ld["force"]) for ld in loads) <= 10.0
     assert loads[0]["tensions"].tolist() == random_loads(spec, 1, seed=2)[0]["tensions"].tolist()
+
+
+def test_progress_is_one_line_ended_before_anything_else(capsys):
+    simulate(preset("planar"), {}, 2, seed=0, progress=True)
+    assert capsys.readouterr().err == "\rsimulate 1/2\rsimulate 2/2\n"
