@@ -21,7 +21,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "scenario": ("tools.cli.scenario", "run a shape-sensing scenario and print the paper's tables"),
     "bench": ("tools.cli.bench", "run a benchmark suite and print medians beside their baselines"),
     "calibrate": (
-        "tools.calibrate",
+        "tools.cli.calibrate",
         "identify routing geometry and encoder offsets from tracked data (or simulate a set)",
     ),
     "design": (
