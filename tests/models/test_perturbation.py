@@ -1,6 +1,8 @@
 """models.perturbation: mismatch files (units, seeds, kinds), bad files named, and what a
 perturbed RobotSpec cannot carry (split from the calibration tests)."""
 
+from __future__ import annotations
+
 import math
 
 import numpy as np
@@ -58,3 +60,42 @@ def test_anchor_offsets_cannot_be_simulated(spec):
     off = Mismatch.from_toml("anchor = { offset = '1 mm' }").offsets(spec)
     with pytest.raises(ValueError, match="anchor"):
         perturbed_spec(spec, off)
+
+
+# ----------------------------------------------------------------------------- mismatch files
+BAD_MISMATCH = [
+    ("radius = {", "not valid TOML"),
+    ("seed = -1", "seed"),
+    ("seed = 2.5", "seed"),
+    ("seed = 'a'", "seed"),
+    ("seed = true", "seed"),
+    ("tilt = { offset = 1 }", "unknown key"),
+    ("radius = 3", "radius"),
+    ("radius = [1, 2]", "radius"),
+    ("radius = { offst = 1 }", "offst"),
+    ("radius = { offset = '1 deg' }", "radius.offset"),
+    ("phase = { offset = '1 mm' }", "phase.offset"),
+    ("scale = { offset = '1 mm' }", "scale.offset"),
+    ("bias = { offset = 'abc' }", "bias.offset"),
+    ("bias = { offset = true }", "bias.offset"),
+    ("radius = { sigma = '-1 mm' }", "sigma"),
+    ("radius = { sigma = nan }", "sigma"),
+    ("radius = { offset = inf }", "offset"),
+    ("bias = { offset = 1e-5, random_sign = 'yes' }", "random_sign"),
+    ("scale = { offset = -1 }", "scale"),
+    ("scale = { offset = -1.5 }", "scale"),
+]
+
+
+@pytest.mark.parametrize("text, word", BAD_MISMATCH)
+def test_bad_mismatch_file(text, word):
+    with pytest.raises(ValueError, match=word):
+        Mismatch.from_toml(text, "mm.toml").offsets(preset("planar"))
+
+
+def test_mismatch_in_millimetres_still_passes(tmp_path):
+    from models import preset
+
+    spec = preset("soft_helical")
+    off = Mismatch.from_toml('radius = { offset = "0.3 mm" }', "pert.toml").offsets(spec)
+    assert off["string1.radius"] == pytest.approx(3e-4)

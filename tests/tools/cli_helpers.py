@@ -5,13 +5,26 @@ from pathlib import Path
 from tools.cli import main
 
 
-def refused(argv: list[str], capsys, *words: str) -> str:
-    """Run the CLI; it must exit 2 with every word in its message and no traceback."""
+def run_cli(argv: list[str], capsys) -> tuple[int, str, str]:
+    """Run the CLI: (exit code, stdout, stderr), argparse's exits included."""
     try:
         code = main(argv)
-    except SystemExit as exc:  # argparse: usage error
+    except SystemExit as exc:  # argparse: usage error or --help
         code = exc.code
-    err = capsys.readouterr().err
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def help_text(command: str, capsys) -> str:
+    """A command's --help, its lines joined (argparse wraps them)."""
+    code, out, _ = run_cli([command, "--help"], capsys)
+    assert code == 0
+    return " ".join(out.split())
+
+
+def refused(argv: list[str], capsys, *words: str) -> str:
+    """Run the CLI; it must exit 2 with every word in its message and no traceback."""
+    code, _, err = run_cli(argv, capsys)
     assert code == 2, f"{argv}: exit {code}, stderr {err!r}"
     assert "Traceback" not in err
     for w in words:

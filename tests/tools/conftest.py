@@ -44,3 +44,15 @@ def calib_result(calib_data):
     from tools.calibration.fit import calibrate
 
     return calibrate(preset("soft_helical"), calib_data)
+
+
+@pytest.fixture(scope="module")
+def spec():
+    """The soft_helical preset (the calibration tests' robot)."""
+    return preset("soft_helical")
+
+
+@pytest.fixture(scope="module")
+def truth(spec):
+    """The acceptance perturbation's offsets on ``spec``."""
+    return Mismatch.from_toml(ACCEPTANCE).offsets(spec)

@@ -8,23 +8,10 @@ import copy
 import numpy as np
 import pytest
 
-from models import preset
-from models.perturbation import Mismatch
 from sensing.calibration import CalibrationRefused, CalibrationStatus
-from tests.tools.calibration.acceptance import ACCEPTANCE
 from tools.calibration.data import CalibrationData
 from tools.calibration.evaluate import tip_errors
 from tools.calibration.fit import calibrate, channel_sigma, fit
-
-
-@pytest.fixture(scope="module")
-def spec():
-    return preset("soft_helical")
-
-
-@pytest.fixture(scope="module")
-def truth(spec):
-    return Mismatch.from_toml(ACCEPTANCE).offsets(spec)
 
 
 def _z(res, truth):

@@ -16,36 +16,9 @@ import pytest
 
 from models import RobotSpec, preset
 from tests.tools.calibration.acceptance import ACCEPTANCE
-from tests.tools.cli_helpers import files_under, refused
+from tests.tools.cli_helpers import files_under, help_text, refused, run_cli
 from tools.calibration.data import CalibrationData, data_csv, read_data
 from tools.cli import main
-
-
-def run_cli(argv: list[str], capsys) -> tuple[int, str, str]:
-    try:
-        code = main(argv)
-    except SystemExit as exc:  # argparse: usage error or --help
-        code = exc.code
-    out, err = capsys.readouterr()
-    return code, out, err
-
-
-def help_text(command: str, capsys) -> str:
-    code, out, _ = run_cli([command, "--help"], capsys)
-    assert code == 0
-    return " ".join(out.split())  # argparse wraps lines
-
-
-@pytest.fixture(scope="module")
-def spec():
-    return preset("soft_helical")
-
-
-@pytest.fixture(scope="module")
-def truth(spec):
-    from models.perturbation import Mismatch
-
-    return Mismatch.from_toml(ACCEPTANCE).offsets(spec)
 
 
 # ----------------------------------------------------------------------------- results

@@ -39,7 +39,7 @@ def _wait(proc: subprocess.Popen, root: Path, marker: str | None, delay: float) 
 
 # (name, argv, marker of work in progress or None for the start-up, delay, signal)
 CASES = [
-    ("demo, start-up", ["demo", "--out", "out/demo"], None, 0.3, signal.SIGINT),
+    ("demo, start-up", ["demo", "--out", "out/demo"], None, 1.0, signal.SIGINT),
     ("demo, running", ["demo", "--out", "out/demo"], ".demo.d-*", 0.5, signal.SIGINT),
     (
         "scenario, recording",

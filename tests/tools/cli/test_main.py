@@ -1,12 +1,16 @@
+"""The stringsense command line: packages import, help, JSON, README examples, usage errors."""
+
 import importlib
 import json
 import os
+import re
 import subprocess
 import sys
 
 import numpy as np
 import pytest
 
+from tests.tools.cli_helpers import help_text, refused
 from tools.cli import COMMANDS, build_parser, main
 
 
@@ -114,3 +118,23 @@ def test_progress_goes_to_stderr_also_with_json(capsys, tmp_path):
     assert "2/2" in cap.err and "config" in cap.err  # stderr: tqdm's bar
     assert main([*args, "--json", "--quiet", "--out", str(tmp_path / "b")]) == 0
     assert capsys.readouterr().err == ""
+
+
+def test_subcommand_typo_prints_the_subcommands_usage(capsys):
+    err = refused(["demo", "--qiuck"], capsys, "usage: stringsense demo", "--qiuck")
+    assert "stringsense demo: error: unrecognized arguments: --qiuck" in err
+    refused(["calibrate", "--nosuch"], capsys, "usage: stringsense calibrate")
+    refused(["nosuch"], capsys, "usage: stringsense ", "invalid choice")
+
+
+def test_help_does_not_repeat_defaults(capsys):
+    from tools.cli import COMMANDS
+
+    for command in COMMANDS:
+        text = help_text(command, capsys)
+        assert "(default: None)" not in text, command
+        assert "(default: False)" not in text, command
+        assert not re.search(r"default[^()]*\) \(default: ", text), command
+    text = help_text("control", capsys)
+    assert "(default: 10)" in text  # a default the help does not state is still added
+    assert "(default: the spec's)" in text

@@ -1,6 +1,11 @@
 """tools.scenarios.mismatch: the first-order sensitivity against MuJoCo runs, and the scenario
 command's side-by-side tables (split from the calibration tests)."""
 
+from __future__ import annotations
+
+import pytest
+
+from models import preset
 from models.perturbation import Mismatch
 from tools.cli import main
 
@@ -35,3 +40,22 @@ def test_scenario_mismatch_prints_both_tables(capsys):
     assert "hole-to-hole, mismatch" in text and "first-order sensitivity" in text
     assert main([*args, "--mismatch", "nosuch.toml"]) == 2
     assert "nosuch.toml" in capsys.readouterr().err
+
+
+def test_mismatch_radius_beyond_the_hole_is_refused_before_running():
+    """A helix radius offset that makes the radius negative names the parameter."""
+    from tools.scenarios.mismatch import mismatched_estimator
+
+    spec = preset("soft_helical")
+    off = Mismatch.from_toml("radius = { offset = '-50 mm' }").offsets(spec)
+    with pytest.raises(ValueError, match="radius"):
+        mismatched_estimator(spec, off, "continuous")
+
+
+@pytest.mark.parametrize("limit", [0, -1, 2.5, True])
+def test_run_mismatch_limit(limit):
+    from tools.scenarios import get_scenario
+    from tools.scenarios.mismatch import run_mismatch
+
+    with pytest.raises(ValueError, match="limit"):
+        run_mismatch(get_scenario("planar-wrenches", strings=2), Mismatch(), limit=limit)

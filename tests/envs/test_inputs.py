@@ -1,9 +1,5 @@
-"""Hostile inputs, second audit (issue 10): `stringsense control` options, the envs' constructor
-options, ``envs.dm.load``, ``env.step`` actions, ``reset`` and ``compute_reward``.  Every bad
-input is refused with a message naming the argument and what is allowed (exit 2 and no
-traceback on the command line, ``ValueError`` in the API), before any work and with nothing
-written; each group has valid neighbours that must still pass, so a check that refuses
-everything fails.  (The design tool's bad inputs sit beside its modules' tests.)"""
+"""Hostile inputs to the environments: options, actions, reset arguments and compute_reward,
+each refused by name (and the valid neighbours accepted)."""
 
 from __future__ import annotations
 
@@ -15,51 +11,12 @@ import pytest
 
 import envs  # noqa: F401  (registers the ids)
 from envs import dm
-from tests.tools.cli_helpers import files_under, refused
-
-NAN, INF = math.nan, math.inf
-
-
-# ----------------------------------------------------------------------------- control CLI
-CONTROL_CASES = [
-    (["--episodes", "0"], ["--episodes", ">= 1"]),
-    (["--episodes", "-1"], ["--episodes"]),
-    (["--episodes", "x"], ["--episodes"]),
-    (["--seed", "-1"], ["--seed", ">= 0"]),
-    (["--seed", "1.5"], ["--seed"]),
-    (["--disturbance", "-1"], ["disturbance", ">= 0 N"]),
-    (["--disturbance", "nan"], ["disturbance"]),
-    (["--disturbance", "inf"], ["disturbance"]),
-    (["--noise", "-1"], ["noise", ">= 0"]),
-    (["--noise", "abc"], ["--noise"]),
-    (["--noise", "1 N"], ["--noise", "length"]),
-    (["--noise", "nan um"], ["--noise"]),
-    (["--dynamics", "x"], ["--dynamics", "quasistatic"]),
-    (["--env", "x"], ["--env", "registered"]),
-    (["--env", "stringsense/ShapeTrack-v0"], ["--env", "--policy"]),
-    (["--policy", "x"], ["--policy"]),
-    (["--save", "{tmp}"], ["--save", ".rrd"]),  # a folder
-    (["--save", "{tmp}/run.txt"], ["--save", ".rrd"]),
-    (["--save", "{tmp}/afile/x.rrd"], ["--save", "is not a directory"]),
-    (["--save", "{tmp}/dir.rrd"], ["--save", "is a directory"]),
-    (["--save", "/proc/x.rrd"], ["--save", "cannot write", "takes no new file"]),
-    (["--table", "--disturbance", "1"], ["--table", "--disturbance"]),  # would be ignored
-    (["--table", "--noise", "10 um"], ["--table", "--noise"]),
-    (["--table", "--save", "{tmp}/x.rrd"], ["--table", "--save"]),
-]
-
-
-@pytest.mark.parametrize("extra,words", CONTROL_CASES, ids=lambda v: " ".join(v)[:40])
-def test_control_refuses(extra, words, tmp_path, capsys):
-    (tmp_path / "afile").write_text("x")
-    (tmp_path / "dir.rrd").mkdir()
-    argv = ["control", "--no-progress", "--episodes", "1"]
-    refused(argv + [a.replace("{tmp}", str(tmp_path)) for a in extra], capsys, *words)
-    assert files_under(tmp_path) == [tmp_path / "afile"]
-
 
 # ----------------------------------------------------------------------------- env options
+NAN, INF = math.nan, math.inf
 P = {"preset": "bellows"}
+
+
 ENV_OPTION_CASES = [
     ({"preset": "x"}, "preset"),
     ({"preset": 1}, "preset"),
@@ -157,6 +114,8 @@ def reach():
 
 
 K = 2  # bellows: two capstans
+
+
 STEP_CASES = [
     ("short", np.zeros(K - 1), "shape"),
     ("long", np.zeros(K + 1), "shape"),
@@ -234,6 +193,8 @@ def goal():
 
 
 z3 = np.zeros(3)
+
+
 REWARD_CASES = [
     ("(2,)", np.zeros(2), z3, "achieved_goal"),
     ("desired (2,)", z3, np.zeros(2), "desired_goal"),

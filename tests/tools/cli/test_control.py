@@ -1,0 +1,75 @@
+"""The control command: its options and the env ids it takes, refused by name before any episode."""
+
+from __future__ import annotations
+
+import pytest
+
+import envs
+from tests.tools.cli_helpers import files_under, help_text, refused
+
+# ----------------------------------------------------------------------------- control CLI
+CONTROL_CASES = [
+    (["--episodes", "0"], ["--episodes", ">= 1"]),
+    (["--episodes", "-1"], ["--episodes"]),
+    (["--episodes", "x"], ["--episodes"]),
+    (["--seed", "-1"], ["--seed", ">= 0"]),
+    (["--seed", "1.5"], ["--seed"]),
+    (["--disturbance", "-1"], ["disturbance", ">= 0 N"]),
+    (["--disturbance", "nan"], ["disturbance"]),
+    (["--disturbance", "inf"], ["disturbance"]),
+    (["--noise", "-1"], ["noise", ">= 0"]),
+    (["--noise", "abc"], ["--noise"]),
+    (["--noise", "1 N"], ["--noise", "length"]),
+    (["--noise", "nan um"], ["--noise"]),
+    (["--dynamics", "x"], ["--dynamics", "quasistatic"]),
+    (["--env", "x"], ["--env", "registered"]),
+    (["--env", "stringsense/ShapeTrack-v0"], ["--env", "--policy"]),
+    (["--policy", "x"], ["--policy"]),
+    (["--save", "{tmp}"], ["--save", ".rrd"]),  # a folder
+    (["--save", "{tmp}/run.txt"], ["--save", ".rrd"]),
+    (["--save", "{tmp}/afile/x.rrd"], ["--save", "is not a directory"]),
+    (["--save", "{tmp}/dir.rrd"], ["--save", "is a directory"]),
+    (["--save", "/proc/x.rrd"], ["--save", "cannot write", "takes no new file"]),
+    (["--table", "--disturbance", "1"], ["--table", "--disturbance"]),  # would be ignored
+    (["--table", "--noise", "10 um"], ["--table", "--noise"]),
+    (["--table", "--save", "{tmp}/x.rrd"], ["--table", "--save"]),
+]
+
+
+@pytest.mark.parametrize("extra,words", CONTROL_CASES, ids=lambda v: " ".join(v)[:40])
+def test_control_refuses(extra, words, tmp_path, capsys):
+    (tmp_path / "afile").write_text("x")
+    (tmp_path / "dir.rrd").mkdir()
+    argv = ["control", "--no-progress", "--episodes", "1"]
+    refused(argv + [a.replace("{tmp}", str(tmp_path)) for a in extra], capsys, *words)
+    assert files_under(tmp_path) == [tmp_path / "afile"]
+
+
+# ----------------------------------------------------------------------------- 1: control --env
+@pytest.mark.parametrize("env_id", ["stringsense/TipReach-v1", "TipReach-v0", "CartPole-v1"])
+@pytest.mark.parametrize("policy", ["estimate-rr", "random"])
+def test_control_unknown_env_lists_the_registered_ids(env_id, policy, capsys):
+    err = refused(
+        ["control", "--env", env_id, "--policy", policy, "--episodes", "1", "--no-progress"],
+        capsys,
+        f"--env: unknown environment {env_id!r}; registered: ",
+    )
+    for registered in envs.ENV_IDS:
+        assert repr(registered) in err
+    assert "gymnasium" not in err and "NotFound" not in err
+
+
+def test_control_resolved_rate_on_another_env_names_the_ids_it_controls(capsys):
+    refused(
+        ["control", "--env", "stringsense/ShapeTrack-v0", "--episodes", "1", "--no-progress"],
+        capsys,
+        "--env: the resolved-rate policies control ['stringsense/TipReach-v0']",
+        "--policy random",
+    )
+
+
+def test_control_help_says_which_ids_each_policy_takes(capsys):
+    text = help_text("control", capsys)
+    for registered in envs.ENV_IDS:
+        assert registered in text
+    assert "the resolved-rate policies control only ['stringsense/TipReach-v0']" in text
