@@ -19,21 +19,6 @@ from ..conditioning import noise_amplification
 from ..model import SensingModel
 from ..paths import ConstantPitch, String
 
-__all__ = [
-    "PlanarLandscape",
-    "local_maxima",
-    "planar_aleph",
-    "planar_configs",
-    "planar_design",
-    "planar_global",
-    "planar_jacobian",
-    "planar_jxi",
-    "planar_landscape",
-    "planar_landscapes",
-    "planar_peaks",
-    "refine_peaks",
-]
-
 
 def planar_jacobian(radii: np.ndarray, anchors: np.ndarray, length: float = 1.0) -> np.ndarray:
     """J_lc of eq. 38 for constant-pitch lines at radii r_x (..., p) anchored at s_a (..., p)

@@ -34,3 +34,15 @@ def refused(argv: list[str], capsys, *words: str) -> str:
 
 def files_under(p: Path) -> list[Path]:
     return sorted(q for q in p.rglob("*") if q.is_file())
+
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def users_robot(tmp_path: Path) -> Path:
+    """A user's robot: the planar preset's exported TOML under another name (my_rod)."""
+    text = (ROOT / "models" / "planar" / "robot.toml").read_text()
+    assert text.startswith('name = "planar"\n')
+    f = tmp_path / "mine.toml"
+    f.write_text(text.replace('name = "planar"', 'name = "my_rod"', 1))
+    return f

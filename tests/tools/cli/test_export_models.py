@@ -6,7 +6,7 @@ import json
 from pathlib import Path
 
 from models import preset
-from tests.tools.cli_helpers import files_under, refused
+from tests.tools.cli_helpers import files_under, refused, users_robot
 from tools.cli import main
 
 
@@ -67,19 +67,10 @@ def test_export_two_robots_of_one_name_refused(tmp_path, capsys):
 ROOT = Path(__file__).resolve().parents[3]
 
 
-def _users_robot(tmp_path: Path) -> Path:
-    """A user's robot: the planar preset's exported TOML under another name."""
-    text = (ROOT / "models" / "planar" / "robot.toml").read_text()
-    assert text.startswith('name = "planar"\n')
-    f = tmp_path / "mine.toml"
-    f.write_text(text.replace('name = "planar"', 'name = "my_rod"', 1))
-    return f
-
-
 def test_export_a_users_robot(tmp_path, capsys):
     import mujoco
 
-    f = _users_robot(tmp_path)
+    f = users_robot(tmp_path)
     assert main(["export-models", "--robot", str(f), "--json"]) == 0
     written = json.loads(capsys.readouterr().out)["written"]
     folder = tmp_path / "my_rod"

@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from tests.tools.cli_helpers import refused
+from tests.tools.cli_helpers import refused, users_robot
 from tools.cli import main
 
 # ----------------------------------------------------------------------------- render
@@ -46,19 +46,10 @@ def test_render_bad_arguments(argv, words, tmp_path, capsys):
 ROOT = Path(__file__).resolve().parents[3]
 
 
-def _users_robot(tmp_path: Path) -> Path:
-    """A user's robot: the planar preset's exported TOML under another name."""
-    text = (ROOT / "models" / "planar" / "robot.toml").read_text()
-    assert text.startswith('name = "planar"\n')
-    f = tmp_path / "mine.toml"
-    f.write_text(text.replace('name = "planar"', 'name = "my_rod"', 1))
-    return f
-
-
 def test_render_a_users_robot_headless(tmp_path):
     from PIL import Image
 
-    f = _users_robot(tmp_path)
+    f = users_robot(tmp_path)
     png = tmp_path / "x.png"
     exe = os.path.join(os.path.dirname(sys.executable), "stringsense")
     env = {k: v for k, v in os.environ.items() if k != "MUJOCO_GL"}
@@ -80,7 +71,7 @@ def test_render_a_users_robot_headless(tmp_path):
 
 
 def test_render_refuses_bad_arguments_by_name(tmp_path, capsys):
-    f = _users_robot(tmp_path)
+    f = users_robot(tmp_path)
     assert main(["render", str(f), "--out", str(tmp_path / "x.jpg")]) == 2
     assert "--out" in capsys.readouterr().err
     assert main(["render", str(tmp_path / "none.toml")]) == 2
