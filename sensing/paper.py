@@ -105,7 +105,6 @@ BELLOWS_KINEMATIC_RADIUS = 0.0652  # m, tendon bushing circle (Fig. 10, 130.4 mm
 BELLOWS_STRING_RADIUS = 0.0652  # m, assumed: the paper does not give the string hole circle
 #: the bellows segment's two string routings (anchor disk per string), Section V-B
 BELLOWS_ROUTINGS = {"end disk": (4, 4, 2, 2), "third disk": (1, 1, 3, 3)}
-ROUTINGS = BELLOWS_ROUTINGS  # the old name
 # tendon bushings 5..12 (Fig. 10(c) is not given): pairs 20 deg apart about the four axes
 _HALF = 10.0
 BELLOWS_TENDON_ANGLES = {

@@ -200,6 +200,3 @@ def length_integrand(path: LinePath, s: np.ndarray, u: np.ndarray) -> np.ndarray
     wp = np.cross(np.broadcast_to(u, r.shape), r) + dr
     wp[..., 2] += 1.0
     return np.linalg.norm(wp, axis=-1)
-
-
-Path = LinePath  # the old name (it clashed with pathlib.Path); use LinePath

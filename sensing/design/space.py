@@ -18,7 +18,7 @@ import numpy as np
 
 from ..basis import ModalBasis
 from ..model import Channel, SensingModel, line_channel
-from ..paths import ConstantPitch, Helical, Path, String
+from ..paths import ConstantPitch, Helical, LinePath, String
 
 __all__ = ["DesignSpace", "RoutingFamily", "chunks"]
 
@@ -85,7 +85,7 @@ class RoutingFamily:
     def n_designs(self) -> int:
         return len(self.shared) * math.prod(len(self.slot_choices(i)) for i in range(self.n_slots))
 
-    def path(self, i: int, radius: float, twist: float) -> Path:
+    def path(self, i: int, radius: float, twist: float) -> LinePath:
         """The path r(s) of slot i with pitch radius ``radius`` (m) and twist ``twist``."""
         a = self.angles[i] + (math.pi if radius < 0 else 0.0)
         if twist == 0.0:

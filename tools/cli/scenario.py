@@ -272,7 +272,8 @@ def run(args: argparse.Namespace) -> int:
             )
     variants, sweep = _variants(args)
     if getattr(args, "mismatch", None) is not None:  # issue 13: a side-by-side mismatch run
-        from tools.scenarios.mismatch import Mismatch, mismatch_text, run_mismatch
+        from models.perturbation import Mismatch
+        from tools.scenarios.mismatch import mismatch_text, run_mismatch
 
         mm = Mismatch.load(args.mismatch, "--mismatch")
         docs = [

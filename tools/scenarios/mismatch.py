@@ -12,15 +12,7 @@ import sys
 import numpy as np
 from tqdm import tqdm
 
-from models.perturbation import (  # noqa: F401  (re-exported for callers of the old home)
-    DEFAULT_MISMATCH,
-    KindMismatch,
-    Mismatch,
-    channel_encoder,
-    layout_for,
-    mismatched_estimator,
-    perturbed_spec,
-)
+from models.perturbation import Mismatch, layout_for, mismatched_estimator
 from models.units import display_step, display_unit, format_quantity, to_display
 from sensing.geometry import KINDS, GeometryLayout, tip_sensitivity
 from sensing.metrics import METRIC_UNITS, POSE_METRICS, pose_errors

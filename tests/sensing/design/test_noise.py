@@ -11,7 +11,7 @@ import pytest
 
 from sensing import ChebyshevBasis
 from sensing.design import DesignSpace, RoutingFamily, check_epsilon, score_noise, score_noise_loop
-from sensing.paper import BELLOWS_LENGTH, ROUTINGS, bellows_segment, helical_segment
+from sensing.paper import BELLOWS_LENGTH, BELLOWS_ROUTINGS, bellows_segment, helical_segment
 
 from .spaces import L_H, bellows_space, helical_configs, helical_space
 
@@ -57,7 +57,7 @@ def test_bellows_singular_filter_counts_225_and_keeps_the_optimal_routings():
         for d in itertools.product(range(1, 6), repeat=4)
     ]
     assert np.array_equal(sc.singular, np.array(rank_def))
-    for d in ROUTINGS.values():
+    for d in BELLOWS_ROUTINGS.values():
         assert not sc.singular[np.ravel_multi_index(tuple(x - 1 for x in d), (5,) * 4)]
     # a filter that passes everything must be able to fail: a huge epsilon rejects all
     hi = score_noise(sp, C, [BELLOWS_LENGTH], 0.0652, epsilon=1.0)

@@ -100,7 +100,7 @@ def test_readme_examples_run(tmp_path, monkeypatch):
     assert ns["spec"].length == 0.25 and robot.settle().converged
     (tmp_path / "my_run.toml").write_text(toml[1])
     assert main(["scenario", "my_run.toml", "--quiet", "--json", "--out", "o"]) == 0
-    from tools.scenarios.mismatch import Mismatch
+    from models.perturbation import Mismatch
 
     offsets = Mismatch.from_toml(toml[2], "README").offsets(ns["spec"])  # the perturbation file
     assert offsets and all(np.isfinite(v) for v in offsets.values())

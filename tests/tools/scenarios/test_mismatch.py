@@ -44,7 +44,7 @@ def test_scenario_mismatch_prints_both_tables(capsys):
 
 def test_mismatch_radius_beyond_the_hole_is_refused_before_running():
     """A helix radius offset that makes the radius negative names the parameter."""
-    from tools.scenarios.mismatch import mismatched_estimator
+    from models.perturbation import mismatched_estimator
 
     spec = preset("soft_helical")
     off = Mismatch.from_toml("radius = { offset = '-50 mm' }").offsets(spec)
