@@ -222,28 +222,28 @@ class Mismatch:
         )
 
 
-def layout_for(spec: RobotSpec, routing: str = "continuous", names=None) -> GeometryLayout:
-    """The geometry layout of the spec's estimator (``routing``: its length model, continuous
+def layout_for(spec: RobotSpec, length_model: str = "continuous", names=None) -> GeometryLayout:
+    """The geometry layout of the spec's estimator (``length_model``: continuous
     or hole-to-hole through the disks; built by the one factory, so it keeps the encoders'
     noise and its chi-square test) over ``names`` (default: every parameter it has)."""
-    model = spec.sensing_model(length_model=routing)
+    model = spec.sensing_model(length_model=length_model)
     if names is None:
         names = [
             p.name
             for p in all_parameters(model)
-            if not (routing == "discrete" and p.kind == "anchor")
+            if not (length_model == "discrete" and p.kind == "anchor")
         ]
     return GeometryLayout(model, names)
 
 
 def mismatched_estimator(
-    spec: RobotSpec, offsets: dict[str, float], routing: str = "continuous"
+    spec: RobotSpec, offsets: dict[str, float], length_model: str = "continuous"
 ) -> tuple[GeometryLayout, np.ndarray]:
     """The estimator's view with ``offsets`` applied: (layout, g).  Use ``layout.model(g)`` to
     estimate from ``layout.correct(reading, g)``.  The hole-to-hole model refuses anchor
     offsets (its lines end in disk holes)."""
-    layout = layout_for(spec, routing)
-    if routing == "discrete":
+    layout = layout_for(spec, length_model)
+    if length_model == "discrete":
         bad = [n for n, v in offsets.items() if n.endswith(".anchor") and v]
         if bad:
             raise ValueError(

@@ -823,7 +823,7 @@ class RobotSpec(_Spec):
         if "noise" not in kwargs and len(chans) > basis.m:
             kwargs["noise"] = self.channel_noise(use_strings)
         if length_model == "discrete":
-            kwargs.update(routing="discrete", holes=tuple(self.disks))
+            kwargs.update(length_model="discrete", holes=tuple(self.disks))
         return SensingModel(basis, self.sensing_lines(), channels=chans, **kwargs)
 
     # ------------------------------------------------------------------ files

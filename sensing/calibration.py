@@ -144,7 +144,7 @@ class CalibrationResult:
 
     names, units (k,): the fitted parameters (``<line or channel>.<kind>``; "m", "rad", "1");
     g (k,): offsets from the nominal model, SI; std (k,): their standard deviations; C (N, m):
-    every configuration's modal coefficients, 1/m; routing: the length model of the fit
+    every configuration's modal coefficients, 1/m; length_model: the length model of the fit
     ("discrete": hole to hole, or "continuous"); chi2_reduced: residual chi-square per degree
     of freedom; residuals: rms and max per residual kind, SI; identifiability: see
     :func:`identifiability`; status and message: how the fit ended; converged: the fit
@@ -158,7 +158,7 @@ class CalibrationResult:
     g: np.ndarray
     std: np.ndarray
     C: np.ndarray
-    routing: str
+    length_model: str
     chi2_reduced: float
     residuals: dict
     identifiability: dict
@@ -284,7 +284,7 @@ def fit_geometry(
 ) -> CalibrationResult:
     """Joint least squares over g and every c_j (see the module docstring).
 
-    model: the nominal estimator model; its routing is the fit's length model ("discrete":
+    model: the nominal estimator model; its length model is the fit's ("discrete":
     hole to hole, as the strings really run, or "continuous").  Y (N, n) channels m; P (N, 3)
     tip positions m; Q (N, 4) tip quaternions w-x-y-z, or None (a position-only tracker).
     params: what to fit (:func:`resolve_params`; default :data:`DEFAULT_KINDS`).
@@ -294,13 +294,13 @@ def fit_geometry(
     if not isinstance(model, SensingModel):
         raise ValueError(f"model: expected a SensingModel, got {type(model).__name__}")
     Y, P, Q = _check_data(Y, P, Q, model.n_channels)
-    routing = model.routing
+    length_model = model.length_model
     selected = resolve_params(model, params)
-    if routing == "discrete":
+    if length_model == "discrete":
         bad = [n for n in selected if n.endswith(".anchor")]
         if bad and params:
             raise ValueError(
-                f"params: {bad}: the hole-to-hole length model (routing 'discrete') has no "
+                f"params: {bad}: the hole-to-hole length model (length_model 'discrete') has no "
                 "anchor offsets; fit anchors with the continuous length model"
             )
         selected = [n for n in selected if not n.endswith(".anchor")]
@@ -411,7 +411,7 @@ def fit_geometry(
             g=x[:k],
             std=std,
             C=x[k:].reshape(N, m),
-            routing=routing,
+            length_model=length_model,
             chi2_reduced=chi2_of(r),
             residuals=summary(r),
             identifiability=ident,

@@ -150,7 +150,7 @@ class GeometryLayout:
         if len(set(names)) != len(names):
             raise ValueError(f"params: repeated parameter names in {list(names)}")
         self.params = tuple(by_name[n] for n in names)
-        if model.routing == "discrete":
+        if model.length_model == "discrete":
             bad = [p.name for p in self.params if p.kind == "anchor"]
             if bad:
                 raise ValueError(
@@ -382,7 +382,7 @@ def line_geometry_jacobian(
         if kind not in LINE_KINDS:
             raise ValueError(f"specs: kind must be one of {LINE_KINDS}, got {kind!r}")
     out = np.zeros((*c.shape[:-1], model.p, len(specs)))
-    if model.routing == "discrete":
+    if model.length_model == "discrete":
         return _discrete_jacobian(model, c, specs, out)
     L = model.length
     jumps = np.asarray(model.basis.jumps, dtype=float)

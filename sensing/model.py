@@ -54,7 +54,7 @@ class SensingModel:
     lines: routed strings and tendons; channels: optional measurement channels;
     quadrature: "gauss" (composite Gauss-Legendre) or "trapezoid"; panels, nodes: its size;
     magnus_order: 4 or 6; steps: uniform Magnus intervals over [0, L] (query points are added);
-    routing: "continuous" (the paper's path r(s), eq. 12) or "discrete" (straight segments
+    length_model: "continuous" (the paper's path r(s), eq. 12) or "discrete" (straight segments
     from hole to hole at the arc lengths ``holes`` plus the base plate at s = 0, as a real
     string runs; lengths from forward kinematics at the disks); noise: the channels' noise
     std (m, scalar or per channel), the default ``sigma`` of the estimator's consistency test.
@@ -69,7 +69,7 @@ class SensingModel:
     nodes: int = 12
     magnus_order: int = 4
     steps: int = 32
-    routing: str = "continuous"
+    length_model: str = "continuous"
     holes: Sequence[float] | None = None
     noise: float | Sequence[float] | None = None
     _grids: dict = field(default_factory=dict, init=False, repr=False)
@@ -91,16 +91,18 @@ class SensingModel:
             raise ValueError(f"magnus_order: must be 4 or 6, got {self.magnus_order!r}")
         if int(self.steps) < 1:
             raise ValueError(f"steps: must be >= 1, got {self.steps!r}")
-        if self.routing not in ("continuous", "discrete"):
-            raise ValueError(f"routing: must be 'continuous' or 'discrete', got {self.routing!r}")
+        if self.length_model not in ("continuous", "discrete"):
+            raise ValueError(
+                f"length_model: must be 'continuous' or 'discrete', got {self.length_model!r}"
+            )
         self._build_quadrature()
-        if self.routing == "discrete":
+        if self.length_model == "discrete":
             self._build_discrete()
         self._build_channels()
         # Constant J_lc (eq. 35, 38, 43-44, 48): straight paths and no torsion make w' = e3 (1 +
         # r_y u_x - r_x u_y), linear in c while the path has no cusp.
         self.constant_jacobian = (
-            self.routing == "continuous"
+            self.length_model == "continuous"
             and self.basis.orders[2] == 0
             and all(ln.path.constant_pitch for ln in self.lines)
         )
@@ -109,7 +111,7 @@ class SensingModel:
             zero = np.zeros(self.m)
             self.closed_form = ClosedForm.of(self.measure(zero), self.measurement_jacobian(zero))
         self.gauss_newton = None
-        if self.routing == "continuous":
+        if self.length_model == "continuous":
             self.gauss_newton = BorderedGaussNewton(
                 Kht=self._Kht, agg=self._C @ self._agg, shape=self._vshape, Mzh=self._Mzh
             )
@@ -299,14 +301,14 @@ class SensingModel:
 
     def lengths(self, c: np.ndarray) -> np.ndarray:
         """Line lengths (eq. 12): c (..., m) -> (..., p), metres."""
-        if self.routing == "discrete":
+        if self.length_model == "discrete":
             return self._discrete_lengths_and_jacobian(c)[0]
         n = np.linalg.norm(self._wprime(c), axis=-1)
         return np.einsum("...pq,pq->...p", n, self._w)
 
     def lengths_and_jacobian(self, c: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Lengths (..., p) and J_lc (..., p, m) of eq. 18 from one pass over the nodes."""
-        if self.routing == "discrete":
+        if self.length_model == "discrete":
             return self._discrete_lengths_and_jacobian(c)
         wp = self._wprime(c)
         n = np.linalg.norm(wp, axis=-1)

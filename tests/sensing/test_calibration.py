@@ -75,7 +75,7 @@ def test_fit_recovers_known_offsets_and_reports_success(model):
     assert res.status.converged and res.converged and not res.status.refused
     assert res.raise_for_status() is res
     assert res.message == res.status.message == STATUS_MESSAGE[res.status]
-    assert res.routing == "continuous" and res.nfev >= 1 and res.solver_message
+    assert res.length_model == "continuous" and res.nfev >= 1 and res.solver_message
     assert res.names == resolve_params(model, PARAMS) and res.undetermined == []
     true = np.array([TRUTH.get(n, 0.0) for n in res.names])
     z = (res.g - true) / res.std
@@ -199,7 +199,7 @@ def test_hole_to_hole_fit_refuses_anchor_offsets_in_library_words(model):
         String(ln.path, float(holes[np.argmin(abs(holes - ln.anchor))]), ln.mount, ln.name, ln.role)
         for ln in model.lines
     ]
-    disc = SensingModel(model.basis, lines, routing="discrete", holes=holes)
+    disc = SensingModel(model.basis, lines, length_model="discrete", holes=holes)
     Y, P, Q = _data(model, {}, noise=False)
     with pytest.raises(ValueError, match="anchor") as e:
         fit_geometry(disc, Y, P, Q, params=["string1.anchor"], sigma_channels=SIGMA_Y)

@@ -196,7 +196,7 @@ def test_discrete_routing_lengths_and_jacobian(shapes):
 
     cont = helical_segment()
     holes = HELICAL_LENGTH / HELICAL_DISKS * np.arange(1, HELICAL_DISKS + 1)
-    disc = SensingModel(cont.basis, cont.lines, routing="discrete", holes=holes)
+    disc = SensingModel(cont.basis, cont.lines, length_model="discrete", holes=holes)
     assert not disc.constant_jacobian
     # straight: chords between holes; a straight line's chords add up to its interval
     ell0 = disc.lengths(np.zeros(8))
@@ -218,11 +218,11 @@ def test_discrete_routing_lengths_and_jacobian(shapes):
     r = disc.solve(disc.measure(c))
     assert r.converged and np.abs(r.c - c).max() < 1e-9
     with pytest.raises(ValueError, match="holes"):
-        SensingModel(cont.basis, cont.lines, routing="discrete")
+        SensingModel(cont.basis, cont.lines, length_model="discrete")
     with pytest.raises(ValueError, match="no disk hole"):
-        SensingModel(cont.basis, cont.lines, routing="discrete", holes=holes[::2])
-    with pytest.raises(ValueError, match="routing"):
-        SensingModel(cont.basis, cont.lines, routing="zigzag")
+        SensingModel(cont.basis, cont.lines, length_model="discrete", holes=holes[::2])
+    with pytest.raises(ValueError, match="length_model"):
+        SensingModel(cont.basis, cont.lines, length_model="zigzag")
 
 
 def test_fast_gauss_newton_path_agrees_with_damped_loop(helical, shapes):

@@ -45,10 +45,10 @@ def _lines():
     return lines
 
 
-def _model(routing="continuous", channels=None):
+def _model(length_model="continuous", channels=None):
     basis = ChebyshevBasis(L, (2, 2, 2), jumps=(0.7 * L,))
-    holes = np.linspace(L / 10, L, 10) if routing == "discrete" else None
-    if routing == "discrete":  # anchors on holes
+    holes = np.linspace(L / 10, L, 10) if length_model == "discrete" else None
+    if length_model == "discrete":  # anchors on holes
         lines = [
             String(
                 ln.path, float(holes[np.argmin(abs(holes - ln.anchor))]), ln.mount, ln.name, ln.role
@@ -57,7 +57,7 @@ def _model(routing="continuous", channels=None):
         ]
     else:
         lines = _lines()
-    return SensingModel(basis, lines, channels=channels, routing=routing, holes=holes)
+    return SensingModel(basis, lines, channels=channels, length_model=length_model, holes=holes)
 
 
 def _offsets(lay, rng, size=1e-4):

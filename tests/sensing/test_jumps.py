@@ -130,7 +130,7 @@ def test_discrete_routing_jacobian_with_a_jump(rng):
     """Hole-to-hole lengths through frames at the disks, where the jump sits on a disk."""
     disks = L * np.arange(1, 11) / 10
     lines = [ln for ln in _model().lines if ln.anchor in (L, SB, 0.1172)]
-    disc = SensingModel(_basis(), lines, routing="discrete", holes=disks)
+    disc = SensingModel(_basis(), lines, length_model="discrete", holes=disks)
     h = 1e-6
     c = rng.normal(scale=2.0, size=8)
     J = disc.length_jacobian(c)

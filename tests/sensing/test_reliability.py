@@ -31,7 +31,7 @@ def models():
         "hole-to-hole": SensingModel(
             helical_segment().basis,
             helical_segment().lines,
-            routing="discrete",
+            length_model="discrete",
             holes=0.0293 * np.arange(1, 11),
         ),  # LM only
     }

@@ -18,11 +18,11 @@ def tip_errors(
     offsets: dict[str, float],
     data: CalibrationData,
     truth: list[np.ndarray],
-    routing: str,
+    length_model: str,
 ) -> np.ndarray:
     """End-disk position error (N,) m of the estimator whose geometry carries ``offsets``
     (from the nominal ``spec``), on readings ``data.Y`` against the true poses."""
-    layout, g = mismatched_estimator(spec, offsets, routing)
+    layout, g = mismatched_estimator(spec, offsets, length_model)
     model = layout.model(g)
     Y = layout.correct(data.Y, g)
     out, c = [], None

@@ -32,7 +32,7 @@ def fit(
     data: CalibrationData,
     *,
     params: list[str] | None = None,
-    routing: str = "discrete",
+    length_model: str = "discrete",
     sigma_channels: float | None = None,
     sigma_position: float = 1e-4,
     sigma_angle: float = math.radians(0.1),
@@ -40,12 +40,12 @@ def fit(
 ) -> CalibrationResult:
     """The fit's result whatever its status (see :func:`sensing.calibration.fit_geometry`).
 
-    routing: the length model of the fit, "discrete" (hole to hole, as the strings really
+    length_model: the length model of the fit, "discrete" (hole to hole, as the strings really
     run; default) or "continuous".  sigma_channels: default :func:`channel_sigma`."""
     names_ch = [ch.name for ch in spec.channels()]
     if list(data.names) != names_ch:
         raise ValueError(f"data: channels {list(data.names)} do not match the robot's {names_ch}")
-    model = layout_for(spec, routing, names=[]).nominal
+    model = layout_for(spec, length_model, names=[]).nominal
     return fit_geometry(
         model,
         data.Y,

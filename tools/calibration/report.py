@@ -66,7 +66,7 @@ def result_text(res: CalibrationResult, truth: dict[str, float] | None = None) -
     t1 = format_table(
         headers,
         parameter_rows(res, truth),
-        title=f"calibrated offsets from the nominal robot ({res.routing} length model, "
+        title=f"calibrated offsets from the nominal robot ({res.length_model} length model, "
         f"std scaled by max(1, chi2_red = {res.chi2_reduced:.3g}))",
     )
     rr = res.residuals
@@ -94,7 +94,7 @@ def result_text(res: CalibrationResult, truth: dict[str, float] | None = None) -
 def result_doc(res: CalibrationResult) -> dict:
     """The JSON document of a fit; ``message`` is the least-squares solver's own."""
     return {
-        "routing": res.routing,
+        "length_model": res.length_model,
         "parameters": {
             n: {"offset": float(v), "std": float(s), "unit": u}
             for n, u, v, s in zip(res.names, res.units, res.g, res.std, strict=True)
@@ -145,7 +145,7 @@ def calibration_toml(res: CalibrationResult) -> str:
     import tomli_w
 
     doc = {
-        "routing": res.routing,
+        "length_model": res.length_model,
         "chi2_reduced": res.chi2_reduced,
         "parameters": {
             n: {"offset": float(v), "std": float(s), "unit": u}

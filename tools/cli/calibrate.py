@@ -48,11 +48,12 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     )
     p.add_argument("--position-only", action="store_true", help="the tracker gives no rotation")
     p.add_argument(
-        "--routing",
+        "--length-model",
         choices=("discrete", "continuous"),
         default="discrete",
-        help="length model of the fit (discrete: hole to hole)",
+        help="the string length model of the fit (discrete: hole to hole)",
     )
+    p.add_argument("--routing", default=None, help=argparse.SUPPRESS)  # renamed: refused
     p.add_argument("--tracker-sigma", default="0.1 mm", help="tracker position std")
     p.add_argument("--tracker-angle-sigma", default="0.1 deg", help="tracker rotation std")
     p.add_argument(
@@ -119,7 +120,7 @@ def _run_simulate(args) -> int:
             ("ROBOT", args.robot is not None),
             ("DATA", args.data is not None),
             ("--params", args.params != ",".join(DEFAULT_KINDS)),
-            ("--routing", args.routing != "discrete"),
+            ("--length-model", args.length_model != "discrete"),
             ("--channel-sigma", args.channel_sigma is not None),
         )
         if on
@@ -177,6 +178,11 @@ def _run_simulate(args) -> int:
 
 
 def run(args: argparse.Namespace) -> int:
+    if args.routing is not None:
+        raise ValueError(
+            "--routing: renamed --length-model (the strings' length model, discrete or "
+            f"continuous): use --length-model {args.routing}"
+        )
     if args.simulate is not None:
         return _run_simulate(args)
     only_sim = [
@@ -219,7 +225,7 @@ def run(args: argparse.Namespace) -> int:
             spec,
             data,
             params=params,
-            routing=args.routing,
+            length_model=args.length_model,
             sigma_channels=sy,
             sigma_position=sigma_p,
             sigma_angle=sigma_a,

@@ -27,7 +27,7 @@ def test_text_and_document(calib_result):
     assert len(rows) == len(res.names) and all(len(r) == 6 for r in rows)
     doc = result_doc(res)
     assert list(doc) == [
-        "routing",
+        "length_model",
         "parameters",
         "chi2_reduced",
         "residuals",

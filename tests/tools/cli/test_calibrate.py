@@ -85,7 +85,11 @@ CAL_ARGS = [
     (["planar", "{tmp}/missing.csv", "--out", "{tmp}/x.toml"], ["does not exist"]),
     (["planar", "{data}", "--out", "{tmp}/x.toml", "--params", "nosuch"], ["params", "nosuch"]),
     (["planar", "{data}", "--out", "{tmp}/x.toml", "--params", ","], ["params"]),
-    (["planar", "{data}", "--out", "{tmp}/x.toml", "--routing", "x"], ["--routing"]),
+    (["planar", "{data}", "--out", "{tmp}/x.toml", "--length-model", "x"], ["--length-model"]),
+    (
+        ["planar", "{data}", "--out", "{tmp}/x.toml", "--routing", "continuous"],
+        ["--routing: renamed --length-model", "--length-model continuous"],
+    ),
     (["planar", "{data}", "--out", "{tmp}/x.toml", "--tracker-sigma", "-1 mm"], ["tracker"]),
     (["planar", "{data}", "--out", "{tmp}/x.toml", "--tracker-sigma", "0"], ["tracker"]),
     (["planar", "{data}", "--out", "{tmp}/x.toml", "--tracker-sigma", "abc"], ["tracker"]),
@@ -152,7 +156,10 @@ SIM_ARGS = [
     ),
     (["--simulate", "planar", "--out", "{tmp}/x.csv", "--tracker-angle-sigma", "2 m"], ["angle"]),
     (["planar", "--simulate", "planar", "--out", "{tmp}/x.csv"], ["--simulate", "ROBOT"]),
-    (["--simulate", "planar", "--out", "{tmp}/x.csv", "--routing", "continuous"], ["--routing"]),
+    (
+        ["--simulate", "planar", "--out", "{tmp}/x.csv", "--length-model", "continuous"],
+        ["--length-model"],
+    ),
     (["--simulate", "planar", "--out", "{tmp}/x.csv", "--channel-sigma", "1 um"], ["--channel"]),
     (["--simulate", "planar", "--out", "{tmp}/x.csv", "--params", "bias"], ["--params"]),
 ]

@@ -173,7 +173,7 @@ def test_estimators_are_specs_and_labels_are_only_text():
     assert "actuation only" in error_table(res).splitlines()[1]  # the label is only a header
     spec = sc.spec
     twin = spec.sensing_model(length_model="discrete", nodes=6, magnus_order=6)
-    assert (twin.routing, twin.nodes, twin.magnus_order) == ("discrete", 6, 6)
+    assert (twin.length_model, twin.nodes, twin.magnus_order) == ("discrete", 6, 6)
     assert list(twin.holes) == list(spec.disks)
     with pytest.raises(ValueError, match="length_model"):
         EstimatorSpec("x", "x", length_model="polyline")
