@@ -207,8 +207,16 @@ class TipReachEnv(StringSenseEnv):
 
     ## Rewards
 
-    One term, ``reach = tolerance(|p_tip - p*|, bounds=(0, 2 mm), margin=L/4, gaussian)``
-    (``dm_control.utils.rewards``): 1 within 2 mm, 0.1 at 2 mm + L/4.  ``info`` carries
+    One term, ``reach = 0.5 coarse + 0.5 fine`` of d = |p_tip - p*| (``dm_control.utils.
+    rewards.tolerance``, both 1 within the 2 mm success radius):
+
+    | Term | Bounds | Margin | Sigmoid | Value at bound + margin |
+    |------|--------|--------|---------|-------------------------|
+    | coarse | (0, 2 mm) | L/4 | gaussian | 0.1 |
+    | fine | (0, 2 mm) | 4 mm | reciprocal | 0.1 |
+
+    So reach is 1 within 2 mm, 0.59 at 4 mm, 0.55 at 6 mm and about 0.05 at 2 mm + L/4: the
+    fine term makes the last millimetres pay.  ``info`` carries
     ``reward_terms``, the true ``tip``, ``tip_error`` (m), ``is_success`` (within 2 mm), and,
     when the estimator runs (``observation="estimate"`` or ``info_estimate=True``),
     ``estimated_tip`` and ``estimation_error`` (m).
@@ -299,8 +307,8 @@ class ShapeTrackEnv(StringSenseEnv):
 
     ## Rewards
 
-    One term, ``shape``: the mean over disks of ``tolerance(|p_k - p*_k|, bounds=(0, 2 mm),
-    margin=L/4, gaussian)``.  ``info``: ``reward_terms``, ``tip``, ``disk_errors`` (m),
+    One term, ``shape``: the mean over disks of ``TipReach-v0``'s reach reward (0.5 coarse +
+    0.5 fine) of |p_k - p*_k|: 1 within 2 mm, 0.59 at 4 mm.  ``info``: ``reward_terms``, ``tip``, ``disk_errors`` (m),
     ``tip_error``, ``is_success`` (every disk within 2 mm) and the estimation error when the
     estimator runs.
 
@@ -375,8 +383,8 @@ class TipReachGoalEnv(StringSenseEnv):
 
     ## Rewards
 
-    ``compute_reward(achieved, desired, info) = tolerance(|achieved - desired|, bounds=(0,
-    2 mm), margin=L/4, gaussian)``, over any leading batch shape.
+    ``compute_reward(achieved, desired, info)`` = ``TipReach-v0``'s reach reward (0.5 coarse +
+    0.5 fine) of |achieved - desired|, over any leading batch shape.
 
     ## Starting State
 

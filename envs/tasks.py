@@ -300,10 +300,22 @@ class RobotTask(control.Task):
         raise NotImplementedError
 
 
+FINE_MARGIN = 2.0  # the fine term's margin in success radii (0.1 at 3 radii)
+
+
 def reach_reward(distance, radius: float, margin: float):
-    """tolerance(distance, bounds=(0, radius), margin, gaussian, 0.1): 1 inside the success
-    radius, 0.1 at radius + margin (dm_control.utils.rewards); vectorised over distance."""
-    return rewards.tolerance(distance, bounds=(0.0, radius), margin=margin, sigmoid="gaussian")
+    """0.5 coarse + 0.5 fine, vectorised over distance (``dm_control.utils.rewards.tolerance``):
+
+    coarse = tolerance(d, bounds=(0, radius), margin, gaussian): 0.1 at radius + margin, a pull
+    from across the workspace; fine = tolerance(d, bounds=(0, radius), margin=2 radius,
+    reciprocal): 0.1 at 3 radii, steepest just outside the radius.  1 inside the success
+    radius, 0.59 at 2 radii, 0.55 at 3: the last millimetres pay (the coarse term alone gives
+    0.998 at 2 radii)."""
+    coarse = rewards.tolerance(distance, bounds=(0.0, radius), margin=margin, sigmoid="gaussian")
+    fine = rewards.tolerance(
+        distance, bounds=(0.0, radius), margin=FINE_MARGIN * radius, sigmoid="reciprocal"
+    )
+    return 0.5 * coarse + 0.5 * fine
 
 
 class TipReach(RobotTask):

@@ -291,3 +291,37 @@ def test_shape_track_target_moves_smoothly():
     jumps = np.linalg.norm(np.diff(T, axis=0), axis=-1).max()
     assert jumps < 0.01  # m per 20 ms step: a smooth path
     assert np.linalg.norm(T[-1] - T[0], axis=-1).max() > 0.005  # but it does move
+
+
+@pytest.mark.parametrize("env_id", IDS)
+def test_reward_resolves_the_success_radius(env_id):
+    """The step reward at 2x the success radius is clearly below the reward at the radius
+    (the gaussian term alone gave 0.998 at 2x: nothing to gain by closing the last 2 mm)."""
+    env = gym.make(env_id, observation="privileged", disturbance=0.0).unwrapped
+    env.reset(seed=1)
+    t, p = env.task, env.physics
+    r0 = t.success_radius
+    direction = np.array([0.6, 0.0, 0.8])
+
+    def reward_at(d):
+        if env_id.endswith("Goal-v0"):
+            tip = t.target + d * direction
+            return float(env.compute_reward(tip, t.target, None))
+        if env_id.startswith("stringsense/TipReach"):
+            t.target = p.disk_positions()[-1] - d * direction
+            t.update(p)
+            assert t.cache["info"]["tip_error"] == pytest.approx(d)
+            assert t.cache["info"]["is_success"] == (d <= r0)
+            return t.get_reward(p)
+        # ShapeTrack: every disk offset by d from the target shape at this time
+        c = t.target_coefficients(float(p.robot.data.time))
+        target = t.sensing.frames(c, t.disk_s)[:, :3, 3]
+        obs, info = {}, {}
+        terms = t.task_update(p, target + d * direction, None, obs, info)
+        np.testing.assert_allclose(info["disk_errors"], d)
+        return t.combine(terms)
+
+    at = {k: reward_at(k * r0) for k in (0.5, 1.0, 2.0, 3.0, 10.0)}
+    assert at[0.5] == pytest.approx(1.0) and at[1.0] == pytest.approx(1.0)
+    assert at[2.0] < at[1.0] - 0.3, at
+    assert at[1.0] > at[2.0] > at[3.0] > at[10.0] > 0.0, at
