@@ -308,9 +308,9 @@ class ShapeTrackEnv(StringSenseEnv):
     ## Rewards
 
     One term, ``shape``: the mean over disks of ``TipReach-v0``'s reach reward (0.5 coarse +
-    0.5 fine) of |p_k - p*_k|: 1 within 2 mm, 0.59 at 4 mm.  ``info``: ``reward_terms``, ``tip``, ``disk_errors`` (m),
-    ``tip_error``, ``is_success`` (every disk within 2 mm) and the estimation error when the
-    estimator runs.
+    0.5 fine) of |p_k - p*_k|: 1 within 2 mm, 0.59 at 4 mm.  ``info``: ``reward_terms``,
+    ``tip``, ``disk_errors`` (m), ``tip_error``, ``is_success`` (every disk within 2 mm) and the
+    estimation error when the estimator runs.
 
     ## Starting State
 
