@@ -11,14 +11,20 @@
 
 from __future__ import annotations
 
-import os
+import warnings
 
-if "MUJOCO_GL" not in os.environ and not os.environ.get("DISPLAY"):
-    os.environ["MUJOCO_GL"] = "egl"  # headless rendering (mujoco.Renderer), before mujoco loads
+from models._environ import unchanged_environ
 
-import gymnasium as gym
+with unchanged_environ():  # gymnasium sets PYGAME_HIDE_SUPPORT_PROMPT at its import
+    import gymnasium as gym
 
-from .dm import EPISODE_STEPS
+# No process-wide side effects here: MUJOCO_GL is left as the caller set it (setting it to egl
+# mapped Mesa's EGL and LLVM at dm_control's import, and a later torch optimiser segfaulted);
+# rendering makes its own GL context when asked for (models.rendering).  With the variable
+# unset and no display, dm_control's import of the glfw package warns once: silenced here only.
+with warnings.catch_warnings(), unchanged_environ():
+    warnings.filterwarnings("ignore", message=r".*DISPLAY environment variable", module="glfw")
+    from .dm import EPISODE_STEPS
 
 ENV_IDS = {
     "stringsense/TipReach-v0": ("envs.gym_envs:TipReachEnv", EPISODE_STEPS["TipReach"]),

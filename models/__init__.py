@@ -5,10 +5,13 @@
 commands plus named read-outs (the sensors the estimator sees, the poses it is scored on).
 """
 
-from .presets import PRESETS, preset
-from .robot import Reading, SimulationDiverged, VirtualRobot
-from .spec import RobotSpec
-from .statics import Load, SettleError, SettleResult, Statics, settle
+from ._environ import unchanged_environ
+
+with unchanged_environ():  # threadpoolctl sets KMP_DUPLICATE_LIB_OK at its import
+    from .presets import PRESETS, preset
+    from .robot import Reading, SimulationDiverged, VirtualRobot
+    from .spec import RobotSpec
+    from .statics import Load, SettleError, SettleResult, Statics, settle
 
 __all__ = [
     "PRESETS",

@@ -4,15 +4,13 @@ from __future__ import annotations
 
 import argparse
 import importlib
-import os
 import signal
 import sys
 import threading
 from importlib.metadata import PackageNotFoundError, version
 
-# headless offscreen rendering (``stringsense render``); MuJoCo picks its GL backend when it is
-# first imported, which the subcommand modules below do, so this has to come first
-os.environ.setdefault("MUJOCO_GL", "egl")
+# MUJOCO_GL is left as the caller set it: rendering makes its own GL context when it is asked
+# for (models.rendering), so nothing here chooses a GL backend for the whole process
 
 # name -> (module under tools, one-line help).  A module gives add_arguments(p) and run(args).
 COMMANDS: dict[str, tuple[str, str]] = {
