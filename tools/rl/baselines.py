@@ -1,0 +1,336 @@
+"""``stringsense baselines``: Stable-Baselines3 baselines on the envs, and their table.
+
+Each run (see :data:`RUNS`) trains one algorithm on one env and observation mode for a fixed
+budget of env steps with a fixed seed, on one CPU thread, and evaluates the deterministic
+policy on held-out episode seeds (:data:`CURVE_SEEDS` during training for the learning
+curve, :data:`FINAL_SEEDS` at the end).  A run writes ``OUT/NAME-sSEED/result.json`` (and
+the SB3 model); runs whose result exists are not trained again.  Then the report writes the
+table (success within 2 mm at the episode's end, final tip error median and 90th percentile,
+return, training wall time, env steps/s and the env's share of it) and the learning-curve
+figure into docs/envs.md between its ``baselines`` markers, with the project's resolved-rate
+controllers (``stringsense control``) on the same held-out seeds beside them.
+
+Observation scaling: the policy sees the env's observation as it is (SI units: encoder
+lengths near 0.3 m that move by millimetres, positions in m) or, with ``VecNormalize``
+(the ``vn`` runs, the default here), each entry shifted and scaled by running statistics
+(rewards are not normalised).  The table has both for the privileged observation.
+
+Needs the extra: ``pip install -e '.[rl]'`` (stable-baselines3, torch).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import platform
+import sys
+import time
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import numpy as np
+
+#: held-out episode seeds: the learning curve's points and the final evaluation.  Training
+#: episodes run on the stream of one reset(seed=run seed), which never passes these.
+CURVE_SEEDS = tuple(range(10_000, 10_010))
+FINAL_SEEDS = tuple(range(20_000, 20_030))
+CURVE_POINTS = 10
+
+
+@dataclass(frozen=True)
+class Run:
+    """One baseline: algorithm, env id, observation mode, budget (env steps), scaling."""
+
+    algo: str  # "SAC", "PPO", "SAC+HER"
+    env_id: str
+    observation: str
+    steps: int
+    vecnormalize: bool = True
+
+
+TIPREACH, GOAL, SHAPE = (
+    "stringsense/TipReach-v0",
+    "stringsense/TipReachGoal-v0",
+    "stringsense/ShapeTrack-v0",
+)
+
+#: budgets: SAC runs at about 40-60 env steps/s on one thread here (its gradient step is the
+#: cost), so only the acceptance run (SAC, privileged) gets 100,000 steps; the others get what
+#: a session's background queue allows (the table says each run's budget)
+RUNS: dict[str, Run] = {
+    "sac-privileged": Run("SAC", TIPREACH, "privileged", 100_000),
+    "sac-sensors": Run("SAC", TIPREACH, "sensors", 30_000),
+    "sac-estimate": Run("SAC", TIPREACH, "estimate", 30_000),
+    "sac-her-goal": Run("SAC+HER", GOAL, "privileged", 30_000),
+    "ppo-privileged": Run("PPO", TIPREACH, "privileged", 100_000),
+    "sac-shapetrack": Run("SAC", SHAPE, "privileged", 30_000),
+    "ppo-sensors": Run("PPO", TIPREACH, "sensors", 100_000),
+    "ppo-estimate": Run("PPO", TIPREACH, "estimate", 100_000),
+    "ppo-privileged-raw": Run("PPO", TIPREACH, "privileged", 100_000, vecnormalize=False),
+    "sac-privileged-raw": Run("SAC", TIPREACH, "privileged", 30_000, vecnormalize=False),
+}
+
+BEGIN, END = "<!-- baselines:begin -->", "<!-- baselines:end -->"
+
+
+def _require_extra():
+    try:
+        import stable_baselines3  # noqa: F401
+        import torch  # noqa: F401
+    except ImportError as exc:
+        raise RuntimeError(
+            f"baselines: needs the optional extra rl (pip install -e '.[rl]'): {exc}"
+        ) from None
+
+
+# ---------------------------------------------------------------------------- env plumbing
+def _timed_env_class():
+    import gymnasium as gym
+
+    class TimedEnv(gym.Wrapper):
+        """Adds up the wall time spent inside the env's step and reset."""
+
+        def __init__(self, env):
+            super().__init__(env)
+            self.seconds = 0.0
+            self.steps = 0
+
+        def reset(self, **kw):
+            t = time.perf_counter()
+            out = self.env.reset(**kw)
+            self.seconds += time.perf_counter() - t
+            return out
+
+        def step(self, action):
+            t = time.perf_counter()
+            out = self.env.step(action)
+            self.seconds += time.perf_counter() - t
+            self.steps += 1
+            return out
+
+    return TimedEnv
+
+
+def make_env(run: Run, **options):
+    """The run's env (``gymnasium.make`` of its id and observation mode)."""
+    import gymnasium as gym
+
+    import envs  # noqa: F401  (registers the ids)
+
+    return gym.make(run.env_id, observation=run.observation, **options)
+
+
+def evaluate_policy(run: Run, predict, seeds) -> dict:
+    """Deterministic episodes on ``seeds``: per episode the return, the final true tip error
+    and whether it ends within the success radius."""
+    env = make_env(run)
+    rets, final, success = [], [], []
+    for s in seeds:
+        o, info = env.reset(seed=int(s))
+        total = 0.0
+        while True:
+            o, r, term, trunc, info = env.step(predict(o))
+            total += float(r)
+            if term or trunc:
+                break
+        rets.append(total)
+        final.append(float(info["tip_error"]))
+        success.append(bool(info["is_success"]))
+    env.close()
+    return {"returns": rets, "final_tip_error": final, "success": success, "seeds": list(seeds)}
+
+
+def summary(ev: dict) -> dict:
+    f = np.asarray(ev["final_tip_error"])
+    return {
+        "success_rate": float(np.mean(ev["success"])),
+        "final_error_mm_median": 1e3 * float(np.median(f)),
+        "final_error_mm_p90": 1e3 * float(np.percentile(f, 90)),
+        "return_mean": float(np.mean(ev["returns"])),
+        "episodes": len(f),
+    }
+
+
+# ---------------------------------------------------------------------------- training
+def train(name: str, seed: int, out: Path, steps: int | None = None, log=print) -> dict:
+    """Train run ``name`` with ``seed``; write and return its result."""
+    _require_extra()
+    import torch
+    from stable_baselines3 import PPO, SAC, HerReplayBuffer
+    from stable_baselines3.common.callbacks import BaseCallback
+    from stable_baselines3.common.monitor import Monitor
+    from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+
+    torch.set_num_threads(1)
+    run = RUNS[name]
+    budget = int(steps or run.steps)
+    folder = out / f"{name}-s{seed}"
+    folder.mkdir(parents=True, exist_ok=True)
+    TimedEnv = _timed_env_class()
+    timed: list = []
+
+    def factory():
+        e = TimedEnv(make_env(run))
+        timed.append(e)
+        return Monitor(e, str(folder / "monitor.csv"), info_keywords=("is_success", "tip_error"))
+
+    venv = DummyVecEnv([factory])
+    if run.vecnormalize:
+        venv = VecNormalize(venv, norm_obs=True, norm_reward=False, clip_obs=10.0)
+    dict_obs = run.env_id == GOAL
+    policy = "MultiInputPolicy" if dict_obs else "MlpPolicy"
+    if run.algo == "PPO":
+        model = PPO(policy, venv, seed=seed, verbose=0, device="cpu")
+    else:
+        kw = {}
+        if run.algo == "SAC+HER":
+            kw = {
+                "replay_buffer_class": HerReplayBuffer,
+                "replay_buffer_kwargs": {"n_sampled_goal": 4, "goal_selection_strategy": "future"},
+            }
+        model = SAC(policy, venv, seed=seed, verbose=0, device="cpu", learning_starts=1000, **kw)
+
+    def predict(o):
+        if run.vecnormalize:
+            o = venv.normalize_obs(o)
+        return model.predict(o, deterministic=True)[0]
+
+    curve: list[dict] = []
+    every = max(budget // CURVE_POINTS, 1)
+
+    class Curve(BaseCallback):
+        def __init__(self):
+            super().__init__()
+            self.eval_seconds = 0.0
+            self.next = every
+            self.t0 = time.perf_counter()
+
+        def _on_step(self) -> bool:
+            if self.num_timesteps >= self.next:
+                self.next += every
+                t = time.perf_counter()
+                s = summary(evaluate_policy(run, predict, CURVE_SEEDS))
+                self.eval_seconds += time.perf_counter() - t
+                s["steps"] = int(self.num_timesteps)
+                s["train_seconds"] = time.perf_counter() - self.t0 - self.eval_seconds
+                curve.append(s)
+                log(
+                    f"{name} s{seed} {s['steps']:>7d} steps  success {s['success_rate']:.0%}  "
+                    f"median {s['final_error_mm_median']:.2f} mm  return {s['return_mean']:.1f}"
+                    f"  ({s['train_seconds']:.0f} s)"
+                )
+                with open(folder / "curve.json", "w") as fh:
+                    json.dump(curve, fh, indent=1)
+            return True
+
+    cb = Curve()
+    t0 = time.perf_counter()
+    model.learn(total_timesteps=budget, callback=cb)
+    wall = time.perf_counter() - t0 - cb.eval_seconds
+    env_seconds = sum(e.seconds for e in timed)
+    final = evaluate_policy(run, predict, FINAL_SEEDS)
+    model.save(folder / "model.zip")
+    if run.vecnormalize:
+        venv.save(str(folder / "vecnormalize.pkl"))
+    result = {
+        "name": name,
+        "seed": seed,
+        "run": asdict(run),
+        "budget": budget,
+        "train_wall_s": wall,
+        "env_steps_per_s": budget / wall,
+        "env_seconds": env_seconds,
+        "env_share": env_seconds / wall,
+        "final": summary(final),
+        "final_episodes": final,
+        "curve": curve,
+        "machine": machine(),
+    }
+    with open(folder / "result.json", "w") as fh:
+        json.dump(result, fh, indent=1)
+    f = result["final"]
+    log(
+        f"{name} s{seed} done: success {f['success_rate']:.0%} median "
+        f"{f['final_error_mm_median']:.2f} mm p90 {f['final_error_mm_p90']:.2f} mm, "
+        f"{wall:.0f} s, {result['env_steps_per_s']:.0f} steps/s, env share "
+        f"{result['env_share']:.0%}"
+    )
+    return result
+
+
+def machine() -> dict:
+    load = os.getloadavg() if hasattr(os, "getloadavg") else (math.nan,) * 3
+    return {
+        "cpu": platform.processor() or platform.machine(),
+        "cores": os.cpu_count(),
+        "load_avg": [round(x, 2) for x in load],
+        "python": platform.python_version(),
+        "torch_threads": 1,
+    }
+
+
+# ---------------------------------------------------------------------------- command line
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "--runs",
+        default=",".join(RUNS),
+        help=f"comma-separated run names, in order (of {', '.join(RUNS)})",
+    )
+    p.add_argument("--seeds", default="0", help="comma-separated training seeds")
+    p.add_argument("--out", type=Path, default=Path("out/baselines"), help="run folders")
+    p.add_argument("--steps", type=int, default=None, help="override every run's budget")
+    p.add_argument(
+        "--report-only", action="store_true", help="train nothing; write the report of OUT"
+    )
+    p.add_argument(
+        "--docs",
+        type=Path,
+        default=None,
+        help="write the table and figure into this markdown file (its baselines markers) "
+        "and the figure beside it, e.g. docs/envs.md",
+    )
+
+
+def _names(text: str) -> list[str]:
+    names = [n.strip() for n in text.split(",") if n.strip()]
+    bad = [n for n in names if n not in RUNS]
+    if bad or not names:
+        raise ValueError(f"--runs: unknown run(s) {bad}; known: {', '.join(RUNS)}")
+    return names
+
+
+def _seeds(text: str) -> list[int]:
+    try:
+        seeds = [int(s) for s in text.split(",") if s.strip()]
+    except ValueError:
+        raise ValueError(f"--seeds: must be comma-separated integers >= 0, got {text!r}") from None
+    if not seeds or min(seeds) < 0:
+        raise ValueError(f"--seeds: must be comma-separated integers >= 0, got {text!r}")
+    return seeds
+
+
+def run(args: argparse.Namespace) -> int:
+    names, seeds = _names(args.runs), _seeds(args.seeds)
+    if args.steps is not None and args.steps < 1:
+        raise ValueError(f"--steps: must be an integer >= 1, got {args.steps}")
+    out = args.out
+    if not args.report_only:
+        _require_extra()
+        for name in names:
+            for seed in seeds:
+                if (out / f"{name}-s{seed}" / "result.json").is_file():
+                    print(f"{name} s{seed}: done before, kept", file=sys.stderr)
+                    continue
+                train(name, seed, out, args.steps, log=lambda m: print(m, flush=True))
+    from .report import write_report
+
+    write_report(out, args.docs)
+    return 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    parser = argparse.ArgumentParser(prog="python -m tools.rl.baselines")
+    add_arguments(parser)
+    sys.exit(run(parser.parse_args()))
