@@ -8,37 +8,14 @@ code is thin wrappers of the shared Task and Physics.
 
 from __future__ import annotations
 
-import os
 from typing import ClassVar
 
 import gymnasium as gym
-import mujoco
 import numpy as np
 from gymnasium import spaces
 
 from .core import build, flatten
 from .tasks import RobotTask, reach_reward
-
-
-def _make_renderer(model: mujoco.MjModel, height: int, width: int) -> mujoco.Renderer:
-    """mujoco.Renderer, headless through EGL when MUJOCO_GL=egl.
-
-    MuJoCo picks its OpenGL backend when it is first imported; ``import envs`` sets
-    MUJOCO_GL=egl on a machine without a display, but if mujoco was imported before (by
-    ``models``, say) it chose GLFW, which fails without a display.  Then the EGL context class
-    is put in for this one construction (mujoco.Renderer looks it up at call time)."""
-    from mujoco.rendering.classic import gl_context
-
-    if os.environ.get("MUJOCO_GL", "").lower() != "egl" or os.environ.get("DISPLAY"):
-        return mujoco.Renderer(model, height, width)
-    from mujoco import egl
-
-    saved = getattr(gl_context, "GLContext", None)
-    gl_context.GLContext = egl.GLContext
-    try:
-        return mujoco.Renderer(model, height, width)
-    finally:
-        gl_context.GLContext = saved
 
 
 class StringSenseEnv(gym.Env):
@@ -129,16 +106,14 @@ class StringSenseEnv(gym.Env):
         if self.render_mode != "rgb_array":
             return None
         if self._renderer is None:
+            # the GL context is made now, in this process only (models.rendering)
+            from models.rendering import SceneRenderer, camera
+
             h, w = self._size
-            self._renderer = _make_renderer(self.physics.robot.model, h, w)
-            cam = mujoco.MjvCamera()
-            L = self.task.spec.length
-            cam.lookat[:] = [0.0, 0.0, 0.5 * L]
-            cam.distance = 2.2 * L
-            cam.azimuth, cam.elevation = -45.0, -20.0
-            self._camera = cam
-        self._renderer.update_scene(self.physics.robot.data, camera=self._camera)
-        return self._renderer.render()
+            robot = self.physics.robot
+            self._renderer = SceneRenderer(robot.spec, width=w, height=h)
+            self._camera = camera(robot.spec, -45.0, -20.0, 2.2, base=robot.base_frame())
+        return self._renderer.render(self.physics.robot.data.qpos, self._camera)
 
     def close(self):
         if self._renderer is not None:

@@ -45,10 +45,12 @@ TENDON = mujoco.mjtTrn.mjTRN_TENDON
 JOINT = mujoco.mjtTrn.mjTRN_JOINT
 OBSTACLE_BIT = 2  # disks: contype 2; obstacles: conaffinity 2 (robot parts never collide)
 
+# the project's colours (the rerun recordings' TRUE_RGB, STRING_RGB, TENDON_RGB in
+# tools/recording.py, 0-255 there): simulated disks blue, strings amber, tendons near-black
 ROD_RGBA = [0.75, 0.75, 0.78, 1.0]
-DISK_RGBA = [0.30, 0.45, 0.70, 0.9]
-STRING_RGBA = [0.95, 0.55, 0.10, 1.0]
-TENDON_RGBA = [0.15, 0.15, 0.15, 1.0]
+DISK_RGBA = [70 / 255, 130 / 255, 220 / 255, 1.0]
+STRING_RGBA = [250 / 255, 170 / 255, 40 / 255, 1.0]
+TENDON_RGBA = [40 / 255, 40 / 255, 40 / 255, 1.0]
 
 
 @dataclass

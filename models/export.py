@@ -1,7 +1,8 @@
 """Menagerie-style model folders: ``models/<preset>/{robot.toml, robot.xml, scene.xml, README.md}``.
 
-``robot.xml`` is the compiled robot written by MjSpec; ``scene.xml`` includes it and adds a
-floor and a light, so ``python -m mujoco.viewer --mjcf=models/<preset>/scene.xml`` opens it.
+``robot.xml`` is the compiled robot written by MjSpec; ``scene.xml`` includes it and adds the
+project's scene (a sky, a floor and lights, as every offscreen picture has: models.rendering),
+so ``python -m mujoco.viewer --mjcf=models/<preset>/scene.xml`` opens it.
 The README derives every parameter from the paper with its formula.
 """
 
@@ -23,29 +24,22 @@ SCENE = """<mujoco model="{name} scene">
   <include file="robot.xml"/>
   <statistic center="0 0 {zc:.4f}" extent="{ext:.4f}"/>
   <visual>
-    <headlight diffuse="0.6 0.6 0.6" ambient="0.3 0.3 0.3" specular="0 0 0"/>
-    <global azimuth="120" elevation="-20" offwidth="1280" offheight="960"/>
+{visual}    <global azimuth="120" elevation="-20" offwidth="1280" offheight="960"/>
   </visual>
   <asset>
-    <texture type="2d" name="grid" builtin="checker" rgb1="0.2 0.3 0.4" rgb2="0.1 0.2 0.3"
-             width="512" height="512"/>
-    <material name="grid" texture="grid" texrepeat="8 8" reflectance="0.1"/>
-  </asset>
+{asset}  </asset>
   <worldbody>
-    <light pos="0 0 {zl:.4f}" dir="0 0 -1" directional="true"/>
-    <geom name="floor" type="plane" size="{fs:.3f} {fs:.3f} 0.05" pos="0 0 {zf:.4f}"
-          material="grid" contype="0" conaffinity="0"/>
-  </worldbody>
+{worldbody}  </worldbody>
 </mujoco>
 """
 
 
 def scene_xml(spec: RobotSpec) -> str:
+    """The robot in the project's scene (``models.rendering.STYLE``: sky, floor, lights)."""
+    from .rendering import scene_elements_xml
+
     L = spec.length
-    plate = spec.disk.thickness if spec.disk else spec.rod.diameter
-    return SCENE.format(
-        name=spec.name, zc=L / 2, ext=1.2 * L, zl=3 * L, fs=2 * L, zf=-plate - 0.001
-    )
+    return SCENE.format(name=spec.name, zc=L / 2, ext=1.2 * L, **scene_elements_xml(spec))
 
 
 def _basis_row(spec) -> tuple[str, str, str]:
@@ -192,7 +186,7 @@ def readme(name: str, spec: RobotSpec, source: str | None = None) -> str:
         "",
         "- `robot.toml`: the RobotSpec (load with `RobotSpec.load`).",
         "- `robot.xml`: the compiled MuJoCo robot.",
-        "- `scene.xml`: the robot with a floor and a light.",
+        "- `scene.xml`: the robot with a sky, a floor and lights.",
         "",
     ]
     return "\n".join(lines)

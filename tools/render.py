@@ -1,8 +1,9 @@
 """``stringsense render PRESET|ROBOT.toml --out x.png``: a headless picture of any robot.
 
-MuJoCo's offscreen renderer (``mujoco.Renderer``) with ``MUJOCO_GL=egl`` unless the caller
-chose another backend; the robot is first settled under its preloads, so the picture shows
-the shape the simulator holds.  Pillow (from the ``plot`` extra) encodes the PNG.
+The project's lit scene (``models.rendering``: sky, floor, lights, its colours for disks,
+strings and tendons) through a GL context made for this picture (EGL, else OSMesa; or the
+backend ``MUJOCO_GL`` names); the robot is first settled under its preloads, so the picture
+shows the shape the simulator holds.  Pillow (from the ``plot`` extra) encodes the PNG.
 """
 
 from __future__ import annotations
@@ -12,8 +13,6 @@ import io
 import math
 import os
 from pathlib import Path
-
-os.environ.setdefault("MUJOCO_GL", "egl")  # before mujoco creates a GL context
 
 import numpy as np
 
@@ -64,19 +63,12 @@ def render_pixels(
             settled = True
         except SettleError:
             settled = False
-    m, d = robot.model, robot.data
-    mujoco.mj_forward(m, d)
-    m.vis.global_.offwidth = max(m.vis.global_.offwidth, width)
-    m.vis.global_.offheight = max(m.vis.global_.offheight, height)
-    cam = mujoco.MjvCamera()
-    cam.type = mujoco.mjtCamera.mjCAMERA_FREE
-    B = robot.base_frame()
-    cam.lookat[:] = B[:3, 3] + B[:3, 2] * 0.5 * spec.length
-    cam.distance = 1.6 * spec.length
-    cam.azimuth, cam.elevation = azimuth, elevation
-    with mujoco.Renderer(m, height=height, width=width) as r:
-        r.update_scene(d, camera=cam)
-        pixels = r.render()
+    from models.rendering import SceneRenderer, camera
+
+    mujoco.mj_forward(robot.model, robot.data)
+    cam = camera(spec, azimuth, elevation, 1.6, base=robot.base_frame())
+    with SceneRenderer(robot.spec, width=width, height=height) as r:
+        pixels = r.render(robot.data.qpos, cam)
     return np.asarray(pixels, dtype=np.uint8), settled
 
 

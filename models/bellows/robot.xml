@@ -6,7 +6,7 @@
   <worldbody>
     <body name="mount">
       <joint name="base_tilt" armature="0.01" damping="1" axis="1 0 0"/>
-      <geom name="base_plate" size="0.075 0.004" pos="0 0 -0.004" type="cylinder" contype="0" conaffinity="0" rgba="0.3 0.45 0.7 0.9" density="0"/>
+      <geom name="base_plate" size="0.075 0.004" pos="0 0 -0.004" type="cylinder" contype="0" conaffinity="0" rgba="0.27451 0.509804 0.862745 1" density="0"/>
       <geom name="rod_base" size="0.002 0.00156589" pos="0 0 0.00156589" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
       <site name="s@0" size="0.001"/>
       <site name="tendon5@0" size="0.0015" pos="0.0642095 -0.0113219 0"/>
@@ -210,7 +210,7 @@
                                                                                                       <joint name="j47x" stiffness="165.279" damping="3.30558" axis="1 0 0"/>
                                                                                                       <geom name="rod47" size="0.002 0.00156589" pos="0 0 0.00156589" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
                                                                                                       <body name="disk6" pos="0 0 0.00313177">
-                                                                                                        <geom name="disk6_geom" size="0.075 0.004" type="cylinder" contype="2" conaffinity="0" rgba="0.3 0.45 0.7 0.9" density="1100"/>
+                                                                                                        <geom name="disk6_geom" size="0.075 0.004" type="cylinder" contype="2" conaffinity="0" rgba="0.27451 0.509804 0.862745 1" density="1100"/>
                                                                                                         <site name="s@6" size="0.001"/>
                                                                                                         <site name="string1@6" size="0.0015" pos="0.0461034 0.0461034 0"/>
                                                                                                         <site name="string2@6" size="0.0015" pos="-0.0461034 0.0461034 0"/>
@@ -234,7 +234,7 @@
                                                                                         </body>
                                                                                       </body>
                                                                                       <body name="disk5" pos="0 0 0.00313177">
-                                                                                        <geom name="disk5_geom" size="0.075 0.004" type="cylinder" contype="2" conaffinity="0" rgba="0.3 0.45 0.7 0.9" density="1100"/>
+                                                                                        <geom name="disk5_geom" size="0.075 0.004" type="cylinder" contype="2" conaffinity="0" rgba="0.27451 0.509804 0.862745 1" density="1100"/>
                                                                                         <site name="s@5" size="0.001"/>
                                                                                         <site name="string1@5" size="0.0015" pos="0.0461034 0.0461034 0"/>
                                                                                         <site name="string2@5" size="0.0015" pos="-0.0461034 0.0461034 0"/>
@@ -258,7 +258,7 @@
                                                                         </body>
                                                                       </body>
                                                                       <body name="disk4" pos="0 0 0.00313177">
-                                                                        <geom name="disk4_geom" size="0.075 0.004" type="cylinder" contype="2" conaffinity="0" rgba="0.3 0.45 0.7 0.9" density="1100"/>
+                                                                        <geom name="disk4_geom" size="0.075 0.004" type="cylinder" contype="2" conaffinity="0" rgba="0.27451 0.509804 0.862745 1" density="1100"/>
                                                                         <site name="s@4" size="0.001"/>
                                                                         <site name="string1@4" size="0.0015" pos="0.0461034 0.0461034 0"/>
                                                                         <site name="string2@4" size="0.0015" pos="-0.0461034 0.0461034 0"/>
@@ -282,7 +282,7 @@
                                                         </body>
                                                       </body>
                                                       <body name="disk3" pos="0 0 0.00313177">
-                                                        <geom name="disk3_geom" size="0.075 0.004" type="cylinder" contype="2" conaffinity="0" rgba="0.3 0.45 0.7 0.9" density="1100"/>
+                                                        <geom name="disk3_geom" size="0.075 0.004" type="cylinder" contype="2" conaffinity="0" rgba="0.27451 0.509804 0.862745 1" density="1100"/>
                                                         <site name="s@3" size="0.001"/>
                                                         <site name="string3@3" size="0.0015" pos="-0.0461034 -0.0461034 0"/>
                                                         <site name="string4@3" size="0.0015" pos="0.0461034 -0.0461034 0"/>
@@ -304,7 +304,7 @@
                                         </body>
                                       </body>
                                       <body name="disk2" pos="0 0 0.00313177">
-                                        <geom name="disk2_geom" size="0.075 0.004" type="cylinder" contype="2" conaffinity="0" rgba="0.3 0.45 0.7 0.9" density="1100"/>
+                                        <geom name="disk2_geom" size="0.075 0.004" type="cylinder" contype="2" conaffinity="0" rgba="0.27451 0.509804 0.862745 1" density="1100"/>
                                         <site name="s@2" size="0.001"/>
                                         <site name="string3@2" size="0.0015" pos="-0.0461034 -0.0461034 0"/>
                                         <site name="string4@2" size="0.0015" pos="0.0461034 -0.0461034 0"/>
@@ -326,7 +326,7 @@
                         </body>
                       </body>
                       <body name="disk1" pos="0 0 0.00313177">
-                        <geom name="disk1_geom" size="0.075 0.004" type="cylinder" contype="2" conaffinity="0" rgba="0.3 0.45 0.7 0.9" density="1100"/>
+                        <geom name="disk1_geom" size="0.075 0.004" type="cylinder" contype="2" conaffinity="0" rgba="0.27451 0.509804 0.862745 1" density="1100"/>
                         <site name="s@1" size="0.001"/>
                         <site name="tendon5@1" size="0.0015" pos="0.0642095 -0.0113219 0"/>
                         <site name="tendon6@1" size="0.0015" pos="0.0642095 0.0113219 0"/>
@@ -349,31 +349,31 @@
   </worldbody>
 
   <tendon>
-    <spatial name="string1" width="0.0008" rgba="0.95 0.55 0.1 1" springlength="0.100217">
+    <spatial name="string1" width="0.0008" rgba="0.980392 0.666667 0.156863 1" springlength="0.100217">
       <site site="string1@4"/>
       <site site="string1@5"/>
       <site site="string1@6"/>
     </spatial>
-    <spatial name="string2" width="0.0008" rgba="0.95 0.55 0.1 1" springlength="0.100217">
+    <spatial name="string2" width="0.0008" rgba="0.980392 0.666667 0.156863 1" springlength="0.100217">
       <site site="string2@4"/>
       <site site="string2@5"/>
       <site site="string2@6"/>
     </spatial>
-    <spatial name="string3" width="0.0008" rgba="0.95 0.55 0.1 1" springlength="0.200433">
+    <spatial name="string3" width="0.0008" rgba="0.980392 0.666667 0.156863 1" springlength="0.200433">
       <site site="string3@2"/>
       <site site="string3@3"/>
       <site site="string3@4"/>
       <site site="string3@5"/>
       <site site="string3@6"/>
     </spatial>
-    <spatial name="string4" width="0.0008" rgba="0.95 0.55 0.1 1" springlength="0.200433">
+    <spatial name="string4" width="0.0008" rgba="0.980392 0.666667 0.156863 1" springlength="0.200433">
       <site site="string4@2"/>
       <site site="string4@3"/>
       <site site="string4@4"/>
       <site site="string4@5"/>
       <site site="string4@6"/>
     </spatial>
-    <spatial name="tendon5" width="0.0012" rgba="0.15 0.15 0.15 1" springlength="0.30065">
+    <spatial name="tendon5" width="0.0012" rgba="0.156863 0.156863 0.156863 1" springlength="0.30065">
       <site site="tendon5@0"/>
       <site site="tendon5@1"/>
       <site site="tendon5@2"/>
@@ -382,7 +382,7 @@
       <site site="tendon5@5"/>
       <site site="tendon5@6"/>
     </spatial>
-    <spatial name="tendon6" width="0.0012" rgba="0.15 0.15 0.15 1" springlength="0.30065">
+    <spatial name="tendon6" width="0.0012" rgba="0.156863 0.156863 0.156863 1" springlength="0.30065">
       <site site="tendon6@0"/>
       <site site="tendon6@1"/>
       <site site="tendon6@2"/>
@@ -391,7 +391,7 @@
       <site site="tendon6@5"/>
       <site site="tendon6@6"/>
     </spatial>
-    <spatial name="tendon7" width="0.0012" rgba="0.15 0.15 0.15 1" springlength="0.30065">
+    <spatial name="tendon7" width="0.0012" rgba="0.156863 0.156863 0.156863 1" springlength="0.30065">
       <site site="tendon7@0"/>
       <site site="tendon7@1"/>
       <site site="tendon7@2"/>
@@ -400,7 +400,7 @@
       <site site="tendon7@5"/>
       <site site="tendon7@6"/>
     </spatial>
-    <spatial name="tendon8" width="0.0012" rgba="0.15 0.15 0.15 1" springlength="0.30065">
+    <spatial name="tendon8" width="0.0012" rgba="0.156863 0.156863 0.156863 1" springlength="0.30065">
       <site site="tendon8@0"/>
       <site site="tendon8@1"/>
       <site site="tendon8@2"/>
@@ -409,7 +409,7 @@
       <site site="tendon8@5"/>
       <site site="tendon8@6"/>
     </spatial>
-    <spatial name="tendon9" width="0.0012" rgba="0.15 0.15 0.15 1" springlength="0.30065">
+    <spatial name="tendon9" width="0.0012" rgba="0.156863 0.156863 0.156863 1" springlength="0.30065">
       <site site="tendon9@0"/>
       <site site="tendon9@1"/>
       <site site="tendon9@2"/>
@@ -418,7 +418,7 @@
       <site site="tendon9@5"/>
       <site site="tendon9@6"/>
     </spatial>
-    <spatial name="tendon10" width="0.0012" rgba="0.15 0.15 0.15 1" springlength="0.30065">
+    <spatial name="tendon10" width="0.0012" rgba="0.156863 0.156863 0.156863 1" springlength="0.30065">
       <site site="tendon10@0"/>
       <site site="tendon10@1"/>
       <site site="tendon10@2"/>
@@ -427,7 +427,7 @@
       <site site="tendon10@5"/>
       <site site="tendon10@6"/>
     </spatial>
-    <spatial name="tendon11" width="0.0012" rgba="0.15 0.15 0.15 1" springlength="0.30065">
+    <spatial name="tendon11" width="0.0012" rgba="0.156863 0.156863 0.156863 1" springlength="0.30065">
       <site site="tendon11@0"/>
       <site site="tendon11@1"/>
       <site site="tendon11@2"/>
@@ -436,7 +436,7 @@
       <site site="tendon11@5"/>
       <site site="tendon11@6"/>
     </spatial>
-    <spatial name="tendon12" width="0.0012" rgba="0.15 0.15 0.15 1" springlength="0.30065">
+    <spatial name="tendon12" width="0.0012" rgba="0.156863 0.156863 0.156863 1" springlength="0.30065">
       <site site="tendon12@0"/>
       <site site="tendon12@1"/>
       <site site="tendon12@2"/>
@@ -445,7 +445,7 @@
       <site site="tendon12@5"/>
       <site site="tendon12@6"/>
     </spatial>
-    <spatial name="loop:loop5_6" width="0.0012" rgba="0.15 0.15 0.15 1" springlength="0.623944">
+    <spatial name="loop:loop5_6" width="0.0012" rgba="0.156863 0.156863 0.156863 1" springlength="0.623944">
       <site site="tendon5@0"/>
       <site site="tendon5@1"/>
       <site site="tendon5@2"/>
@@ -461,7 +461,7 @@
       <site site="tendon6@1"/>
       <site site="tendon6@0"/>
     </spatial>
-    <spatial name="loop:loop9_10" width="0.0012" rgba="0.15 0.15 0.15 1" springlength="0.623944">
+    <spatial name="loop:loop9_10" width="0.0012" rgba="0.156863 0.156863 0.156863 1" springlength="0.623944">
       <site site="tendon9@0"/>
       <site site="tendon9@1"/>
       <site site="tendon9@2"/>
@@ -477,7 +477,7 @@
       <site site="tendon10@1"/>
       <site site="tendon10@0"/>
     </spatial>
-    <spatial name="loop:loop7_8" width="0.0012" rgba="0.15 0.15 0.15 1" springlength="0.623944">
+    <spatial name="loop:loop7_8" width="0.0012" rgba="0.156863 0.156863 0.156863 1" springlength="0.623944">
       <site site="tendon7@0"/>
       <site site="tendon7@1"/>
       <site site="tendon7@2"/>
@@ -493,7 +493,7 @@
       <site site="tendon8@1"/>
       <site site="tendon8@0"/>
     </spatial>
-    <spatial name="loop:loop11_12" width="0.0012" rgba="0.15 0.15 0.15 1" springlength="0.623944">
+    <spatial name="loop:loop11_12" width="0.0012" rgba="0.156863 0.156863 0.156863 1" springlength="0.623944">
       <site site="tendon11@0"/>
       <site site="tendon11@1"/>
       <site site="tendon11@2"/>

@@ -5,7 +5,7 @@
 
   <worldbody>
     <body name="mount">
-      <geom name="base_plate" size="0.08 0.001" pos="0 0 -0.001" type="cylinder" contype="0" conaffinity="0" rgba="0.3 0.45 0.7 0.9" density="0"/>
+      <geom name="base_plate" size="0.08 0.001" pos="0 0 -0.001" type="cylinder" contype="0" conaffinity="0" rgba="0.27451 0.509804 0.862745 1" density="0"/>
       <geom name="rod_base" size="0.002 0.0015" pos="0 0 0.0015" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
       <site name="s@0" size="0.001"/>
       <site name="string1@0" size="0.0015" pos="0.06 0 0"/>
@@ -162,7 +162,7 @@
                                                                                                           <joint name="j49y" stiffness="157.08" damping="3.14159" axis="0 1 0"/>
                                                                                                           <geom name="rod49" size="0.002 0.0015" pos="0 0 0.0015" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
                                                                                                           <body name="disk10" pos="0 0 0.003">
-                                                                                                            <geom name="disk10_geom" size="0.08 0.001" type="cylinder" contype="2" conaffinity="0" rgba="0.3 0.45 0.7 0.9" density="1240"/>
+                                                                                                            <geom name="disk10_geom" size="0.08 0.001" type="cylinder" contype="2" conaffinity="0" rgba="0.27451 0.509804 0.862745 1" density="1240"/>
                                                                                                             <site name="s@10" size="0.001"/>
                                                                                                             <site name="tendon@10" size="0.0015" pos="0.075 0 0"/>
                                                                                                           </body>
@@ -172,7 +172,7 @@
                                                                                                   </body>
                                                                                                 </body>
                                                                                                 <body name="disk9" pos="0 0 0.003">
-                                                                                                  <geom name="disk9_geom" size="0.08 0.001" type="cylinder" contype="2" conaffinity="0" rgba="0.3 0.45 0.7 0.9" density="1240"/>
+                                                                                                  <geom name="disk9_geom" size="0.08 0.001" type="cylinder" contype="2" conaffinity="0" rgba="0.27451 0.509804 0.862745 1" density="1240"/>
                                                                                                   <site name="s@9" size="0.001"/>
                                                                                                   <site name="tendon@9" size="0.0015" pos="0.075 0 0"/>
                                                                                                 </body>
@@ -182,7 +182,7 @@
                                                                                         </body>
                                                                                       </body>
                                                                                       <body name="disk8" pos="0 0 0.003">
-                                                                                        <geom name="disk8_geom" size="0.08 0.001" type="cylinder" contype="2" conaffinity="0" rgba="0.3 0.45 0.7 0.9" density="1240"/>
+                                                                                        <geom name="disk8_geom" size="0.08 0.001" type="cylinder" contype="2" conaffinity="0" rgba="0.27451 0.509804 0.862745 1" density="1240"/>
                                                                                         <site name="s@8" size="0.001"/>
                                                                                         <site name="tendon@8" size="0.0015" pos="0.075 0 0"/>
                                                                                       </body>
@@ -192,7 +192,7 @@
                                                                               </body>
                                                                             </body>
                                                                             <body name="disk7" pos="0 0 0.003">
-                                                                              <geom name="disk7_geom" size="0.08 0.001" type="cylinder" contype="2" conaffinity="0" rgba="0.3 0.45 0.7 0.9" density="1240"/>
+                                                                              <geom name="disk7_geom" size="0.08 0.001" type="cylinder" contype="2" conaffinity="0" rgba="0.27451 0.509804 0.862745 1" density="1240"/>
                                                                               <site name="s@7" size="0.001"/>
                                                                               <site name="string2@7" size="0.0015" pos="-0.06 0 0"/>
                                                                               <site name="tendon@7" size="0.0015" pos="0.075 0 0"/>
@@ -203,7 +203,7 @@
                                                                     </body>
                                                                   </body>
                                                                   <body name="disk6" pos="0 0 0.003">
-                                                                    <geom name="disk6_geom" size="0.08 0.001" type="cylinder" contype="2" conaffinity="0" rgba="0.3 0.45 0.7 0.9" density="1240"/>
+                                                                    <geom name="disk6_geom" size="0.08 0.001" type="cylinder" contype="2" conaffinity="0" rgba="0.27451 0.509804 0.862745 1" density="1240"/>
                                                                     <site name="s@6" size="0.001"/>
                                                                     <site name="string2@6" size="0.0015" pos="-0.06 0 0"/>
                                                                     <site name="tendon@6" size="0.0015" pos="0.075 0 0"/>
@@ -214,7 +214,7 @@
                                                           </body>
                                                         </body>
                                                         <body name="disk5" pos="0 0 0.003">
-                                                          <geom name="disk5_geom" size="0.08 0.001" type="cylinder" contype="2" conaffinity="0" rgba="0.3 0.45 0.7 0.9" density="1240"/>
+                                                          <geom name="disk5_geom" size="0.08 0.001" type="cylinder" contype="2" conaffinity="0" rgba="0.27451 0.509804 0.862745 1" density="1240"/>
                                                           <site name="s@5" size="0.001"/>
                                                           <site name="string2@5" size="0.0015" pos="-0.06 0 0"/>
                                                           <site name="tendon@5" size="0.0015" pos="0.075 0 0"/>
@@ -225,7 +225,7 @@
                                                 </body>
                                               </body>
                                               <body name="disk4" pos="0 0 0.003">
-                                                <geom name="disk4_geom" size="0.08 0.001" type="cylinder" contype="2" conaffinity="0" rgba="0.3 0.45 0.7 0.9" density="1240"/>
+                                                <geom name="disk4_geom" size="0.08 0.001" type="cylinder" contype="2" conaffinity="0" rgba="0.27451 0.509804 0.862745 1" density="1240"/>
                                                 <site name="s@4" size="0.001"/>
                                                 <site name="string2@4" size="0.0015" pos="-0.06 0 0"/>
                                                 <site name="tendon@4" size="0.0015" pos="0.075 0 0"/>
@@ -236,7 +236,7 @@
                                       </body>
                                     </body>
                                     <body name="disk3" pos="0 0 0.003">
-                                      <geom name="disk3_geom" size="0.08 0.001" type="cylinder" contype="2" conaffinity="0" rgba="0.3 0.45 0.7 0.9" density="1240"/>
+                                      <geom name="disk3_geom" size="0.08 0.001" type="cylinder" contype="2" conaffinity="0" rgba="0.27451 0.509804 0.862745 1" density="1240"/>
                                       <site name="s@3" size="0.001"/>
                                       <site name="string2@3" size="0.0015" pos="-0.06 0 0"/>
                                       <site name="tendon@3" size="0.0015" pos="0.075 0 0"/>
@@ -247,7 +247,7 @@
                             </body>
                           </body>
                           <body name="disk2" pos="0 0 0.003">
-                            <geom name="disk2_geom" size="0.08 0.001" type="cylinder" contype="2" conaffinity="0" rgba="0.3 0.45 0.7 0.9" density="1240"/>
+                            <geom name="disk2_geom" size="0.08 0.001" type="cylinder" contype="2" conaffinity="0" rgba="0.27451 0.509804 0.862745 1" density="1240"/>
                             <site name="s@2" size="0.001"/>
                             <site name="string1@2" size="0.0015" pos="0.06 0 0"/>
                             <site name="string2@2" size="0.0015" pos="-0.06 0 0"/>
@@ -259,7 +259,7 @@
                   </body>
                 </body>
                 <body name="disk1" pos="0 0 0.003">
-                  <geom name="disk1_geom" size="0.08 0.001" type="cylinder" contype="2" conaffinity="0" rgba="0.3 0.45 0.7 0.9" density="1240"/>
+                  <geom name="disk1_geom" size="0.08 0.001" type="cylinder" contype="2" conaffinity="0" rgba="0.27451 0.509804 0.862745 1" density="1240"/>
                   <site name="s@1" size="0.001"/>
                   <site name="string1@1" size="0.0015" pos="0.06 0 0"/>
                   <site name="string2@1" size="0.0015" pos="-0.06 0 0"/>
@@ -274,12 +274,12 @@
   </worldbody>
 
   <tendon>
-    <spatial name="string1" width="0.0008" rgba="0.95 0.55 0.1 1" springlength="0.06">
+    <spatial name="string1" width="0.0008" rgba="0.980392 0.666667 0.156863 1" springlength="0.06">
       <site site="string1@0"/>
       <site site="string1@1"/>
       <site site="string1@2"/>
     </spatial>
-    <spatial name="string2" width="0.0008" rgba="0.95 0.55 0.1 1" springlength="0.21">
+    <spatial name="string2" width="0.0008" rgba="0.980392 0.666667 0.156863 1" springlength="0.21">
       <site site="string2@0"/>
       <site site="string2@1"/>
       <site site="string2@2"/>
@@ -289,7 +289,7 @@
       <site site="string2@6"/>
       <site site="string2@7"/>
     </spatial>
-    <spatial name="tendon" width="0.0012" rgba="0.15 0.15 0.15 1" springlength="0.3">
+    <spatial name="tendon" width="0.0012" rgba="0.156863 0.156863 0.156863 1" springlength="0.3">
       <site site="tendon@0"/>
       <site site="tendon@1"/>
       <site site="tendon@2"/>

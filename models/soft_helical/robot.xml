@@ -5,7 +5,7 @@
 
   <worldbody>
     <body name="mount">
-      <geom name="base_plate" size="0.0375 0.0025" pos="0 0 -0.0025" type="cylinder" contype="0" conaffinity="0" rgba="0.3 0.45 0.7 0.9" density="0"/>
+      <geom name="base_plate" size="0.0375 0.0025" pos="0 0 -0.0025" type="cylinder" contype="0" conaffinity="0" rgba="0.27451 0.509804 0.862745 1" density="0"/>
       <geom name="rod_base" size="0.002 0.001465" pos="0 0 0.001465" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
       <site name="s@0" size="0.001"/>
       <site name="tendon1@0" size="0.0015" pos="0.03 0 0"/>
@@ -167,7 +167,7 @@
                                                                                                           <joint name="j49" type="ball" stiffness="597.692" damping="11.9538"/>
                                                                                                           <geom name="rod49" size="0.002 0.001465" pos="0 0 0.001465" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.75 0.75 0.78 1" density="6450"/>
                                                                                                           <body name="disk10" pos="0 0 0.00293">
-                                                                                                            <geom name="disk10_geom" size="0.0375 0.0025" type="cylinder" contype="2" conaffinity="0" rgba="0.3 0.45 0.7 0.9" density="1500"/>
+                                                                                                            <geom name="disk10_geom" size="0.0375 0.0025" type="cylinder" contype="2" conaffinity="0" rgba="0.27451 0.509804 0.862745 1" density="1500"/>
                                                                                                             <site name="s@10" size="0.001"/>
                                                                                                             <site name="tendon1@10" size="0.0015" pos="0.03 0 0"/>
                                                                                                             <site name="tendon2@10" size="0.0015" pos="0 0.03 0"/>
@@ -179,7 +179,7 @@
                                                                                                   </body>
                                                                                                 </body>
                                                                                                 <body name="disk9" pos="0 0 0.00293">
-                                                                                                  <geom name="disk9_geom" size="0.0375 0.0025" type="cylinder" contype="2" conaffinity="0" rgba="0.3 0.45 0.7 0.9" density="1500"/>
+                                                                                                  <geom name="disk9_geom" size="0.0375 0.0025" type="cylinder" contype="2" conaffinity="0" rgba="0.27451 0.509804 0.862745 1" density="1500"/>
                                                                                                   <site name="s@9" size="0.001"/>
                                                                                                   <site name="tendon1@9" size="0.0015" pos="0.03 0 0"/>
                                                                                                   <site name="tendon2@9" size="0.0015" pos="0 0.03 0"/>
@@ -191,7 +191,7 @@
                                                                                         </body>
                                                                                       </body>
                                                                                       <body name="disk8" pos="0 0 0.00293">
-                                                                                        <geom name="disk8_geom" size="0.0375 0.0025" type="cylinder" contype="2" conaffinity="0" rgba="0.3 0.45 0.7 0.9" density="1500"/>
+                                                                                        <geom name="disk8_geom" size="0.0375 0.0025" type="cylinder" contype="2" conaffinity="0" rgba="0.27451 0.509804 0.862745 1" density="1500"/>
                                                                                         <site name="s@8" size="0.001"/>
                                                                                         <site name="tendon1@8" size="0.0015" pos="0.03 0 0"/>
                                                                                         <site name="tendon2@8" size="0.0015" pos="0 0.03 0"/>
@@ -203,7 +203,7 @@
                                                                               </body>
                                                                             </body>
                                                                             <body name="disk7" pos="0 0 0.00293">
-                                                                              <geom name="disk7_geom" size="0.0375 0.0025" type="cylinder" contype="2" conaffinity="0" rgba="0.3 0.45 0.7 0.9" density="1500"/>
+                                                                              <geom name="disk7_geom" size="0.0375 0.0025" type="cylinder" contype="2" conaffinity="0" rgba="0.27451 0.509804 0.862745 1" density="1500"/>
                                                                               <site name="s@7" size="0.001"/>
                                                                               <site name="tendon1@7" size="0.0015" pos="0.03 0 0"/>
                                                                               <site name="tendon2@7" size="0.0015" pos="0 0.03 0"/>
@@ -217,7 +217,7 @@
                                                                     </body>
                                                                   </body>
                                                                   <body name="disk6" pos="0 0 0.00293">
-                                                                    <geom name="disk6_geom" size="0.0375 0.0025" type="cylinder" contype="2" conaffinity="0" rgba="0.3 0.45 0.7 0.9" density="1500"/>
+                                                                    <geom name="disk6_geom" size="0.0375 0.0025" type="cylinder" contype="2" conaffinity="0" rgba="0.27451 0.509804 0.862745 1" density="1500"/>
                                                                     <site name="s@6" size="0.001"/>
                                                                     <site name="tendon1@6" size="0.0015" pos="0.03 0 0"/>
                                                                     <site name="tendon2@6" size="0.0015" pos="0 0.03 0"/>
@@ -231,7 +231,7 @@
                                                           </body>
                                                         </body>
                                                         <body name="disk5" pos="0 0 0.00293">
-                                                          <geom name="disk5_geom" size="0.0375 0.0025" type="cylinder" contype="2" conaffinity="0" rgba="0.3 0.45 0.7 0.9" density="1500"/>
+                                                          <geom name="disk5_geom" size="0.0375 0.0025" type="cylinder" contype="2" conaffinity="0" rgba="0.27451 0.509804 0.862745 1" density="1500"/>
                                                           <site name="s@5" size="0.001"/>
                                                           <site name="tendon1@5" size="0.0015" pos="0.03 0 0"/>
                                                           <site name="tendon2@5" size="0.0015" pos="0 0.03 0"/>
@@ -246,7 +246,7 @@
                                                 </body>
                                               </body>
                                               <body name="disk4" pos="0 0 0.00293">
-                                                <geom name="disk4_geom" size="0.0375 0.0025" type="cylinder" contype="2" conaffinity="0" rgba="0.3 0.45 0.7 0.9" density="1500"/>
+                                                <geom name="disk4_geom" size="0.0375 0.0025" type="cylinder" contype="2" conaffinity="0" rgba="0.27451 0.509804 0.862745 1" density="1500"/>
                                                 <site name="s@4" size="0.001"/>
                                                 <site name="tendon1@4" size="0.0015" pos="0.03 0 0"/>
                                                 <site name="tendon2@4" size="0.0015" pos="0 0.03 0"/>
@@ -263,7 +263,7 @@
                                       </body>
                                     </body>
                                     <body name="disk3" pos="0 0 0.00293">
-                                      <geom name="disk3_geom" size="0.0375 0.0025" type="cylinder" contype="2" conaffinity="0" rgba="0.3 0.45 0.7 0.9" density="1500"/>
+                                      <geom name="disk3_geom" size="0.0375 0.0025" type="cylinder" contype="2" conaffinity="0" rgba="0.27451 0.509804 0.862745 1" density="1500"/>
                                       <site name="s@3" size="0.001"/>
                                       <site name="tendon1@3" size="0.0015" pos="0.03 0 0"/>
                                       <site name="tendon2@3" size="0.0015" pos="0 0.03 0"/>
@@ -280,7 +280,7 @@
                             </body>
                           </body>
                           <body name="disk2" pos="0 0 0.00293">
-                            <geom name="disk2_geom" size="0.0375 0.0025" type="cylinder" contype="2" conaffinity="0" rgba="0.3 0.45 0.7 0.9" density="1500"/>
+                            <geom name="disk2_geom" size="0.0375 0.0025" type="cylinder" contype="2" conaffinity="0" rgba="0.27451 0.509804 0.862745 1" density="1500"/>
                             <site name="s@2" size="0.001"/>
                             <site name="tendon1@2" size="0.0015" pos="0.03 0 0"/>
                             <site name="tendon2@2" size="0.0015" pos="0 0.03 0"/>
@@ -297,7 +297,7 @@
                   </body>
                 </body>
                 <body name="disk1" pos="0 0 0.00293">
-                  <geom name="disk1_geom" size="0.0375 0.0025" type="cylinder" contype="2" conaffinity="0" rgba="0.3 0.45 0.7 0.9" density="1500"/>
+                  <geom name="disk1_geom" size="0.0375 0.0025" type="cylinder" contype="2" conaffinity="0" rgba="0.27451 0.509804 0.862745 1" density="1500"/>
                   <site name="s@1" size="0.001"/>
                   <site name="tendon1@1" size="0.0015" pos="0.03 0 0"/>
                   <site name="tendon2@1" size="0.0015" pos="0 0.03 0"/>
@@ -317,7 +317,7 @@
   </worldbody>
 
   <tendon>
-    <spatial name="tendon1" width="0.0012" rgba="0.15 0.15 0.15 1" springlength="0.293">
+    <spatial name="tendon1" width="0.0012" rgba="0.156863 0.156863 0.156863 1" springlength="0.293">
       <site site="tendon1@0"/>
       <site site="tendon1@1"/>
       <site site="tendon1@2"/>
@@ -330,7 +330,7 @@
       <site site="tendon1@9"/>
       <site site="tendon1@10"/>
     </spatial>
-    <spatial name="tendon2" width="0.0012" rgba="0.15 0.15 0.15 1" springlength="0.293">
+    <spatial name="tendon2" width="0.0012" rgba="0.156863 0.156863 0.156863 1" springlength="0.293">
       <site site="tendon2@0"/>
       <site site="tendon2@1"/>
       <site site="tendon2@2"/>
@@ -343,7 +343,7 @@
       <site site="tendon2@9"/>
       <site site="tendon2@10"/>
     </spatial>
-    <spatial name="tendon3" width="0.0012" rgba="0.15 0.15 0.15 1" springlength="0.2051">
+    <spatial name="tendon3" width="0.0012" rgba="0.156863 0.156863 0.156863 1" springlength="0.2051">
       <site site="tendon3@0"/>
       <site site="tendon3@1"/>
       <site site="tendon3@2"/>
@@ -353,7 +353,7 @@
       <site site="tendon3@6"/>
       <site site="tendon3@7"/>
     </spatial>
-    <spatial name="tendon4" width="0.0012" rgba="0.15 0.15 0.15 1" springlength="0.2051">
+    <spatial name="tendon4" width="0.0012" rgba="0.156863 0.156863 0.156863 1" springlength="0.2051">
       <site site="tendon4@0"/>
       <site site="tendon4@1"/>
       <site site="tendon4@2"/>
@@ -363,21 +363,21 @@
       <site site="tendon4@6"/>
       <site site="tendon4@7"/>
     </spatial>
-    <spatial name="string1" width="0.0008" rgba="0.95 0.55 0.1 1" springlength="0.119538">
+    <spatial name="string1" width="0.0008" rgba="0.980392 0.666667 0.156863 1" springlength="0.119538">
       <site site="string1@0"/>
       <site site="string1@1"/>
       <site site="string1@2"/>
       <site site="string1@3"/>
       <site site="string1@4"/>
     </spatial>
-    <spatial name="string2" width="0.0008" rgba="0.95 0.55 0.1 1" springlength="0.119538">
+    <spatial name="string2" width="0.0008" rgba="0.980392 0.666667 0.156863 1" springlength="0.119538">
       <site site="string2@0"/>
       <site site="string2@1"/>
       <site site="string2@2"/>
       <site site="string2@3"/>
       <site site="string2@4"/>
     </spatial>
-    <spatial name="string3" width="0.0008" rgba="0.95 0.55 0.1 1" springlength="0.298844">
+    <spatial name="string3" width="0.0008" rgba="0.980392 0.666667 0.156863 1" springlength="0.298844">
       <site site="string3@0"/>
       <site site="string3@1"/>
       <site site="string3@2"/>
@@ -390,7 +390,7 @@
       <site site="string3@9"/>
       <site site="string3@10"/>
     </spatial>
-    <spatial name="string4" width="0.0008" rgba="0.95 0.55 0.1 1" springlength="0.149422">
+    <spatial name="string4" width="0.0008" rgba="0.980392 0.666667 0.156863 1" springlength="0.149422">
       <site site="string4@0"/>
       <site site="string4@1"/>
       <site site="string4@2"/>

@@ -37,6 +37,7 @@ import numpy as np
 CURVE_SEEDS = tuple(range(10_000, 10_010))
 FINAL_SEEDS = tuple(range(20_000, 20_030))
 CURVE_POINTS = 10
+CURVE_MIN_EVERY = 5_000  # env steps between learning-curve points, at least
 
 
 @dataclass(frozen=True)
@@ -56,20 +57,21 @@ TIPREACH, GOAL, SHAPE = (
     "stringsense/ShapeTrack-v0",
 )
 
-#: budgets: SAC runs at about 40-60 env steps/s on one thread here (its gradient step is the
-#: cost), so only the acceptance run (SAC, privileged) gets 100,000 steps; the others get what
-#: a session's background queue allows (the table says each run's budget)
+#: budgets: SAC runs at 20-60 env steps/s on one thread here (its gradient step is the cost;
+#: the low end on a loaded machine), so only the acceptance run (SAC, privileged) gets
+#: 100,000 steps; the others get what a session's background queue allows (the table says
+#: each run's budget; the learning curves compare them at equal steps)
 RUNS: dict[str, Run] = {
     "sac-privileged": Run("SAC", TIPREACH, "privileged", 100_000),
-    "sac-sensors": Run("SAC", TIPREACH, "sensors", 30_000),
-    "sac-estimate": Run("SAC", TIPREACH, "estimate", 30_000),
-    "sac-her-goal": Run("SAC+HER", GOAL, "privileged", 30_000),
+    "sac-sensors": Run("SAC", TIPREACH, "sensors", 15_000),
+    "sac-estimate": Run("SAC", TIPREACH, "estimate", 15_000),
+    "sac-her-goal": Run("SAC+HER", GOAL, "privileged", 15_000),
     "ppo-privileged": Run("PPO", TIPREACH, "privileged", 100_000),
-    "sac-shapetrack": Run("SAC", SHAPE, "privileged", 30_000),
+    "sac-shapetrack": Run("SAC", SHAPE, "privileged", 10_000),
+    "ppo-privileged-raw": Run("PPO", TIPREACH, "privileged", 100_000, vecnormalize=False),
     "ppo-sensors": Run("PPO", TIPREACH, "sensors", 100_000),
     "ppo-estimate": Run("PPO", TIPREACH, "estimate", 100_000),
-    "ppo-privileged-raw": Run("PPO", TIPREACH, "privileged", 100_000, vecnormalize=False),
-    "sac-privileged-raw": Run("SAC", TIPREACH, "privileged", 30_000, vecnormalize=False),
+    "sac-privileged-raw": Run("SAC", TIPREACH, "privileged", 15_000, vecnormalize=False),
 }
 
 BEGIN, END = "<!-- baselines:begin -->", "<!-- baselines:end -->"
@@ -198,7 +200,7 @@ def train(name: str, seed: int, out: Path, steps: int | None = None, log=print) 
         return model.predict(o, deterministic=True)[0]
 
     curve: list[dict] = []
-    every = max(budget // CURVE_POINTS, 1)
+    every = min(max(budget // CURVE_POINTS, CURVE_MIN_EVERY), budget)
 
     class Curve(BaseCallback):
         def __init__(self):

@@ -1,9 +1,213 @@
-"""The baselines' table and learning curves (written by ``stringsense baselines``)."""
+"""The baselines' table and learning curves (``stringsense baselines``; ``python -m
+tools.rl.report --controllers OUT`` evaluates the resolved-rate controllers alone).
+
+Reads ``OUT/*/result.json`` (one per trained run and seed) and ``OUT/controllers.json`` (the
+project's resolved-rate controllers on the same held-out seeds, evaluated here when missing),
+and writes a markdown table plus ``baselines_curves.png`` into the docs file given, between
+its ``<!-- baselines:begin -->`` and ``<!-- baselines:end -->`` markers.  Needs no torch.
+"""
 
 from __future__ import annotations
 
+import argparse
+import json
+import sys
+import time
 from pathlib import Path
 
+import numpy as np
 
-def write_report(out: Path, docs: Path | None) -> None:
-    print(f"report of {out}: not written yet")
+from .baselines import BEGIN, END, FINAL_SEEDS, RUNS, TIPREACH, machine, summary
+
+CONTROLLERS = ("privileged-rr", "estimate-rr")
+
+
+def evaluate_controllers(out: Path) -> dict:
+    """The resolved-rate controllers (``stringsense control``'s) on :data:`FINAL_SEEDS` of
+    TipReach-v0 with its default options; written to ``OUT/controllers.json``."""
+    import gymnasium as gym
+
+    from tools.control import ResolvedRate, make_env, run_episode
+
+    class Returns(gym.Wrapper):
+        def reset(self, **kw):
+            self.total = 0.0
+            return self.env.reset(**kw)
+
+        def step(self, a):
+            o, r, term, trunc, info = self.env.step(a)
+            self.total += float(r)
+            return o, r, term, trunc, info
+
+    doc = {}
+    for policy in CONTROLLERS:
+        env = Returns(make_env(TIPREACH, policy))
+        ctrl = ResolvedRate(env.unwrapped.task)
+        radius = env.unwrapped.task.success_radius
+        ev = {"returns": [], "final_tip_error": [], "success": [], "seeds": list(FINAL_SEEDS)}
+        t0 = time.perf_counter()
+        for s in FINAL_SEEDS:
+            final, _mean, _clip, _fail = run_episode(env, policy, s, ctrl)
+            ev["returns"].append(env.total)
+            ev["final_tip_error"].append(final)
+            ev["success"].append(bool(final <= radius))
+        wall = time.perf_counter() - t0
+        steps = len(FINAL_SEEDS) * env.spec.max_episode_steps if env.spec else 0
+        doc[policy] = {
+            "final": summary(ev),
+            "episodes": ev,
+            "wall_s": wall,
+            "env_steps_per_s": steps / wall if steps else None,
+            "machine": machine(),
+        }
+        print(f"{policy}: {doc[policy]['final']}", flush=True)
+        env.close()
+    out.mkdir(parents=True, exist_ok=True)
+    with open(out / "controllers.json", "w") as fh:
+        json.dump(doc, fh, indent=1)
+    return doc
+
+
+def load_results(out: Path) -> dict[str, list[dict]]:
+    """Run name -> its seeds' results, in :data:`RUNS` order."""
+    by: dict[str, list[dict]] = {}
+    for f in sorted(out.glob("*/result.json")):
+        r = json.loads(f.read_text())
+        by.setdefault(r["name"], []).append(r)
+    return {n: sorted(by[n], key=lambda r: r["seed"]) for n in RUNS if n in by}
+
+
+def _obs_label(run: dict) -> str:
+    scale = "VecNormalize" if run["vecnormalize"] else "raw SI"
+    return f"{run['observation']}, {scale}"
+
+
+def _env_label(env_id: str) -> str:
+    return env_id.split("/")[-1]
+
+
+def table(results: dict[str, list[dict]], ctrl: dict | None) -> str:
+    """The markdown table: one row per run (means over its seeds), then the controllers."""
+    head = (
+        "| policy | env | observation | budget (env steps) | seeds | success (2 mm) | "
+        "final error median / p90 (mm) | return | train wall (s) | env steps/s | env share |"
+    )
+    rows = [head, "|" + "---|" * 11]
+    for rs in results.values():
+        run = rs[0]["run"]
+        f = [r["final"] for r in rs]
+        succ = [x["success_rate"] for x in f]
+        s_text = f"{100 * np.mean(succ):.0f} %"
+        if len(rs) > 1:
+            s_text += f" ({', '.join(f'{100 * x:.0f}' for x in succ)})"
+        rows.append(
+            f"| {run['algo']} | {_env_label(run['env_id'])} | {_obs_label(run)} | "
+            f"{rs[0]['budget']:,} | {len(rs)} | {s_text} | "
+            f"{np.mean([x['final_error_mm_median'] for x in f]):.2f} / "
+            f"{np.mean([x['final_error_mm_p90'] for x in f]):.2f} | "
+            f"{np.mean([x['return_mean'] for x in f]):.1f} | "
+            f"{np.mean([r['train_wall_s'] for r in rs]):,.0f} | "
+            f"{np.mean([r['env_steps_per_s'] for r in rs]):,.0f} | "
+            f"{100 * np.mean([r['env_share'] for r in rs]):.0f} % |"
+        )
+    for policy, c in (ctrl or {}).items():
+        f = c["final"]
+        obs = "estimate" if policy == "estimate-rr" else "privileged"
+        rows.append(
+            f"| {policy} (`stringsense control`) | TipReach-v0 | {obs} | no training | - | "
+            f"{100 * f['success_rate']:.0f} % | {f['final_error_mm_median']:.2f} / "
+            f"{f['final_error_mm_p90']:.2f} | {f['return_mean']:.1f} | - | "
+            f"{c['env_steps_per_s']:,.0f} | - |"
+        )
+    return "\n".join(rows)
+
+
+def plot_curves(results: dict[str, list[dict]], path: Path) -> Path:
+    """Success rate and median final error on the curve's held-out seeds against env steps."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(11, 4.2), constrained_layout=True)
+    for name, rs in results.items():
+        for k, r in enumerate(rs):
+            c = r["curve"]
+            if not c:
+                continue
+            x = [p["steps"] for p in c]
+            kw = {"label": name if k == 0 else None, "marker": "o", "ms": 3}
+            (line,) = a1.plot(x, [100 * p["success_rate"] for p in c], **kw)
+            a2.plot(x, [p["final_error_mm_median"] for p in c], color=line.get_color(), **kw)
+    a1.axhline(90, color="0.5", ls=":", lw=1)
+    a1.set(xlabel="env steps", ylabel="success within 2 mm (%)", ylim=(-3, 103))
+    a2.axhline(2.0, color="0.5", ls=":", lw=1)
+    a2.set(xlabel="env steps", ylabel="median final tip error (mm)", yscale="log")
+    for a in (a1, a2):
+        a.grid(alpha=0.3)
+    a1.legend(fontsize=8, loc="upper left")
+    fig.suptitle("deterministic policy on 10 held-out seeds during training", fontsize=10)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def section(results, ctrl, figure: str | None) -> str:
+    loads = [r["machine"]["load_avg"][0] for rs in results.values() for r in rs]
+    walls = sum(r["train_wall_s"] for rs in results.values() for r in rs)
+    m = next((r["machine"] for rs in results.values() for r in rs), machine())
+    lines = [
+        BEGIN,
+        "",
+        table(results, ctrl),
+        "",
+        f"Machine: {m['cores']} cores ({m['cpu']}), shared; torch on one thread; load average "
+        f"at the runs' ends {min(loads, default=0):.1f} to {max(loads, default=0):.1f}; total "
+        f"training wall time {walls / 60:.0f} min. Success, errors and return are over "
+        f"{len(FINAL_SEEDS)} held-out episodes (seeds {FINAL_SEEDS[0]} to {FINAL_SEEDS[-1]}) "
+        "of the deterministic policy, at the episode's end; a row with several seeds gives "
+        "their mean (and each seed's success). Env share: wall time inside the env's "
+        "reset and step over the training wall time (evaluations excluded).",
+    ]
+    if figure:
+        lines += ["", f"![learning curves of the baselines]({figure})"]
+    lines += ["", END]
+    return "\n".join(lines)
+
+
+def write_report(out: Path, docs: Path | None) -> str:
+    results = load_results(out)
+    cpath = out / "controllers.json"
+    if results and not cpath.is_file():
+        evaluate_controllers(out)
+    ctrl = json.loads(cpath.read_text()) if cpath.is_file() else None
+    figure = None
+    if docs is not None and results:
+        fig = plot_curves(results, docs.parent / "baselines_curves.png")
+        figure = fig.name
+    text = section(results, ctrl, figure)
+    if docs is None:
+        print(text)
+        return text
+    doc = docs.read_text()
+    if BEGIN in doc and END in doc:
+        a, b = doc.index(BEGIN), doc.index(END) + len(END)
+        doc = doc[:a] + text + doc[b:]
+    else:
+        doc = doc.rstrip("\n") + "\n\n" + text + "\n"
+    docs.write_text(doc)
+    print(f"wrote the baselines table into {docs}")
+    return text
+
+
+if __name__ == "__main__":  # pragma: no cover
+    p = argparse.ArgumentParser(prog="python -m tools.rl.report")
+    p.add_argument("out", type=Path, nargs="?", default=Path("out/baselines"))
+    p.add_argument("--controllers", action="store_true", help="evaluate the controllers")
+    p.add_argument("--docs", type=Path, default=None)
+    a = p.parse_args()
+    if a.controllers:
+        evaluate_controllers(a.out)
+    else:
+        write_report(a.out, a.docs)
+    sys.exit(0)
