@@ -252,6 +252,18 @@ class RobotTask(control.Task):
             self._c = res.c
         return res
 
+    def coefficient_variance(self, c: np.ndarray) -> np.ndarray:
+        """The diagonal of ``sensing.coefficient_covariance(c, sigma)`` (1/m^2) for the
+        task's scalar sigma: sigma^2 diag((J^T J)^-1) through a Cholesky factor (column sums
+        of L^-1 squared), about 3x cheaper than the pseudo-inverse and the full matrix (equal
+        to ~1e-13 relative); the pseudo-inverse where J^T J is not positive definite."""
+        J = self.sensing.measurement_jacobian(c)
+        try:
+            Linv = np.linalg.inv(np.linalg.cholesky(J.T @ J))
+        except np.linalg.LinAlgError:
+            return np.diag(self.sensing.coefficient_covariance(c, self.sigma)).copy()
+        return self.sigma**2 * np.einsum("ki,ki->i", Linv, Linv)
+
     def update(self, physics: RobotPhysics) -> None:
         """Read the sensors, estimate if needed, and cache observation, reward and info."""
         if physics.failure and self.cache:
@@ -278,8 +290,7 @@ class RobotTask(control.Task):
         elif mode == "estimate":
             obs["coefficients"] = self._c.copy() if self._c is not None else res.c.copy()
             obs["disk_positions"] = est_disks.reshape(-1)
-            cov = self.sensing.coefficient_covariance(obs["coefficients"], self.sigma)
-            obs["coefficient_variance"] = np.diag(cov).copy()
+            obs["coefficient_variance"] = self.coefficient_variance(obs["coefficients"])
         else:
             obs["disk_positions"] = disks.reshape(-1).copy()
             obs["disk_quaternions"] = physics.disk_quaternions().reshape(-1)

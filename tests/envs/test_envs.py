@@ -325,3 +325,26 @@ def test_reward_resolves_the_success_radius(env_id):
     assert at[0.5] == pytest.approx(1.0) and at[1.0] == pytest.approx(1.0)
     assert at[2.0] < at[1.0] - 0.3, at
     assert at[1.0] > at[2.0] > at[3.0] > at[10.0] > 0.0, at
+
+
+def test_coefficient_variance_is_the_covariance_diagonal(monkeypatch):
+    """The estimate observation's variances (a Cholesky shortcut) equal the diagonal of the
+    sensing model's full covariance, and fall back to it where J^T J is singular."""
+    env = gym.make("stringsense/TipReach-v0", observation="estimate").unwrapped
+    o, _ = env.reset(seed=4)
+    t = env.task
+    rng = np.random.default_rng(0)
+    for _ in range(5):
+        o, *_ = env.step(rng.uniform(-1, 1, 4).astype(np.float32))
+        c = t._c
+        ref = np.diag(t.sensing.coefficient_covariance(c, t.sigma))
+        np.testing.assert_allclose(t.coefficient_variance(c), ref, rtol=1e-9)
+        np.testing.assert_allclose(o[38:46], ref, rtol=1e-9)  # the observation block
+    assert np.all(ref > 0)
+    # a rank-deficient J (one mode unobservable): the pseudo-inverse's answer, finite
+    J = t.sensing.measurement_jacobian(c).copy()
+    J[:, -1] = 0.0
+    monkeypatch.setattr(t.sensing, "measurement_jacobian", lambda c: J)
+    v = t.coefficient_variance(c)
+    np.testing.assert_allclose(v, t.sigma**2 * np.sum(np.linalg.pinv(J) ** 2, axis=1))
+    assert np.all(np.isfinite(v)) and v[-1] == 0.0

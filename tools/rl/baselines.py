@@ -63,10 +63,10 @@ TIPREACH, GOAL, SHAPE = (
 #: each run's budget; the learning curves compare them at equal steps)
 RUNS: dict[str, Run] = {
     "sac-privileged": Run("SAC", TIPREACH, "privileged", 100_000),
+    "ppo-privileged": Run("PPO", TIPREACH, "privileged", 100_000),
     "sac-sensors": Run("SAC", TIPREACH, "sensors", 15_000),
     "sac-estimate": Run("SAC", TIPREACH, "estimate", 15_000),
     "sac-her-goal": Run("SAC+HER", GOAL, "privileged", 15_000),
-    "ppo-privileged": Run("PPO", TIPREACH, "privileged", 100_000),
     "sac-shapetrack": Run("SAC", SHAPE, "privileged", 10_000),
     "ppo-privileged-raw": Run("PPO", TIPREACH, "privileged", 100_000, vecnormalize=False),
     "ppo-sensors": Run("PPO", TIPREACH, "sensors", 100_000),
