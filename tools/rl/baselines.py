@@ -156,8 +156,11 @@ def summary(ev: dict) -> dict:
 
 
 # ---------------------------------------------------------------------------- training
-def train(name: str, seed: int, out: Path, steps: int | None = None, log=print) -> dict:
-    """Train run ``name`` with ``seed``; write and return its result."""
+def train(
+    name: str, seed: int, out: Path, steps: int | None = None, log=print, **algo_kwargs
+) -> dict:
+    """Train run ``name`` with ``seed``; write and return its result.  ``algo_kwargs``
+    override the SB3 algorithm's arguments (tests: a small ``learning_starts``)."""
     _require_extra()
     import torch
     from stable_baselines3 import PPO, SAC, HerReplayBuffer
@@ -184,7 +187,7 @@ def train(name: str, seed: int, out: Path, steps: int | None = None, log=print) 
     dict_obs = run.env_id == GOAL
     policy = "MultiInputPolicy" if dict_obs else "MlpPolicy"
     if run.algo == "PPO":
-        model = PPO(policy, venv, seed=seed, verbose=0, device="cpu")
+        model = PPO(policy, venv, seed=seed, verbose=0, device="cpu", **algo_kwargs)
     else:
         kw = {}
         if run.algo == "SAC+HER":
@@ -192,7 +195,8 @@ def train(name: str, seed: int, out: Path, steps: int | None = None, log=print) 
                 "replay_buffer_class": HerReplayBuffer,
                 "replay_buffer_kwargs": {"n_sampled_goal": 4, "goal_selection_strategy": "future"},
             }
-        model = SAC(policy, venv, seed=seed, verbose=0, device="cpu", learning_starts=1000, **kw)
+        kw = {"learning_starts": 1000, **kw, **algo_kwargs}
+        model = SAC(policy, venv, seed=seed, verbose=0, device="cpu", **kw)
 
     def predict(o):
         if run.vecnormalize:
