@@ -28,6 +28,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
     ),
     "render": ("tools.render", "render a preset or a TOML robot to a PNG (headless, offscreen)"),
     "control": ("tools.control", "closed-loop control of a stringsense env; success and tip error"),
+    "baselines": ("tools.rl.baselines", "train and evaluate SB3 baselines on the envs (extra rl)"),
 }
 
 

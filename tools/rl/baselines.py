@@ -282,7 +282,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--runs",
         default=",".join(RUNS),
-        help=f"comma-separated run names, in order (of {', '.join(RUNS)})",
+        help=f"comma-separated run names, in order; default all: {', '.join(RUNS)}",
     )
     p.add_argument("--seeds", default="0", help="comma-separated training seeds")
     p.add_argument("--out", type=Path, default=Path("out/baselines"), help="run folders")
@@ -297,6 +297,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         help="write the table and figure into this markdown file (its baselines markers) "
         "and the figure beside it, e.g. docs/envs.md",
     )
+    p.add_argument("--json", action="store_true", help="print one JSON document instead")
 
 
 def _names(text: str) -> list[str]:
@@ -318,21 +319,39 @@ def _seeds(text: str) -> list[int]:
 
 
 def run(args: argparse.Namespace) -> int:
+    from models.fileio import check_folder, check_target
+    from tools.output import emit
+
     names, seeds = _names(args.runs), _seeds(args.seeds)
     if args.steps is not None and args.steps < 1:
         raise ValueError(f"--steps: must be an integer >= 1, got {args.steps}")
-    out = args.out
+    out = check_folder(args.out, "--out")  # every path checked before any work
+    if args.docs is not None:
+        if not args.docs.is_file():
+            raise ValueError(f"--docs: {args.docs} is not an existing markdown file")
+        check_target(args.docs, "--docs")
+        check_target(args.docs.parent / "baselines_curves.png", "--docs")
+    if args.report_only:
+        if not any(out.glob("*/result.json")):
+            raise ValueError(f"--out: no trained runs (*/result.json) under {out}")
+    else:
+        try:
+            out.mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            raise ValueError(f"--out: cannot create {out}: {exc.strerror or exc}") from None
+    log = (lambda m: print(m, file=sys.stderr, flush=True)) if args.json else print
     if not args.report_only:
         _require_extra()
         for name in names:
             for seed in seeds:
                 if (out / f"{name}-s{seed}" / "result.json").is_file():
-                    print(f"{name} s{seed}: done before, kept", file=sys.stderr)
+                    log(f"{name} s{seed}: done before, kept")
                     continue
-                train(name, seed, out, args.steps, log=lambda m: print(m, flush=True))
+                train(name, seed, out, args.steps, log=lambda m: log(m) or sys.stdout.flush())
     from .report import write_report
 
-    write_report(out, args.docs)
+    text, doc = write_report(out, args.docs)
+    emit(doc, text, args.json)
     return 0
 
 

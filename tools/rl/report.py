@@ -175,7 +175,8 @@ def section(results, ctrl, figure: str | None) -> str:
     return "\n".join(lines)
 
 
-def write_report(out: Path, docs: Path | None) -> str:
+def write_report(out: Path, docs: Path | None) -> tuple[str, dict]:
+    """(text, document): the section (written into ``docs`` when given) and its data."""
     results = load_results(out)
     cpath = out / "controllers.json"
     if results and not cpath.is_file():
@@ -186,18 +187,37 @@ def write_report(out: Path, docs: Path | None) -> str:
         fig = plot_curves(results, docs.parent / "baselines_curves.png")
         figure = fig.name
     text = section(results, ctrl, figure)
-    if docs is None:
-        print(text)
-        return text
-    doc = docs.read_text()
-    if BEGIN in doc and END in doc:
-        a, b = doc.index(BEGIN), doc.index(END) + len(END)
-        doc = doc[:a] + text + doc[b:]
-    else:
-        doc = doc.rstrip("\n") + "\n\n" + text + "\n"
-    docs.write_text(doc)
-    print(f"wrote the baselines table into {docs}")
-    return text
+    doc = {
+        "runs": {
+            n: [
+                {
+                    k: r[k]
+                    for k in (
+                        "seed",
+                        "budget",
+                        "final",
+                        "train_wall_s",
+                        "env_steps_per_s",
+                        "env_share",
+                    )
+                }
+                for r in rs
+            ]
+            for n, rs in results.items()
+        },
+        "controllers": {p: c["final"] for p, c in (ctrl or {}).items()},
+    }
+    if docs is not None:
+        md = docs.read_text()
+        if BEGIN in md and END in md:
+            a, b = md.index(BEGIN), md.index(END) + len(END)
+            md = md[:a] + text + md[b:]
+        else:
+            md = md.rstrip("\n") + "\n\n" + text + "\n"
+        docs.write_text(md)
+        doc["docs"] = str(docs)
+        text += f"\n\nwrote the baselines table into {docs}"
+    return text, doc
 
 
 if __name__ == "__main__":  # pragma: no cover
@@ -209,5 +229,5 @@ if __name__ == "__main__":  # pragma: no cover
     if a.controllers:
         evaluate_controllers(a.out)
     else:
-        write_report(a.out, a.docs)
+        print(write_report(a.out, a.docs)[0])
     sys.exit(0)

@@ -1,0 +1,105 @@
+"""``stringsense baselines`` without the extra: the report from stored results (table,
+figure, markers), and bad arguments refused by name before any work."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from tools.cli import main
+from tools.rl.baselines import BEGIN, END, RUNS
+
+
+def _result(name, seed, success, median):
+    run = RUNS[name]
+    final = {
+        "success_rate": success,
+        "final_error_mm_median": median,
+        "final_error_mm_p90": 2 * median,
+        "return_mean": 200.0,
+        "episodes": 30,
+    }
+    curve = [dict(final, steps=s, train_seconds=s / 50) for s in (5000, 10000)]
+    return {
+        "name": name,
+        "seed": seed,
+        "run": {**run.__dict__},
+        "budget": run.steps,
+        "train_wall_s": 1000.0,
+        "env_steps_per_s": run.steps / 1000.0,
+        "env_seconds": 200.0,
+        "env_share": 0.2,
+        "final": final,
+        "curve": curve,
+        "machine": {"cpu": "x86_64", "cores": 2, "load_avg": [3.0, 3.0, 3.0]},
+    }
+
+
+@pytest.fixture
+def stored(tmp_path):
+    out = tmp_path / "runs"
+    for name, seed, succ, med in (
+        ("sac-privileged", 0, 0.4, 1.5),
+        ("sac-privileged", 1, 0.6, 1.1),
+        ("ppo-privileged-raw", 0, 0.0, 30.0),
+    ):
+        (out / f"{name}-s{seed}").mkdir(parents=True)
+        (out / f"{name}-s{seed}" / "result.json").write_text(
+            json.dumps(_result(name, seed, succ, med))
+        )
+    ctrl = {
+        "final": {
+            "success_rate": 1.0,
+            "final_error_mm_median": 0.03,
+            "final_error_mm_p90": 0.1,
+            "return_mean": 240.0,
+            "episodes": 30,
+        },
+        "env_steps_per_s": 300.0,
+    }
+    (out / "controllers.json").write_text(json.dumps({"privileged-rr": ctrl}))
+    docs = tmp_path / "docs" / "envs.md"
+    docs.parent.mkdir()
+    docs.write_text(f"# Envs\n\nbefore\n\n{BEGIN}\nold table\n{END}\n\nafter\n")
+    return out, docs
+
+
+def test_report_writes_the_table_between_the_markers(stored, capsys):
+    out, docs = stored
+    assert main(["baselines", "--report-only", "--out", str(out), "--docs", str(docs)]) == 0
+    md = docs.read_text()
+    assert md.startswith("# Envs\n\nbefore\n\n") and md.endswith(f"{END}\n\nafter\n")
+    assert "old table" not in md
+    rows = [ln for ln in md.splitlines() if ln.startswith("| ")]
+    assert rows[0].startswith("| policy | env | observation | budget")
+    sac = next(r for r in rows if r.startswith("| SAC | TipReach-v0 | privileged, VecNormalize"))
+    assert "| 100,000 | 2 | 50 % (40, 60) | 1.30 / 2.60 |" in sac  # mean of two seeds
+    assert any("privileged, raw SI" in r and "| 0 % |" in r for r in rows)
+    assert any(r.startswith("| privileged-rr (`stringsense control`)") for r in rows)
+    png = docs.parent / "baselines_curves.png"
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert "](baselines_curves.png)" in md
+    assert main(["baselines", "--report-only", "--out", str(out), "--docs", str(docs)]) == 0
+    assert docs.read_text() == md  # the same results, the same section
+    capsys.readouterr()
+    assert main(["baselines", "--report-only", "--out", str(out), "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert [r["seed"] for r in doc["runs"]["sac-privileged"]] == [0, 1]
+
+
+@pytest.mark.parametrize(
+    "args, field",
+    [
+        (["--runs", "sac-nosuch"], "--runs"),
+        (["--seeds", "-1"], "--seeds"),
+        (["--seeds", "a,b"], "--seeds"),
+        (["--steps", "0"], "--steps"),
+        (["--out", "/proc/nosuch/x"], "--out"),
+        (["--report-only", "--out", "/nonexistent/runs"], "--out"),
+        (["--docs", "/nonexistent/envs.md"], "--docs"),
+    ],
+)
+def test_bad_arguments_are_refused_by_name(args, field, capsys):
+    assert main(["baselines", *args]) == 2
+    assert f"stringsense baselines: error: {field}" in capsys.readouterr().err
