@@ -14,7 +14,7 @@ GL_LIBS = ("libEGL", "libOSMesa", "libGLX_mesa", "libgallium", "libLLVM")
 STEP_ALL = """
 import json, os
 before = dict(os.environ)
-import envs, models, sensing, tools.cli
+import envs, models, models.rendering, sensing, tools.cli, tools.rl.baselines
 import gymnasium as gym, numpy as np
 tools.cli.build_parser()  # imports every subcommand's module
 for env_id in sorted(envs.ENV_IDS):
