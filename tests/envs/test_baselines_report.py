@@ -103,3 +103,22 @@ def test_report_writes_the_table_between_the_markers(stored, capsys):
 def test_bad_arguments_are_refused_by_name(args, field, capsys):
     assert main(["baselines", *args]) == 2
     assert f"stringsense baselines: error: {field}" in capsys.readouterr().err
+
+
+def test_relative_target_observation_is_the_tip_error_in_mm():
+    import numpy as np
+
+    from tools.rl.baselines import Run, make_env
+
+    env = make_env(RUNS["sac-privileged-rel"])
+    o, _ = env.reset(seed=0)
+    assert env.observation_space.shape == (80,) and env.observation_space.contains(o)
+    for _ in range(3):
+        o, _r, _t, _tr, info = env.step(env.action_space.sample())
+        np.testing.assert_allclose(o[-3:], 1e3 * (info["target"] - info["tip"]), atol=1e-9)
+    est = make_env(Run("SAC", "stringsense/TipReach-v0", "estimate", 10, relative=True))
+    o, _ = est.reset(seed=0)
+    o, *_, info = est.step(est.action_space.sample())
+    np.testing.assert_allclose(o[-3:], 1e3 * (info["target"] - info["estimated_tip"]), atol=1e-9)
+    with pytest.raises(ValueError, match="relative: needs disk_positions"):
+        make_env(Run("SAC", "stringsense/TipReach-v0", "sensors", 10, relative=True))

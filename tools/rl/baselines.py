@@ -49,6 +49,7 @@ class Run:
     observation: str
     steps: int
     vecnormalize: bool = True
+    relative: bool = False  # append the target minus the observed tip, mm (RelativeTarget)
 
 
 TIPREACH, GOAL, SHAPE = (
@@ -63,6 +64,7 @@ TIPREACH, GOAL, SHAPE = (
 #: each run's budget; the learning curves compare them at equal steps)
 RUNS: dict[str, Run] = {
     "sac-privileged": Run("SAC", TIPREACH, "privileged", 100_000),
+    "sac-privileged-rel": Run("SAC", TIPREACH, "privileged", 60_000, relative=True),
     "ppo-privileged": Run("PPO", TIPREACH, "privileged", 100_000),
     "sac-sensors": Run("SAC", TIPREACH, "sensors", 15_000),
     "sac-estimate": Run("SAC", TIPREACH, "estimate", 15_000),
@@ -116,12 +118,45 @@ def _timed_env_class():
 
 
 def make_env(run: Run, **options):
-    """The run's env (``gymnasium.make`` of its id and observation mode)."""
+    """The run's env (``gymnasium.make`` of its id and observation mode), wrapped in
+    :func:`relative_target` for the ``relative`` runs."""
     import gymnasium as gym
 
     import envs  # noqa: F401  (registers the ids)
 
-    return gym.make(run.env_id, observation=run.observation, **options)
+    env = gym.make(run.env_id, observation=run.observation, **options)
+    return relative_target(env) if run.relative else env
+
+
+def relative_target(env):
+    """Append ``1000 (target - tip)`` (mm, base frame) to TipReach's flat observation, with
+    the tip as the observation has it: the last disk of ``disk_positions`` (true for
+    "privileged", estimated for "estimate").  Computed from the observation alone, so it adds
+    no information, only a scale the policy need not learn: the 2 mm radius is 2 units."""
+    import gymnasium as gym
+
+    task = env.unwrapped.task
+    blocks, i = {}, 0
+    for g in task.groups():
+        blocks[g.name] = slice(i, i + g.size)
+        i += g.size
+    if "disk_positions" not in blocks or "target" not in blocks:
+        raise ValueError(
+            f"relative: needs disk_positions and target in the observation, got {list(blocks)}"
+        )
+    tip = slice(blocks["disk_positions"].stop - 3, blocks["disk_positions"].stop)
+    tgt = blocks["target"]
+
+    def extend(o):
+        return np.concatenate([o, 1e3 * (o[tgt] - o[tip])])
+
+    box = env.observation_space
+    space = gym.spaces.Box(
+        np.concatenate([box.low, np.full(3, -np.inf)]),
+        np.concatenate([box.high, np.full(3, np.inf)]),
+        dtype=np.float64,
+    )
+    return gym.wrappers.TransformObservation(env, extend, space)
 
 
 def evaluate_policy(run: Run, predict, seeds) -> dict:

@@ -79,7 +79,8 @@ def load_results(out: Path) -> dict[str, list[dict]]:
 
 def _obs_label(run: dict) -> str:
     scale = "VecNormalize" if run["vecnormalize"] else "raw SI"
-    return f"{run['observation']}, {scale}"
+    rel = " + target - tip (mm)" if run.get("relative") else ""
+    return f"{run['observation']}{rel}, {scale}"
 
 
 def _env_label(env_id: str) -> str:
