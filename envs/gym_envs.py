@@ -8,37 +8,14 @@ code is thin wrappers of the shared Task and Physics.
 
 from __future__ import annotations
 
-import os
 from typing import ClassVar
 
 import gymnasium as gym
-import mujoco
 import numpy as np
 from gymnasium import spaces
 
 from .core import build, flatten
 from .tasks import RobotTask, reach_reward
-
-
-def _make_renderer(model: mujoco.MjModel, height: int, width: int) -> mujoco.Renderer:
-    """mujoco.Renderer, headless through EGL when MUJOCO_GL=egl.
-
-    MuJoCo picks its OpenGL backend when it is first imported; ``import envs`` sets
-    MUJOCO_GL=egl on a machine without a display, but if mujoco was imported before (by
-    ``models``, say) it chose GLFW, which fails without a display.  Then the EGL context class
-    is put in for this one construction (mujoco.Renderer looks it up at call time)."""
-    from mujoco.rendering.classic import gl_context
-
-    if os.environ.get("MUJOCO_GL", "").lower() != "egl" or os.environ.get("DISPLAY"):
-        return mujoco.Renderer(model, height, width)
-    from mujoco import egl
-
-    saved = getattr(gl_context, "GLContext", None)
-    gl_context.GLContext = egl.GLContext
-    try:
-        return mujoco.Renderer(model, height, width)
-    finally:
-        gl_context.GLContext = saved
 
 
 class StringSenseEnv(gym.Env):
@@ -129,16 +106,14 @@ class StringSenseEnv(gym.Env):
         if self.render_mode != "rgb_array":
             return None
         if self._renderer is None:
+            # the GL context is made now, in this process only (models.rendering)
+            from models.rendering import SceneRenderer, camera
+
             h, w = self._size
-            self._renderer = _make_renderer(self.physics.robot.model, h, w)
-            cam = mujoco.MjvCamera()
-            L = self.task.spec.length
-            cam.lookat[:] = [0.0, 0.0, 0.5 * L]
-            cam.distance = 2.2 * L
-            cam.azimuth, cam.elevation = -45.0, -20.0
-            self._camera = cam
-        self._renderer.update_scene(self.physics.robot.data, camera=self._camera)
-        return self._renderer.render()
+            robot = self.physics.robot
+            self._renderer = SceneRenderer(robot.spec, width=w, height=h)
+            self._camera = camera(robot.spec, -45.0, -20.0, 2.2, base=robot.base_frame())
+        return self._renderer.render(self.physics.robot.data.qpos, self._camera)
 
     def close(self):
         if self._renderer is not None:
@@ -207,8 +182,16 @@ class TipReachEnv(StringSenseEnv):
 
     ## Rewards
 
-    One term, ``reach = tolerance(|p_tip - p*|, bounds=(0, 2 mm), margin=L/4, gaussian)``
-    (``dm_control.utils.rewards``): 1 within 2 mm, 0.1 at 2 mm + L/4.  ``info`` carries
+    One term, ``reach = 0.5 coarse + 0.5 fine`` of d = |p_tip - p*| (``dm_control.utils.
+    rewards.tolerance``, both 1 within the 2 mm success radius):
+
+    | Term | Bounds | Margin | Sigmoid | Value at bound + margin |
+    |------|--------|--------|---------|-------------------------|
+    | coarse | (0, 2 mm) | L/4 | gaussian | 0.1 |
+    | fine | (0, 2 mm) | 4 mm | reciprocal | 0.1 |
+
+    So reach is 1 within 2 mm, 0.59 at 4 mm, 0.55 at 6 mm and about 0.05 at 2 mm + L/4: the
+    fine term makes the last millimetres pay.  ``info`` carries
     ``reward_terms``, the true ``tip``, ``tip_error`` (m), ``is_success`` (within 2 mm), and,
     when the estimator runs (``observation="estimate"`` or ``info_estimate=True``),
     ``estimated_tip`` and ``estimation_error`` (m).
@@ -299,10 +282,10 @@ class ShapeTrackEnv(StringSenseEnv):
 
     ## Rewards
 
-    One term, ``shape``: the mean over disks of ``tolerance(|p_k - p*_k|, bounds=(0, 2 mm),
-    margin=L/4, gaussian)``.  ``info``: ``reward_terms``, ``tip``, ``disk_errors`` (m),
-    ``tip_error``, ``is_success`` (every disk within 2 mm) and the estimation error when the
-    estimator runs.
+    One term, ``shape``: the mean over disks of ``TipReach-v0``'s reach reward (0.5 coarse +
+    0.5 fine) of |p_k - p*_k|: 1 within 2 mm, 0.59 at 4 mm.  ``info``: ``reward_terms``,
+    ``tip``, ``disk_errors`` (m), ``tip_error``, ``is_success`` (every disk within 2 mm) and the
+    estimation error when the estimator runs.
 
     ## Starting State
 
@@ -375,8 +358,8 @@ class TipReachGoalEnv(StringSenseEnv):
 
     ## Rewards
 
-    ``compute_reward(achieved, desired, info) = tolerance(|achieved - desired|, bounds=(0,
-    2 mm), margin=L/4, gaussian)``, over any leading batch shape.
+    ``compute_reward(achieved, desired, info)`` = ``TipReach-v0``'s reach reward (0.5 coarse +
+    0.5 fine) of |achieved - desired|, over any leading batch shape.
 
     ## Starting State
 

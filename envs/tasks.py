@@ -272,6 +272,18 @@ class RobotTask(control.Task):
             self._c = res.c
         return res
 
+    def coefficient_variance(self, c: np.ndarray) -> np.ndarray:
+        """The diagonal of ``sensing.coefficient_covariance(c, sigma)`` (1/m^2) for the
+        task's scalar sigma: sigma^2 diag((J^T J)^-1) through a Cholesky factor (column sums
+        of L^-1 squared), about 3x cheaper than the pseudo-inverse and the full matrix (equal
+        to ~1e-13 relative); the pseudo-inverse where J^T J is not positive definite."""
+        J = self.sensing.measurement_jacobian(c)
+        try:
+            Linv = np.linalg.inv(np.linalg.cholesky(J.T @ J))
+        except np.linalg.LinAlgError:
+            return np.diag(self.sensing.coefficient_covariance(c, self.sigma)).copy()
+        return self.sigma**2 * np.einsum("ki,ki->i", Linv, Linv)
+
     def update(self, physics: RobotPhysics) -> None:
         """Read the sensors, estimate if needed, and cache observation, reward and info."""
         if physics.failure and self.cache:
@@ -298,8 +310,7 @@ class RobotTask(control.Task):
         elif mode == "estimate":
             obs["coefficients"] = self._c.copy() if self._c is not None else res.c.copy()
             obs["disk_positions"] = est_disks.reshape(-1)
-            cov = self.sensing.coefficient_covariance(obs["coefficients"], self.sigma)
-            obs["coefficient_variance"] = np.diag(cov).copy()
+            obs["coefficient_variance"] = self.coefficient_variance(obs["coefficients"])
         else:
             obs["disk_positions"] = disks.reshape(-1).copy()
             obs["disk_quaternions"] = physics.disk_quaternions().reshape(-1)
@@ -320,10 +331,22 @@ class RobotTask(control.Task):
         raise NotImplementedError
 
 
+FINE_MARGIN = 2.0  # the fine term's margin in success radii (0.1 at 3 radii)
+
+
 def reach_reward(distance, radius: float, margin: float):
-    """tolerance(distance, bounds=(0, radius), margin, gaussian, 0.1): 1 inside the success
-    radius, 0.1 at radius + margin (dm_control.utils.rewards); vectorised over distance."""
-    return rewards.tolerance(distance, bounds=(0.0, radius), margin=margin, sigmoid="gaussian")
+    """0.5 coarse + 0.5 fine, vectorised over distance (``dm_control.utils.rewards.tolerance``):
+
+    coarse = tolerance(d, bounds=(0, radius), margin, gaussian): 0.1 at radius + margin, a pull
+    from across the workspace; fine = tolerance(d, bounds=(0, radius), margin=2 radius,
+    reciprocal): 0.1 at 3 radii, steepest just outside the radius.  1 inside the success
+    radius, 0.59 at 2 radii, 0.55 at 3: the last millimetres pay (the coarse term alone gives
+    0.998 at 2 radii)."""
+    coarse = rewards.tolerance(distance, bounds=(0.0, radius), margin=margin, sigmoid="gaussian")
+    fine = rewards.tolerance(
+        distance, bounds=(0.0, radius), margin=FINE_MARGIN * radius, sigmoid="reciprocal"
+    )
+    return 0.5 * coarse + 0.5 * fine
 
 
 class TipReach(RobotTask):
