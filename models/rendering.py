@@ -16,6 +16,7 @@ and the colours are the project's (disks, strings, tendons: ``models.build``).
 
 from __future__ import annotations
 
+import math
 import os
 import warnings
 
@@ -276,3 +277,39 @@ def contrast(pixels: np.ndarray) -> dict[str, float]:
     y = np.asarray(pixels, dtype=float) @ [0.2126, 0.7152, 0.0722]
     p5, p95 = np.percentile(y, [5, 95])
     return {"mean": float(y.mean()), "std": float(y.std()), "spread": float(p95 - p5)}
+
+
+def render_pixels(
+    spec: RobotSpec,
+    width: int = 640,
+    height: int = 480,
+    azimuth: float = 120.0,
+    elevation: float = -20.0,
+    settle: bool = True,
+) -> tuple[np.ndarray, bool]:
+    """A picture of the robot settled under its preloads (``settle``): (height, width, 3)
+    uint8 RGB in the project's lit scene, and whether it settled.  Errors name the argument."""
+    import mujoco
+
+    from .robot import SettleError, VirtualRobot
+
+    for name, v, hi in (("width", width, 4096), ("height", height, 4096)):
+        if not (isinstance(v, int) and 16 <= v <= hi):
+            raise ValueError(f"{name}: an integer in [16, {hi}] pixels, got {v!r}")
+    if not math.isfinite(azimuth):
+        raise ValueError(f"azimuth: a finite angle in degrees, got {azimuth!r}")
+    if not (math.isfinite(elevation) and -90 <= elevation <= 90):
+        raise ValueError(f"elevation: an angle in [-90, 90] degrees, got {elevation!r}")
+    robot = VirtualRobot(spec)
+    settled = False
+    if settle:
+        try:
+            robot.settle()
+            settled = True
+        except SettleError:
+            settled = False
+    mujoco.mj_forward(robot.model, robot.data)
+    cam = camera(spec, azimuth, elevation, 1.6, base=robot.base_frame())
+    with SceneRenderer(robot.spec, width=width, height=height) as r:
+        pixels = r.render(robot.data.qpos, cam)
+    return np.asarray(pixels, dtype=np.uint8), settled

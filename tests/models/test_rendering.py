@@ -48,7 +48,7 @@ def test_picture_shows_disks_strings_and_tendons_in_the_project_colours(picture)
 
 
 def test_colours_are_the_recordings():
-    from tools.recording import STRING_RGB, TENDON_RGB, TRUE_RGB
+    from tools.output.recording import STRING_RGB, TENDON_RGB, TRUE_RGB
 
     for rgba, rgb in (
         (build.DISK_RGBA, TRUE_RGB),
@@ -88,7 +88,7 @@ def test_exported_scene_has_the_same_sky_floor_and_lights():
 
 
 def test_render_command_picture_has_contrast():
-    from tools.render import render_pixels
+    from models.rendering import render_pixels
 
     px, settled = render_pixels(preset("bellows"), 160, 120)
     assert settled and px.shape == (120, 160, 3)

@@ -30,7 +30,10 @@ COMMANDS: dict[str, tuple[str, str]] = {
         "tools.cli.export_models",
         "write the presets' (or a TOML robot's) MuJoCo folders (models/<preset>)",
     ),
-    "render": ("tools.render", "render a preset or a TOML robot to a PNG (headless, offscreen)"),
+    "render": (
+        "tools.cli.render",
+        "render a preset or a TOML robot to a PNG (headless, offscreen)",
+    ),
     "control": (
         "tools.cli.control",
         "closed-loop control of a stringsense env; success and tip error",

@@ -4,6 +4,7 @@ error against the number of strings (Fig. 7).  Files are written whole (atomical
 from __future__ import annotations
 
 import io
+import os
 from pathlib import Path
 
 import numpy as np
@@ -75,3 +76,17 @@ def strings_sweep(means: dict[int, float], path: Path) -> Path:
     path = _save(fig, Path(path))
     plt.close(fig)
     return path
+
+
+def write_png(pixels: np.ndarray, path: str | os.PathLike) -> Path:
+    """Encode RGB pixels as PNG and write the file whole (atomically)."""
+    try:
+        from PIL import Image
+    except ImportError:  # pragma: no cover - Pillow comes with the plot extra
+        raise RuntimeError("render: needs Pillow; pip install 'stringsense[plot]'") from None
+    buf = io.BytesIO()
+    Image.fromarray(pixels).save(buf, format="PNG")
+    try:
+        return atomic_write(path, buf.getvalue())
+    except OSError as exc:
+        raise ValueError(f"--out: cannot write {path}: {exc.strerror or exc}") from None
