@@ -161,6 +161,10 @@ class VirtualRobot:
             base_angle=0.0 if self._base_act is not None else None,
         )
         self.bias = self._encoder_bias()
+        # the channels' calibration (RobotSpec.channel_calibration) and where the encoders are
+        # zeroed: the channel values straight at home (qpos0), 0 for a capstan
+        self._cal_bias, self._cal_scale = spec.channel_calibration()
+        self._home_channels = self.true_channels()
 
     # ------------------------------------------------------------------ commands
     @property
@@ -519,7 +523,9 @@ class VirtualRobot:
         """Encoder readings.  Strings (and tension-mode tendons) are measured at the encoder:
         quantised to the resolution, plus bias and Gaussian noise.  Capstans report eq. 46 of
         the motor-encoder angle (quantised to motor_counts per turn): what the controller
-        knows, not the loops' true length change."""
+        knows, not the loops' true length change.  Every channel then carries its calibration
+        (``RobotSpec.channel_calibration``, with or without ``noise``): y + scale (y - y_home)
+        + bias, y_home the channel straight at home."""
         if not isinstance(noise, bool | np.bool_):  # "no" would mean noise on
             raise ValueError(f"noise: must be True or False, got {noise!r}")
         spec, enc = self.spec, self.spec.encoder
@@ -541,6 +547,8 @@ class VirtualRobot:
             meas[lin] = meas[lin] + self.bias[lin]
             if enc.noise:
                 meas[lin] = meas[lin] + self._rng.normal(scale=enc.noise, size=meas[lin].shape)
+        if self._cal_bias.any() or self._cal_scale.any():  # the calibration is no noise
+            meas = meas + self._cal_scale * (meas - self._home_channels) + self._cal_bias
         return Reading(meas, list(self._channel_names), self.line_lengths())
 
     def element_curvature(self) -> np.ndarray:

@@ -41,6 +41,10 @@ from .fileio import atomic_write, parse_toml
 from .units import parse_quantity
 
 INF = math.inf
+# calibration offsets of a channel: a zero offset within +-10 cm, a gain error within +-50 %
+# (larger ones are a wrong unit or a wrong channel, not a calibration)
+BIAS_LIMIT = 0.1
+SCALE_LIMIT = 0.5
 # significant digits kept when writing TOML: 0.20509999999999998 is written 0.2051; the value
 # read back differs by at most 5e-13 relative (``_Spec.isclose`` compares within 1e-12)
 TOML_DIGITS = 13
@@ -50,9 +54,29 @@ TOML_DIGITS = 13
 NAME_RE = re.compile(r"^[A-Za-z0-9_][A-Za-z0-9_.\-]*$")
 
 
-def q(dim: str, lo: float = -INF, hi: float = INF, *, lo_open=True, hi_open=False, unit=""):
-    """Field metadata: physical dimension, allowed range (open/closed ends) and display unit."""
-    return {"dim": dim, "range": (lo, hi, lo_open, hi_open), "unit": unit}
+def q(
+    dim: str,
+    lo: float = -INF,
+    hi: float = INF,
+    *,
+    lo_open=True,
+    hi_open=False,
+    unit="",
+    omit_default=False,
+):
+    """Field metadata: physical dimension, allowed range (open/closed ends) and display unit;
+    ``omit_default``: left out of a TOML file while it has its default value."""
+    meta = {"dim": dim, "range": (lo, hi, lo_open, hi_open), "unit": unit}
+    if omit_default:
+        meta["omit_default"] = True
+    return meta
+
+
+def qn(lo: float = -INF, hi: float = INF, **kw) -> dict:
+    """Field metadata of a plain number (no unit strings in TOML): its allowed range."""
+    meta = q("dimensionless", lo, hi, **kw)
+    del meta["dim"]
+    return meta
 
 
 def qi(lo: int = 0, hi: int | None = None, **extra) -> dict:
@@ -255,6 +279,8 @@ class _Spec:
         out: dict[str, Any] = {}
         for f in dataclasses.fields(self):
             v = getattr(self, f.name)
+            if toml and f.metadata.get("omit_default") and v == f.default:
+                continue  # an uncalibrated channel's file reads as before calibration existed
             if v is None:
                 if "none_token" in f.metadata:
                     out[f.name] = f.metadata["none_token"] if toml else None
@@ -339,6 +365,10 @@ def _spec_type(hint) -> type | None:
             if isinstance(a, type) and issubclass(a, _Spec):
                 return a
     return None
+
+
+BIAS_META = q("length", -BIAS_LIMIT, BIAS_LIMIT, lo_open=False, unit="m", omit_default=True)
+SCALE_META = q("dimensionless", -SCALE_LIMIT, SCALE_LIMIT, lo_open=False, omit_default=True)
 
 
 @dataclass(frozen=True)
@@ -450,6 +480,10 @@ class LineSpec(_Spec):
     role: Literal["tendon", "string"] = "string"
     mount: Literal["base", "end"] = "base"
     preload: float = field(default=0.0, metadata=q("force", 0, 1e4, lo_open=False, unit="N"))
+    # calibration of this line's encoder channel (a string's, or a tension-mode tendon's):
+    # the reading is y = l + scale (l - l_home) + bias (see RobotSpec.channel_calibration)
+    bias: float = field(default=0.0, metadata=BIAS_META)
+    scale: float = field(default=0.0, metadata=SCALE_META)
 
     def __post_init__(self) -> None:
         super().__post_init__()
@@ -493,6 +527,9 @@ class CapstanSpec(_Spec):
     stiffness: float = field(default=2e5, metadata=q("lin_stiffness", 0, 1e9, unit="N/m"))
     max_tension: float = field(default=2000.0, metadata=q("force", 0, 1e6, unit="N"))
     pretension: float = field(default=20.0, metadata=q("force", 0, 1e6, lo_open=False, unit="N"))
+    # calibration of this capstan's channel: y = (1 + scale) l_theta + bias (m, 1)
+    bias: float = field(default=0.0, metadata=BIAS_META)
+    scale: float = field(default=0.0, metadata=SCALE_META)
 
     def __post_init__(self) -> None:
         super().__post_init__()
@@ -593,6 +630,58 @@ class BasisSpec(_Spec):
         return make_basis(self.kind, length, tuple(self.orders), tuple(self.jumps))
 
 
+SHA256_RE = re.compile(r"^[0-9a-f]{64}$")
+ISO_DATE_RE = re.compile(
+    r"^\d{4}-\d{2}-\d{2}([T ]\d{2}:\d{2}(:\d{2}(\.\d+)?)?(Z|[+-]\d{2}:\d{2})?)?$"
+)
+
+
+@dataclass(frozen=True)
+class FittedParameter(_Spec):
+    """One fitted calibration parameter: ``name`` as ``sensing.geometry`` names it
+    (``string1.radius``, ``tendon2.bias``), its offset from the nominal robot and standard
+    deviation, both in ``unit`` (SI: "m", "rad" or "1")."""
+
+    name: str = field(metadata={"nonempty": True})
+    unit: Literal["m", "rad", "1"]
+    offset: float = field(metadata=qn())
+    std: float = field(metadata=qn(0, INF, lo_open=False, hi_open=True))
+
+
+@dataclass(frozen=True)
+class CalibrationSpec(_Spec):
+    """Where a robot file's calibration came from (``stringsense calibrate --out``): the data
+    file and its sha256, how many configurations, the fit's routing model and reduced
+    chi-square, each parameter with its standard deviation, the date (ISO 8601) and the code
+    version.  The offsets themselves are the lines' and capstans' fields."""
+
+    data: str = field(metadata={"nonempty": True})
+    data_sha256: str
+    configs: int = field(metadata=qi(1))
+    routing: Literal["continuous", "discrete"]
+    chi2_reduced: float = field(metadata=qn(0, INF, lo_open=False, hi_open=True))
+    date: str
+    code_version: str = field(metadata={"nonempty": True})
+    parameters: tuple[FittedParameter, ...] = ()
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        if not SHA256_RE.match(self.data_sha256):
+            raise ValueError(
+                "CalibrationSpec.data_sha256: the data file's sha256 as 64 lowercase hex "
+                f"digits, got {self.data_sha256!r}"
+            )
+        if not ISO_DATE_RE.match(self.date):
+            raise ValueError(
+                f"CalibrationSpec.date: an ISO 8601 date (2026-12-18 or 2026-12-18T10:00:00Z), "
+                f"got {self.date!r}"
+            )
+        names = [p.name for p in self.parameters]
+        dup = sorted({n for n in names if names.count(n) > 1})
+        if dup:
+            raise ValueError(f"CalibrationSpec.parameters: {dup} listed twice")
+
+
 @dataclass(frozen=True)
 class RobotSpec(_Spec):
     """One continuum segment.  ``disks``: arc positions (m) of the disks, the last one the end
@@ -616,6 +705,7 @@ class RobotSpec(_Spec):
     char_length: float = field(default=0.03, metadata=q("length", 0, 10, unit="m"))
     gravity: bool = True
     description: str = ""
+    calibration: CalibrationSpec | None = None
 
     def __post_init__(self) -> None:
         super().__post_init__()
@@ -701,6 +791,24 @@ class RobotSpec(_Spec):
                     raise ValueError(
                         f"LineSpec.preload of {ln.name!r}: a tendon's minimum tension must not "
                         f"exceed actuation.max_tension {act.max_tension:g} N, got {ln.preload:g} N"
+                    )
+        if act.mode == "capstan":
+            for ln in self.lines:
+                for key in ("bias", "scale"):
+                    if ln.role == "tendon" and getattr(ln, key) != 0.0:
+                        raise ValueError(
+                            f"LineSpec.{key} of {ln.name!r}: in capstan mode a tendon is not a "
+                            "measurement channel (its capstan is: set the capstan's "
+                            f"{key}), got {getattr(ln, key):g}"
+                        )
+        if self.calibration is not None:
+            known = set(names) | {c.name for c in act.capstans}
+            for par in self.calibration.parameters:
+                owner = par.name.rpartition(".")[0]
+                if owner not in known:
+                    raise ValueError(
+                        f"CalibrationSpec.parameters: {par.name!r} names no line or capstan of "
+                        f"this robot (expected <line or capstan>.<kind>; known: {sorted(known)})"
                     )
         if self.torsion == "stiff" and self.basis.orders[2] != 0:
             raise ValueError(
@@ -796,8 +904,29 @@ class RobotSpec(_Spec):
         sd = np.sqrt(np.array(var))
         return sd if np.all(sd > 0) else None
 
+    def channel_calibration(self, use_strings: bool = True) -> tuple[np.ndarray, np.ndarray]:
+        """Per-channel encoder calibration in layout order: (bias (n,) m, scale (n,) 1), from
+        the lines' (strings, tension-mode tendons) and the capstans' ``bias`` and ``scale``.
+        A channel reads y = ybar + scale (ybar - ybar_home) + bias, with ybar the true channel
+        value and ybar_home its value straight at home (0 for a capstan)."""
+        own = {ln.name: (ln.bias, ln.scale) for ln in self.lines}
+        own.update({c.name: (c.bias, c.scale) for c in self.actuation.capstans})
+        pairs = [own[ch.name] for ch in self.channel_layout(use_strings).channels]
+        if not pairs:
+            return np.zeros(0), np.zeros(0)
+        bias, scale = (np.array(v, dtype=float) for v in zip(*pairs, strict=True))
+        return bias, scale
+
+    @property
+    def calibrated(self) -> bool:
+        """True when any channel has a non-zero bias or scale."""
+        bias, scale = self.channel_calibration()
+        return bool(np.any(bias) or np.any(scale))
+
     def sensing_model(self, use_strings: bool = True, basis=None, **kwargs) -> SensingModel:
-        """The estimator's model of this robot (continuous routing, the spec's modal basis).
+        """The estimator's model of this robot (continuous routing, the spec's modal basis),
+        with the channels' calibration (:meth:`channel_calibration`) in its measurement model,
+        so it estimates from raw encoder readings.
 
         Where it has more channels than modes, its ``noise`` defaults to the encoders'
         (:meth:`channel_noise`), so every solve reports the chi-square consistency test of
@@ -807,6 +936,11 @@ class RobotSpec(_Spec):
         chans = self.channels(use_strings)
         if "noise" not in kwargs and len(chans) > basis.m:
             kwargs["noise"] = self.channel_noise(use_strings)
+        bias, scale = self.channel_calibration(use_strings)
+        if "encoder_bias" not in kwargs and np.any(bias):
+            kwargs["encoder_bias"] = tuple(bias.tolist())
+        if "encoder_scale" not in kwargs and np.any(scale):
+            kwargs["encoder_scale"] = tuple(scale.tolist())
         return SensingModel(basis, self.sensing_lines(), channels=chans, **kwargs)
 
     # ------------------------------------------------------------------ files

@@ -313,6 +313,8 @@ class GeometryLayout:
             # a relative channel reports ybar = C l(c) - C l(0): its offset moves with g too
             Jy = Jy - rel[:, None] * Jy0
             Jy0 = Jy0 - rel[:, None] * Jy0
+            k0 = model.scale_vector  # the nominal model's own encoder gain (SensingModel)
+            Jy = (1.0 + k0)[:, None] * Jy - k0[:, None] * Jy0
             Jg[..., line_idx] = (1.0 + scale)[:, None] * Jy - scale[:, None] * Jy0
         for j, p in enumerate(self.params):
             if p.kind == "bias":

@@ -57,7 +57,11 @@ class SensingModel:
     routing: "continuous" (the paper's path r(s), eq. 12) or "discrete" (straight segments
     from hole to hole at the arc lengths ``holes`` plus the base plate at s = 0, as a real
     string runs; lengths from forward kinematics at the disks); noise: the channels' noise
-    std (m, scalar or per channel), the default ``sigma`` of the estimator's consistency test.
+    std (m, scalar or per channel), the default ``sigma`` of the estimator's consistency test;
+    encoder_bias, encoder_scale: per-channel calibration (n,) of the encoders (m, 1; default
+    none): the sensors report y = ybar + scale (ybar - ybar(0)) + bias, with ybar the channel
+    value of the routing and ybar(0) its straight value (0 for a relative channel), so
+    ``measure`` predicts, and ``solve`` takes, raw readings (``sensing.geometry``'s model).
     """
 
     basis: ModalBasis
@@ -72,6 +76,8 @@ class SensingModel:
     routing: str = "continuous"
     holes: Sequence[float] | None = None
     noise: float | Sequence[float] | None = None
+    encoder_bias: float | Sequence[float] | None = None
+    encoder_scale: float | Sequence[float] | None = None
     _grids: dict = field(default_factory=dict, init=False, repr=False)
 
     def __post_init__(self) -> None:
@@ -266,8 +272,35 @@ class SensingModel:
         self._C = C
         self._nshape = (len(chans),)
         rel = np.array([ch.relative for ch in chans], dtype=bool)
-        self._offset = np.where(rel, C @ self.lengths(np.zeros(self.m)), 0.0)
-        self._relative = bool(rel.any())
+        off = np.where(rel, C @ self.lengths(np.zeros(self.m)), 0.0)
+        bias = self._encoder_array("encoder_bias", self.encoder_bias, len(chans))
+        scale = self._encoder_array("encoder_scale", self.encoder_scale, len(chans))
+        if np.any(scale <= -1.0):
+            raise ValueError(f"encoder_scale: a relative gain error must be > -1, got {scale}")
+        self.bias_vector, self.scale_vector = bias, scale
+        if np.any(bias) or np.any(scale):
+            # y = (1 + k) ybar - k ybar(0) + b with ybar = C l - off: fold k and b into C, off
+            ybar0 = C @ self.lengths(np.zeros(self.m)) - off
+            C = (1.0 + scale)[:, None] * C
+            off = (1.0 + scale) * off + scale * ybar0 - bias
+            self._C = C
+        self._offset = off
+        self._relative = bool(np.any(off != 0.0))  # the solver adds the offset to readings
+
+    @staticmethod
+    def _encoder_array(name: str, value, n: int) -> np.ndarray:
+        """A per-channel calibration vector (n,): None is zeros, a scalar is broadcast."""
+        if value is None:
+            return np.zeros(n)
+        try:
+            v = np.asarray(value, dtype=float)
+        except (TypeError, ValueError):
+            raise ValueError(f"{name}: expected {n} numbers, got {value!r}") from None
+        if v.shape not in ((), (n,)):
+            raise ValueError(f"{name}: expected a scalar or ({n},) per channel, got {v.shape}")
+        if not np.all(np.isfinite(v)):
+            raise ValueError(f"{name}: must be finite, got {v}")
+        return np.array(np.broadcast_to(v, (n,)))
 
     def grid(self, s: np.ndarray) -> MagnusGrid:
         key = tuple(np.round(np.atleast_1d(estimation._floats("s", s)), 15))

@@ -22,6 +22,19 @@ from models.spec import RobotSpec
 
 NAN, INF = math.nan, math.inf
 PRESETS = {"soft_helical": preset("soft_helical"), "bellows": preset("bellows")}
+# a calibrated robot file hosts the calibration provenance (issue 18)
+PRESETS["calibrated"] = PRESETS["soft_helical"].replace(
+    calibration=spec_mod.CalibrationSpec(
+        data="cal.bag",
+        data_sha256="0" * 64,
+        configs=20,
+        routing="discrete",
+        chi2_reduced=1.02,
+        date="2026-12-18T09:00:00Z",
+        code_version="0.1.0",
+        parameters=(spec_mod.FittedParameter("string1.radius", "m", 3e-4, 2e-5),),
+    )
+)
 
 # every spec class, found by introspection (a new one without a host here fails the test)
 SPEC_CLASSES = sorted(
@@ -47,6 +60,8 @@ HOSTS = {
     "ActuationSpec": ("bellows", ("actuation",)),
     "EncoderSpec": ("soft_helical", ("encoder",)),
     "BasisSpec": ("soft_helical", ("basis",)),
+    "CalibrationSpec": ("calibrated", ("calibration",)),
+    "FittedParameter": ("calibrated", ("calibration", "parameters", 0)),
 }
 HELICAL_FIELDS = {"radius", "twist_rate", "phase"}
 
@@ -74,6 +89,19 @@ LEGIT = {
     ("PathSpec", "phase", 0.0): "phase 0 is a valid helix start",
     ("PathSpec", "twist_rate", 0.0): "a zero twist rate is a straight line at a radius",
     ("RodSpec", "poisson", 0.0): "cork",
+    ("LineSpec", "bias", 0.0): "an uncalibrated channel",
+    ("LineSpec", "bias", -0.05): "a zero offset may have either sign (within +-10 cm)",
+    ("LineSpec", "scale", 0.0): "an uncalibrated channel",
+    ("LineSpec", "scale", -0.25): "a gain error may have either sign (within +-50 %)",
+    ("CapstanSpec", "bias", 0.0): "an uncalibrated channel",
+    ("CapstanSpec", "bias", -0.05): "a zero offset may have either sign (within +-10 cm)",
+    ("CapstanSpec", "scale", 0.0): "an uncalibrated channel",
+    ("CapstanSpec", "scale", -0.25): "a gain error may have either sign (within +-50 %)",
+    ("FittedParameter", "offset", 0.0): "a parameter the fit left at nominal",
+    ("FittedParameter", "offset", -0.5): "an offset has either sign (its unit's range is wide)",
+    ("FittedParameter", "std", 0.0): "an exactly determined parameter",
+    ("CalibrationSpec", "chi2_reduced", 0.0): "a noiseless fit",
+    ("RobotSpec", "calibration", None): "an uncalibrated robot file",
 }
 
 
