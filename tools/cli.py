@@ -30,6 +30,14 @@ COMMANDS: dict[str, tuple[str, str]] = {
     ),
     "render": ("tools.render", "render a preset or a TOML robot to a PNG (headless, offscreen)"),
     "control": ("tools.control", "closed-loop control of a stringsense env; success and tip error"),
+    "estimate": (
+        "tools.hardware.cli_estimate",
+        "estimate shapes from recorded (CSV, bag, MCAP) or live UDP encoder readings",
+    ),
+    "stream": (
+        "tools.hardware.cli_stream",
+        "send the virtual robot's (or a recording's) readings as live UDP datagrams",
+    ),
 }
 
 

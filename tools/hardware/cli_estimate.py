@@ -1,0 +1,237 @@
+"""``stringsense estimate ROBOT.toml|PRESET SOURCE``: encoder readings to shapes.
+
+SOURCE is a CSV (``t``, optionally ``seq``, one column per channel, optionally the calibrate
+format's ``tip_*`` ground truth), a bag (a ROS 2 bag folder with sqlite3 or MCAP storage, a
+ROS 1 ``.bag``, a plain ``.mcap``; ``--topic`` the encoder topic, ``--tracker-topic`` the end
+disk's PoseStamped) or ``udp://HOST:PORT`` (live datagrams, ``tools.hardware.packet``).  The
+robot file's channel calibration (bias, scale) is applied.  Writes one row per sample to
+``--out`` (.parquet or .csv, whole or not at all; a live run stopped by Ctrl-C or SIGTERM
+writes every sample so far), a rerun recording to ``--save``, serves one live with
+``--serve``, and prints the counts and, with ground truth, the paper's error table.
+"""
+
+from __future__ import annotations
+
+import argparse
+import signal
+import threading
+import time
+from pathlib import Path
+
+import numpy as np
+
+from models.fileio import check_target
+from models.presets import PRESETS, preset
+from models.spec import RobotSpec
+
+from .output import check_out, columns, summary, summary_text, write_table
+from .pipeline import SampleEstimator, estimate_recording
+from .sources import DEFAULT_TOLERANCE, UdpSource, parse_udp, read_source
+
+
+def load_robot(arg: str, flag: str = "ROBOT") -> RobotSpec:
+    """A preset by name or a RobotSpec TOML file; errors name ``flag``."""
+    if arg in PRESETS:
+        return preset(arg)
+    p = Path(arg)
+    if p.suffix != ".toml" or not p.is_file():
+        raise ValueError(f"{flag}: {arg!r} is neither a preset {sorted(PRESETS)} nor a .toml file")
+    return RobotSpec.load(p)
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("robot", help="ROBOT.toml (a RobotSpec file, calibrated or not) or a preset")
+    p.add_argument("source", help="DATA.csv, a bag (folder, .bag, .mcap, .db3) or udp://HOST:PORT")
+    p.add_argument("--out", type=Path, default=None, help="per-sample table, .parquet or .csv")
+    p.add_argument("--save", type=Path, default=None, help="rerun recording (.rrd)")
+    p.add_argument(
+        "--serve",
+        type=int,
+        nargs="?",
+        const=9876,
+        default=None,
+        metavar="PORT",
+        help="serve the recording live to a viewer on 127.0.0.1:PORT (9876)",
+    )
+    p.add_argument(
+        "--topic",
+        default=None,
+        help="bag: the encoder topic (JointState or Float64MultiArray; default: the only one)",
+    )
+    p.add_argument("--tracker-topic", default=None, help="bag: the end disk's PoseStamped topic")
+    p.add_argument(
+        "--tolerance",
+        type=float,
+        default=DEFAULT_TOLERANCE,
+        help="s: a tracker pose matches the nearest sample within this (0.01)",
+    )
+    p.add_argument(
+        "--routing",
+        choices=("continuous", "discrete"),
+        default="continuous",
+        help="length model: the paper's continuous routing or hole to hole",
+    )
+    p.add_argument(
+        "--no-covariance",
+        action="store_true",
+        help="skip the disk position standard deviations (faster)",
+    )
+    p.add_argument("--duration", type=float, default=None, help="live: stop after this many s")
+    p.add_argument("--samples", type=int, default=None, help="live: stop after this many samples")
+    p.add_argument(
+        "--idle", type=float, default=None, help="live: stop after this many s without a datagram"
+    )
+    p.add_argument("--json", action="store_true", help="print one JSON document instead")
+
+
+def _check(args) -> None:
+    for flag, v in (("--duration", args.duration), ("--idle", args.idle)):
+        if v is not None and not (np.isfinite(v) and v > 0):
+            raise ValueError(f"{flag}: must be finite and > 0 s, got {v}")
+    if args.samples is not None and args.samples < 1:
+        raise ValueError(f"--samples: must be >= 1, got {args.samples}")
+    if not (np.isfinite(args.tolerance) and args.tolerance >= 0):
+        raise ValueError(f"--tolerance: must be finite and >= 0 s, got {args.tolerance}")
+    check_out(args.out)
+    if args.out is not None:
+        check_target(args.out, "--out")
+    if args.save is not None:
+        if args.save.suffix != ".rrd":
+            raise ValueError(f"--save: a rerun recording is a .rrd file, got {args.save}")
+        check_target(args.save, "--save")
+    if args.serve is not None and not 0 < args.serve < 65536:
+        raise ValueError(f"--serve: a port in 1-65535, got {args.serve}")
+
+
+def _recorder(args, spec, est):
+    if args.save is None and args.serve is None:
+        return None
+    from .rerun_log import HardwareRecorder
+
+    return HardwareRecorder(spec, est.frames_model, save=args.save, serve=args.serve)
+
+
+def run(args: argparse.Namespace) -> int:
+    _check(args)
+    spec = load_robot(args.robot)
+    live = args.source.startswith("udp://")
+    if not live:
+        for flag, v in (
+            ("--duration", args.duration),
+            ("--samples", args.samples),
+            ("--idle", args.idle),
+        ):
+            if v is not None:
+                raise ValueError(f"{flag}: only for a live udp:// source")
+    est = SampleEstimator(spec, args.routing, covariance=not args.no_covariance)
+    names = est.names
+    if live:
+        return _run_live(args, spec, est)
+    t0 = time.perf_counter()
+    rec = read_source(args.source, names, args.topic, args.tracker_topic, args.tolerance)
+    t_read = time.perf_counter() - t0
+    e = estimate_recording(est, rec.Y)
+    t_est = time.perf_counter() - t0 - t_read
+    if args.out is not None:
+        write_table(args.out, columns(rec.t, rec.seq, e, rec.truth))
+    wall = time.perf_counter() - t0
+    timing = {"read_s": t_read, "estimate_s": t_est, "write_s": wall - t_read - t_est}
+    doc = summary(
+        e,
+        rec.seq,
+        rec.truth,
+        spec.length,
+        {"source": str(args.source), "rate": len(rec) / wall, "timing": timing, **rec.info},
+    )
+    recorder = _recorder(args, spec, est)
+    if recorder is not None:
+        try:
+            recorder.log(rec.t, e, rec.tracker_t, rec.tracker)
+            if recorder.url:
+                print(f"serving at {recorder.url}; Ctrl-C to stop", flush=True)
+                _wait_for_signal()
+        finally:
+            recorder.close()
+    _emit(args, doc)
+    return 0
+
+
+def _wait_for_signal() -> None:
+    stop = threading.Event()
+    old = {s: signal.signal(s, lambda *_: stop.set()) for s in (signal.SIGINT, signal.SIGTERM)}
+    try:
+        while not stop.wait(0.2):
+            pass
+    finally:
+        for s, h in old.items():
+            signal.signal(s, h)
+
+
+def _emit(args, doc: dict) -> None:
+    from tools.output import emit
+
+    files = [str(p) for p in (args.out, args.save) if p is not None]
+    text = summary_text(doc) + (f"\nwrote {', '.join(files)}" if files else "")
+    emit({**doc, "files": files}, text, args.json)
+
+
+def _run_live(args, spec, est) -> int:
+    from .live import run_live
+
+    for flag, v in (("--topic", args.topic), ("--tracker-topic", args.tracker_topic)):
+        if v is not None:
+            raise ValueError(f"{flag}: a udp:// source has no topics (got {v!r})")
+    host, port = parse_udp(args.source)
+    stop = threading.Event()
+    why: list[int] = []
+
+    def handler(signum, frame):
+        why.append(signum)
+        stop.set()
+
+    old = {}
+    if threading.current_thread() is threading.main_thread():
+        old = {s: signal.signal(s, handler) for s in (signal.SIGINT, signal.SIGTERM)}
+    recorder = None
+    try:
+        with UdpSource(host, port, est.n) as src:
+            if not args.json:
+                print(f"listening on udp://{host}:{src.address[1]}", flush=True)
+            recorder = _recorder(args, spec, est)
+            res = run_live(
+                src,
+                est,
+                recorder=recorder,
+                duration=args.duration,
+                samples=args.samples,
+                idle=args.idle,
+                stop=stop.is_set,
+            )
+    finally:
+        for s, h in old.items():
+            signal.signal(s, h)
+        if recorder is not None:
+            recorder.close()
+    res = res.sorted()
+    if args.out is not None:
+        write_table(args.out, columns(res.t, res.seq, res.est, latency=res.latency))
+    lat = res.latency * 1e3
+    extra = {
+        "source": args.source,
+        "stream": res.counts.to_dict(),
+        "cpu_share": res.cpu_share,
+        "wall_s": res.wall,
+        "stopped_by": res.stopped_by,
+    }
+    if lat.size:
+        extra["latency_ms"] = {
+            "median": float(np.median(lat)),
+            "p99": float(np.percentile(lat, 99)),
+            "max": float(lat.max()),
+        }
+    doc = summary(res.est, res.seq, None, spec.length, extra)
+    doc["missing"] = res.counts.missing  # includes drops at the ends of reordering
+    _emit(args, doc)
+    if why and why[-1] == signal.SIGTERM:
+        return 128 + signal.SIGTERM
+    return 0

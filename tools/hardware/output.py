@@ -1,0 +1,173 @@
+"""The per-sample table of an estimation run, its summary and the error table.
+
+Columns (one row per sample, SI): ``t`` (s), ``seq``, ``status``, ``converged``,
+``residual`` (m, norm), ``chi2_pvalue``, ``c0`` ... (1/m), then per disk i (1-based, the
+end disk last) ``disk{i}_x, _y, _z`` (m), ``disk{i}_qw, _qx, _qy, _qz`` and
+``disk{i}_std_x, _std_y, _std_z`` (m), in the base frame T(0); with ground truth
+``true_x ... true_qz`` and the end-disk errors ``p_err`` (m) and ``theta_err`` (rad); live,
+``latency`` (s, arrival to estimate).  Written as Parquet or CSV, whole or not at all.
+"""
+
+from __future__ import annotations
+
+import io
+from collections import Counter
+from pathlib import Path
+
+import numpy as np
+import pyarrow as pa
+import pyarrow.csv as pacsv
+import pyarrow.parquet as pq
+from scipy.spatial.transform import Rotation
+
+from models.fileio import atomic_write
+from sensing.metrics import angle_error, position_error
+
+from .pipeline import FLAGS, Estimates
+from .sources import POSE_COLUMNS
+
+FORMATS = (".parquet", ".csv")
+
+
+def check_out(path: Path | None, flag: str = "--out") -> None:
+    """Refuse an output name of an unknown format before any work."""
+    if path is not None and path.suffix.lower() not in FORMATS:
+        raise ValueError(f"{flag}: write a .parquet or .csv table, got {path}")
+
+
+def end_errors(est: Estimates, truth: np.ndarray | None) -> tuple[np.ndarray, np.ndarray]:
+    """End-disk position (m) and angle (rad) error per sample against truth (N, 7); NaN
+    where there is no truth or no estimate."""
+    N = len(est)
+    pe, te = np.full(N, np.nan), np.full(N, np.nan)
+    if truth is None:
+        return pe, te
+    ok = np.isfinite(truth).all(axis=1) & np.isfinite(est.P[:, -1]).all(axis=1)
+    if ok.any():
+        pe[ok] = position_error(truth[ok, :3], est.P[ok, -1])
+        Rt = Rotation.from_quat(truth[ok, 3:], scalar_first=True).as_matrix()
+        Re = Rotation.from_quat(est.Q[ok, -1], scalar_first=True).as_matrix()
+        te[ok] = angle_error(Rt, Re)
+    return pe, te
+
+
+def columns(t, seq, est: Estimates, truth=None, latency=None) -> dict[str, np.ndarray]:
+    """The table's columns in order (see the module docstring)."""
+    cols: dict[str, np.ndarray] = {
+        "t": np.asarray(t, dtype=float),
+        "seq": np.asarray(seq, dtype=np.int64),
+        "status": np.asarray(est.status, dtype=str),
+        "converged": est.converged,
+        "residual": est.residual,
+        "chi2_pvalue": est.pvalue,
+    }
+    for j in range(est.C.shape[1]):
+        cols[f"c{j}"] = est.C[:, j]
+    for i in range(est.P.shape[1]):
+        d = f"disk{i + 1}"
+        for a, ax in enumerate("xyz"):
+            cols[f"{d}_{ax}"] = est.P[:, i, a]
+        for a, ax in enumerate(("qw", "qx", "qy", "qz")):
+            cols[f"{d}_{ax}"] = est.Q[:, i, a]
+        for a, ax in enumerate("xyz"):
+            cols[f"{d}_std_{ax}"] = est.std[:, i, a]
+    if truth is not None:
+        for a, name in enumerate(POSE_COLUMNS):
+            cols[name.replace("tip_", "true_")] = truth[:, a]
+        cols["p_err"], cols["theta_err"] = end_errors(est, truth)
+    if latency is not None:
+        cols["latency"] = np.asarray(latency, dtype=float)
+    return cols
+
+
+def table_bytes(cols: dict[str, np.ndarray], suffix: str) -> bytes:
+    """The table encoded as Parquet or CSV."""
+    tab = pa.table(cols)
+    buf = io.BytesIO()
+    if suffix.lower() == ".parquet":
+        pq.write_table(tab, buf)
+    else:
+        pacsv.write_csv(tab, buf)
+    return buf.getvalue()
+
+
+def write_table(path: Path, cols: dict[str, np.ndarray]) -> Path:
+    """Parquet or CSV by the suffix, whole or not at all (``models.fileio.atomic_write``)."""
+    check_out(path)
+    return atomic_write(path, table_bytes(cols, path.suffix))
+
+
+def read_table(path: Path) -> dict[str, np.ndarray]:
+    """A table written by :func:`write_table`, as numpy columns."""
+    tab = pq.read_table(path) if path.suffix.lower() == ".parquet" else pacsv.read_csv(path)
+    return {name: tab[name].to_numpy() for name in tab.column_names}
+
+
+def summary(est: Estimates, seq=None, truth=None, length: float = 1.0, extra=None) -> dict:
+    """Counts (samples, converged, not converged by status, flagged readings, sequence gaps)
+    and, with ground truth, the end-disk error (mean, max: mm, deg, % of L)."""
+    st = Counter(str(s) for s, c in zip(est.status, est.converged, strict=True) if not c)
+    doc: dict = {
+        "samples": len(est),
+        "converged": int(np.count_nonzero(est.converged)),
+        "not_converged": dict(sorted(st.items())),
+        "flagged_readings": {f: int(st.get(f, 0)) for f in FLAGS},
+    }
+    if seq is not None and len(seq):
+        s = np.unique(np.asarray(seq, dtype=np.int64))
+        doc["gaps"] = int(np.count_nonzero(np.diff(s) > 1))
+        doc["missing"] = int(s[-1] - s[0] + 1 - s.size)
+    if truth is not None:
+        pe, te = end_errors(est, truth)
+        ok = np.isfinite(pe) & est.converged
+        if ok.any():
+            doc["error"] = {
+                "samples": int(ok.sum()),
+                "p_e_mm": {"mean": float(pe[ok].mean() * 1e3), "max": float(pe[ok].max() * 1e3)},
+                "p_e_percent_L": {
+                    "mean": float(100 * pe[ok].mean() / length),
+                    "max": float(100 * pe[ok].max() / length),
+                },
+                "theta_e_deg": {
+                    "mean": float(np.degrees(te[ok].mean())),
+                    "max": float(np.degrees(te[ok].max())),
+                },
+            }
+    if extra:
+        doc.update(extra)
+    return doc
+
+
+def summary_text(doc: dict) -> str:
+    """The summary as the paper-style text: counts, then mean (max) errors."""
+    lines = [f"samples {doc['samples']}, converged {doc['converged']}"]
+    if doc["not_converged"]:
+        parts = ", ".join(f"{k} {v}" for k, v in doc["not_converged"].items())
+        lines.append(f"not converged: {parts}")
+    if "gaps" in doc:
+        lines.append(f"sequence gaps {doc['gaps']} ({doc['missing']} samples missing)")
+    live = doc.get("stream")
+    if live:
+        lines.append(
+            f"datagrams {live['received']}: malformed {live['malformed']}, duplicates "
+            f"{live['duplicates']}, reordered {live['reordered']}"
+        )
+    lat = doc.get("latency_ms")
+    if lat:
+        lines.append(
+            f"latency arrival to estimate: median {lat['median']:.3f} ms, p99 "
+            f"{lat['p99']:.3f} ms, max {lat['max']:.3f} ms"
+        )
+    if "cpu_share" in doc:
+        lines.append(f"estimator process CPU share {100 * doc['cpu_share']:.1f} % of one core")
+    if "rate" in doc:
+        lines.append(f"{doc['rate']:.0f} samples/s end to end")
+    err = doc.get("error")
+    if err:
+        p, pc, th = err["p_e_mm"], err["p_e_percent_L"], err["theta_e_deg"]
+        lines.append(
+            f"end disk vs ground truth ({err['samples']} samples), mean (max): "
+            f"p_e {p['mean']:.3f} ({p['max']:.3f}) mm, {pc['mean']:.3f} ({pc['max']:.3f}) % of "
+            f"L, theta_e {th['mean']:.3f} ({th['max']:.3f}) deg"
+        )
+    return "\n".join(lines)

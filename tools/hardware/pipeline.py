@@ -1,0 +1,220 @@
+"""Estimation over samples: batched solves (``SensingModel.solve_batch``), then every disk's
+pose in the base frame and its position standard deviation from the covariance.
+
+Per sample (N samples, m modes, k disks): status (a ``SolveStatus`` name, or
+``NON_FINITE_READING`` / ``OUT_OF_RANGE`` for a reading that was not solved), converged,
+residual norm (m), chi-square p-value (NaN where the robot has no redundant channel), c (m,)
+1/m, positions (k, 3) m, quaternions (k, 4) w-x-y-z, position std (k, 3) m per base-frame
+axis: sqrt(diag(G Sigma_c G^T)) with G = R J_v (eq. 20) and Sigma_c = (J^T Sigma_y^-1 J)^-1
+(J^+ Sigma_y J^+T for a square J).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.spatial.transform import Rotation
+from threadpoolctl import threadpool_limits
+
+from models.spec import RobotSpec
+from sensing import SensingModel
+from sensing.estimation import noise_covariance
+
+NON_FINITE_READING = "NON_FINITE_READING"
+OUT_OF_RANGE = "OUT_OF_RANGE"
+FLAGS = (NON_FINITE_READING, OUT_OF_RANGE)
+FRAME_STEPS = 8
+
+
+@dataclass
+class Estimates:
+    """Arrays over N samples (see the module docstring for units)."""
+
+    status: np.ndarray  # (N,) str
+    converged: np.ndarray  # (N,) bool
+    residual: np.ndarray  # (N,) m
+    pvalue: np.ndarray  # (N,)
+    C: np.ndarray  # (N, m)
+    P: np.ndarray  # (N, k, 3)
+    Q: np.ndarray  # (N, k, 4)
+    std: np.ndarray  # (N, k, 3)
+
+    def __len__(self) -> int:
+        return int(self.C.shape[0])
+
+    def put(self, idx: np.ndarray, other: Estimates) -> None:
+        """Rows ``idx`` replaced by ``other``'s rows, in order."""
+        for f in dataclasses.fields(self):
+            getattr(self, f.name)[idx] = getattr(other, f.name)
+
+    @classmethod
+    def concat(cls, parts: list[Estimates]) -> Estimates:
+        return cls(
+            *(np.concatenate([getattr(p, f.name) for p in parts]) for f in dataclasses.fields(cls))
+        )
+
+
+def estimator_model(spec: RobotSpec, routing: str = "continuous") -> SensingModel:
+    """The spec's estimator (with its channel calibration), continuous or hole-to-hole."""
+    model = spec.sensing_model()
+    if routing == "discrete":
+        return dataclasses.replace(model, routing="discrete", holes=tuple(spec.disks))
+    if routing != "continuous":
+        raise ValueError(f"--routing: must be 'continuous' or 'discrete', got {routing!r}")
+    return model
+
+
+class SampleEstimator:
+    """Batched estimation of raw readings (B, n) for one robot.
+
+    ``covariance``: compute the disk position std (needs the encoders' noise, the spec's
+    ``channel_noise``); ``alpha``: the chi-square test's significance."""
+
+    def __init__(
+        self,
+        spec: RobotSpec,
+        routing: str = "continuous",
+        *,
+        covariance: bool = True,
+        alpha: float = 1e-6,
+        frame_steps: int = FRAME_STEPS,
+    ) -> None:
+        self.spec = spec
+        self.model = estimator_model(spec, routing)
+        m = self.model
+        # the disk frames on a coarser uniform Magnus grid (the disks are grid points too):
+        # 8 steps put the disks within 1e-9 m of the 32-step grid on the presets' shapes
+        self.frames_model = dataclasses.replace(m, steps=int(frame_steps))
+        self.s = spec.disk_positions if len(spec.disks) else np.array([spec.length])
+        sd = m.noise if m.noise is not None else spec.channel_noise()
+        self.sigma = None if sd is None else noise_covariance(m.n_channels, sd)
+        self.covariance = bool(covariance) and self.sigma is not None
+        self._sigma_inv = None if self.sigma is None else np.linalg.inv(self.sigma)
+        self.alpha = alpha
+        self.home = m.measure(np.zeros(m.m))  # raw straight readings (calibration included)
+        self.span = float(spec.length)  # a channel cannot move further than L from home
+        self.names = [ch.name for ch in spec.channel_layout().channels]
+
+    @property
+    def n(self) -> int:
+        return self.model.n_channels
+
+    def flags(self, Y: np.ndarray) -> np.ndarray:
+        """(B,) '' for a reading to solve, else why not (non-finite, out of range)."""
+        out = np.full(Y.shape[0], "", dtype=object)
+        finite = np.isfinite(Y).all(axis=1)
+        out[~finite] = NON_FINITE_READING
+        with np.errstate(invalid="ignore"):
+            far = (np.abs(Y - self.home) > self.span).any(axis=1)
+        out[finite & far] = OUT_OF_RANGE
+        return out
+
+    def estimate(self, Y: np.ndarray, c0: np.ndarray | None = None) -> Estimates:
+        """Estimates for readings Y (B, n) m; c0: warm start (m,) or (B, m), default straight."""
+        Y = np.asarray(Y, dtype=float)
+        if Y.ndim != 2 or Y.shape[1] != self.n:
+            raise ValueError(f"readings: expected shape (B, {self.n}), got {Y.shape}")
+        B, m, k = Y.shape[0], self.model.m, len(self.s)
+        status = self.flags(Y)
+        ok = status == ""
+        est = Estimates(
+            status=status,
+            converged=np.zeros(B, dtype=bool),
+            residual=np.full(B, np.nan),
+            pvalue=np.full(B, np.nan),
+            C=np.full((B, m), np.nan),
+            P=np.full((B, k, 3), np.nan),
+            Q=np.full((B, k, 4), np.nan),
+            std=np.full((B, k, 3), np.nan),
+        )
+        idx = np.flatnonzero(ok)
+        if idx.size == 0:
+            return est
+        if c0 is not None and np.ndim(c0) == 2:
+            c0 = np.asarray(c0)[idx]
+        res = self.model.solve_batch(Y[idx], c0=c0, alpha=self.alpha)
+        est.status[idx] = [s.name for s in res.status]
+        est.converged[idx] = res.converged
+        with np.errstate(over="ignore", invalid="ignore"):
+            est.residual[idx] = np.sqrt(np.einsum("bi,bi->b", res.residual, res.residual))
+        est.pvalue[idx] = res.chi2_pvalue
+        est.C[idx] = res.c
+        fin = np.isfinite(res.c).all(axis=1)
+        j = idx[fin]
+        if j.size:
+            C = res.c[fin]
+            T, J = self.frames_model.frames_and_jacobian(C, self.s)
+            est.P[j] = T[..., :3, 3]
+            R = T[..., :3, :3]
+            est.Q[j] = (
+                Rotation.from_matrix(R.reshape(-1, 3, 3))
+                .as_quat(scalar_first=True)
+                .reshape(len(j), k, 4)
+            )
+            if self.covariance:
+                est.std[j] = self._position_std(C, R, J)
+        return est
+
+    def _position_std(self, C: np.ndarray, R: np.ndarray, J: np.ndarray) -> np.ndarray:
+        """(B, k, 3) m: the diagonal of the disk position covariance in the base frame."""
+        Jm = self.model.measurement_jacobian(C)  # (B, n, m)
+        JT = np.swapaxes(Jm, -1, -2)
+        with np.errstate(all="ignore"):
+            try:  # the weighted least-squares covariance (J^T S^-1 J)^-1: J^+ S J^+T if square
+                Sc = np.linalg.inv(JT @ self._sigma_inv @ Jm)  # (B, m, m)
+            except np.linalg.LinAlgError:  # a singular J somewhere: per sample, via pinv
+                Jp = np.linalg.pinv(Jm)
+                Sc = Jp @ self.sigma @ np.swapaxes(Jp, -1, -2)
+        G = R @ J[..., 3:, :]  # (B, k, 3, m): dp = R v
+        var = np.einsum("bkim,bmn,bkin->bki", G, Sc, G)
+        return np.sqrt(np.maximum(var, 0.0))
+
+
+def estimate_recording(
+    est: SampleEstimator, Y: np.ndarray, chunk: int = 256, stride: int = 16
+) -> Estimates:
+    """Every sample of a recording, in chunks of ``chunk`` samples, with one BLAS thread
+    (threaded BLAS on 8 x 8 problems only contends: measured 25x slower on a loaded 2-core
+    machine).  Warm starts: every ``stride``-th sample of a chunk is solved from straight
+    first, and each sample starts from its anchor's solution (consecutive samples of a robot
+    sampled at 150 Hz are close, so most need one or two iterations); a sample whose warm
+    start did not converge is solved again from straight."""
+    parts = []
+    with threadpool_limits(1):
+        for i in range(0, len(Y), chunk):
+            Yc = Y[i : i + chunk]
+            c0 = None
+            if stride > 1 and len(Yc) > stride:
+                a = est.estimate(Yc[::stride])
+                ca = np.where(a.converged[:, None], a.C, 0.0)
+                c0 = np.repeat(ca, stride, axis=0)[: len(Yc)]
+            e = est.estimate(Yc, c0=c0)
+            if c0 is not None:
+                flagged = np.isin(e.status.astype(str), FLAGS)
+                again = np.flatnonzero(~e.converged & ~flagged)
+                if again.size:
+                    e.put(again, est.estimate(Yc[again]))
+            parts.append(e)
+    if not parts:
+        return est.estimate(np.zeros((0, est.n)))
+    return Estimates.concat(parts)
+
+
+def one_by_one(est: SampleEstimator, Y: np.ndarray) -> np.ndarray:
+    """The project's one-solve-per-sample loop (``SensingModel.solve``, warm-started from the
+    previous converged estimate, one ``frames`` call per sample): the baseline the offline
+    speed is reported against.  Returns C (N, m)."""
+    model, s = est.model, est.s
+    out = np.full((len(Y), model.m), np.nan)
+    c = None
+    for i, y in enumerate(Y):
+        if not np.isfinite(y).all():
+            continue
+        r = model.solve(y, c0=c)
+        out[i] = r.c
+        c = r.c if r.converged else None
+        if np.isfinite(r.c).all():
+            model.frames(r.c, s)
+    return out

@@ -1,0 +1,211 @@
+"""rerun logging of an estimation run (rerun-sdk 0.41): saved to a file, served live to a
+viewer (``rerun --connect rerun+http://HOST:PORT/proxy``), or both.
+
+Entities (timeline ``t``, seconds of sample time): ``world/estimate/disks`` (Points3D),
+``world/estimate/backbone`` (LineStrips3D through the estimated backbone),
+``world/estimate/uncertainty`` (Ellipsoids3D, 3 std per base-frame axis at every disk),
+``world/tracker`` (Transform3D and a point, where a tracker pose exists), and the time series
+``series/residual_um``, ``series/status`` (0 converged, else the status number) and
+``series/chi2_pvalue``.  Every call sends whole columns (``rr.send_columns``); the 3D
+entities are thinned to at most ``rate_3d`` samples per second of sample time, the series
+are not.  A saved recording is written beside its target and renamed when closed.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from pathlib import Path
+
+import numpy as np
+import rerun as rr
+import rerun.blueprint as rrb
+
+from models.fileio import default_mode
+from models.spec import RobotSpec
+from sensing import SolveStatus
+
+from .pipeline import FLAGS, Estimates
+
+STATUS_CODE = {s.name: 0 if s.converged else s.value for s in SolveStatus}
+STATUS_CODE.update({f: len(SolveStatus) + 1 + i for i, f in enumerate(FLAGS)})
+EST_RGB = np.array([240, 140, 30], dtype=np.uint8)
+TRACKER_RGB = np.array([70, 130, 220], dtype=np.uint8)
+
+
+def status_codes(status, converged) -> np.ndarray:
+    """Numbers for the status series: 0 where converged, else the status' number."""
+    return np.array(
+        [0 if c else STATUS_CODE.get(str(s), -1) for s, c in zip(status, converged, strict=True)],
+        dtype=float,
+    )
+
+
+def blueprint() -> rrb.Blueprint:
+    return rrb.Blueprint(
+        rrb.Horizontal(
+            rrb.Spatial3DView(origin="world", name="shape"),
+            rrb.Vertical(
+                rrb.TimeSeriesView(origin="series/residual_um", name="residual (um)"),
+                rrb.TimeSeriesView(origin="series/status", name="status (0 = converged)"),
+                rrb.TimeSeriesView(origin="series/chi2_pvalue", name="chi-square p-value"),
+            ),
+            column_shares=[2, 1],
+        )
+    )
+
+
+class HardwareRecorder:
+    """One recording of an estimation run; ``save`` a path (.rrd), ``serve`` a gRPC port for a
+    live viewer (0: rerun's default 9876).  ``url`` is the address to connect a viewer to."""
+
+    def __init__(
+        self,
+        spec: RobotSpec,
+        model,
+        *,
+        save: Path | None = None,
+        serve: int | None = None,
+        rate_3d: float = 30.0,
+        points: int = 21,
+    ) -> None:
+        self.spec, self.model = spec, model
+        self.rate_3d = float(rate_3d)
+        self._last_3d = -np.inf
+        self._s = np.linspace(0.0, spec.length, points)
+        self.rec = rr.RecordingStream("stringsense_estimate")
+        self.path = save
+        self._tmp = None
+        self.url = None
+        sinks = []
+        if save is not None:
+            fd, tmp = tempfile.mkstemp(
+                prefix=f".{save.name}.{os.getpid()}-", suffix=".tmp", dir=save.parent
+            )
+            os.close(fd)
+            self._tmp = Path(tmp)
+            sinks.append(rr.FileSink(str(self._tmp)))
+        if serve is not None:
+            port = serve or 9876
+            sinks.append(rr.GrpcServerSink(bind_ip="127.0.0.1", port=port))
+            self.url = f"rerun+http://127.0.0.1:{port}/proxy"
+        if not sinks:
+            raise ValueError("recorder: give a file to save to, a port to serve on, or both")
+        self.rec.set_sinks(*sinks, default_blueprint=blueprint())
+        rr.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True, recording=self.rec)
+        rr.log(
+            "world/base",
+            rr.Points3D([[0.0, 0.0, 0.0]], radii=0.004),
+            static=True,
+            recording=self.rec,
+        )
+        self._closed = False
+
+    def log(self, t: np.ndarray, est: Estimates, tracker_t=None, tracker=None) -> None:
+        """Send one batch of samples (times t (B,) s) and the tracker poses among them."""
+        rec = self.rec
+        t = np.asarray(t, dtype=float)
+        if len(t):
+            idx = [rr.TimeColumn("t", duration=t)]
+            with np.errstate(invalid="ignore"):
+                series = {
+                    "series/residual_um": est.residual * 1e6,
+                    "series/status": status_codes(est.status, est.converged),
+                    "series/chi2_pvalue": est.pvalue,
+                }
+            for path, v in series.items():
+                rr.send_columns(
+                    path, indexes=idx, columns=rr.Scalars.columns(scalars=v), recording=rec
+                )
+            self._log_3d(t, est)
+        if tracker_t is not None and len(tracker_t):
+            tt, tp = np.asarray(tracker_t, dtype=float), np.asarray(tracker, dtype=float)
+            ok = np.isfinite(tp).all(axis=1)
+            if ok.any():
+                idx = [rr.TimeColumn("t", duration=tt[ok])]
+                rr.send_columns(
+                    "world/tracker",
+                    indexes=idx,
+                    columns=rr.Transform3D.columns(
+                        translation=tp[ok, :3], quaternion=tp[ok][:, [4, 5, 6, 3]]
+                    ),
+                    recording=rec,
+                )
+                rr.send_columns(
+                    "world/tracker/marker",
+                    indexes=idx,
+                    columns=rr.Points3D.columns(
+                        positions=np.zeros((int(ok.sum()), 3)),
+                        colors=np.tile(TRACKER_RGB, (int(ok.sum()), 1)),
+                        radii=np.full(int(ok.sum()), 0.003, dtype=np.float32),
+                    ),
+                    recording=rec,
+                )
+
+    def _log_3d(self, t: np.ndarray, est: Estimates) -> None:
+        keep = []
+        gap = 1.0 / self.rate_3d if self.rate_3d > 0 else 0.0
+        good = np.isfinite(est.C).all(axis=1) & np.isfinite(est.P).all(axis=(1, 2))
+        for i in np.flatnonzero(good):
+            if t[i] - self._last_3d >= gap:
+                keep.append(i)
+                self._last_3d = t[i]
+        if not keep:
+            return
+        keep = np.array(keep)
+        n, k = len(keep), est.P.shape[1]
+        idx = [rr.TimeColumn("t", duration=t[keep])]
+        rec = self.rec
+        P = est.P[keep]
+        rr.send_columns(
+            "world/estimate/disks",
+            indexes=idx,
+            columns=rr.Points3D.columns(
+                positions=P.reshape(-1, 3),
+                colors=np.tile(EST_RGB, (n * k, 1)),
+                radii=np.full(n * k, 0.0025, dtype=np.float32),
+            ).partition([k] * n),
+            recording=rec,
+        )
+        B = self.model.frames(est.C[keep], self._s)[..., :3, 3]  # (n, points, 3)
+        rr.send_columns(
+            "world/estimate/backbone",
+            indexes=idx,
+            columns=rr.LineStrips3D.columns(
+                strips=list(B),
+                colors=np.tile(EST_RGB, (n, 1)),
+                radii=np.full(n, 0.0015, dtype=np.float32),
+            ),
+            recording=rec,
+        )
+        std = est.std[keep]
+        if np.isfinite(std).any():
+            half = np.where(np.isfinite(std), 3.0 * std, 0.0).reshape(-1, 3)
+            rr.send_columns(
+                "world/estimate/uncertainty",
+                indexes=idx,
+                columns=rr.Ellipsoids3D.columns(
+                    centers=P.reshape(-1, 3),
+                    half_sizes=np.maximum(half, 1e-5),
+                    colors=np.tile(np.array([*EST_RGB, 80], dtype=np.uint8), (n * k, 1)),
+                ).partition([k] * n),
+                recording=rec,
+            )
+
+    def close(self, keep: bool = True) -> Path | None:
+        """Flush and move a saved recording into place (or discard it)."""
+        if self._closed:
+            return None
+        self._closed = True
+        try:
+            self.rec.flush()
+        finally:
+            self.rec.disconnect()
+        if self._tmp is None:
+            return None
+        if keep:
+            os.chmod(self._tmp, default_mode())
+            os.replace(self._tmp, self.path)
+            return self.path
+        self._tmp.unlink(missing_ok=True)
+        return None

@@ -1,0 +1,493 @@
+"""Where encoder samples come from: a CSV file, a ROS 1 / ROS 2 bag or an MCAP file
+(``rosbags``), or a live UDP stream (:mod:`.packet`).
+
+A :class:`Recording` is the offline form: per sample a time (s), a sequence number and the raw
+channel values (m, the robot's layout order), and, where a tracker saw the end disk, its pose
+in the base frame T(0) (x, y, z m; qw, qx, qy, qz) matched to the nearest encoder sample
+within a tolerance.  Every check that can be made before estimating is made here, and names
+what is wrong (the topic, the message type, the channel names, the row and column).
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import math
+import socket
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from .packet import Packet, PacketError, decode
+
+POSE_COLUMNS = ("tip_x", "tip_y", "tip_z", "tip_qw", "tip_qx", "tip_qy", "tip_qz")
+JOINT_STATE = "sensor_msgs/msg/JointState"
+MULTI_ARRAY = "std_msgs/msg/Float64MultiArray"
+POSE_STAMPED = "geometry_msgs/msg/PoseStamped"
+ENCODER_TYPES = (JOINT_STATE, MULTI_ARRAY)
+DEFAULT_TOLERANCE = 0.01  # s: a tracker pose further than this from every sample is unmatched
+
+
+@dataclass
+class Recording:
+    """Samples of one run.  names (n,) the channels; t (N,) s; seq (N,) int; Y (N, n) m
+    (NaN allowed: that sample is flagged, not solved); truth (N, 7) the tracker pose matched
+    to each sample (x, y, z m, qw, qx, qy, qz; NaN rows where none) or None; tracker_t,
+    tracker (K,), (K, 7): every tracker pose as recorded (None without a tracker)."""
+
+    names: list[str]
+    t: np.ndarray
+    seq: np.ndarray
+    Y: np.ndarray
+    truth: np.ndarray | None = None
+    tracker_t: np.ndarray | None = None
+    tracker: np.ndarray | None = None
+    source: str = ""
+    info: dict = field(default_factory=dict)
+
+    def __len__(self) -> int:
+        return int(self.Y.shape[0])
+
+
+# ----------------------------------------------------------------------------- matching
+def match_tracker(
+    t: np.ndarray, tracker_t: np.ndarray, tracker: np.ndarray, tolerance: float
+) -> tuple[np.ndarray, int]:
+    """Each tracker pose (K, 7) assigned to the encoder sample (times t (N,), sorted) nearest
+    in time if within ``tolerance`` s (the closer pose wins a sample): (N, 7) with NaN rows,
+    and the number of tracker poses left unmatched."""
+    N = len(t)
+    out = np.full((N, 7), np.nan)
+    if N == 0 or len(tracker_t) == 0:
+        return out, len(tracker_t)
+    order = np.argsort(t, kind="stable")
+    ts = t[order]
+    j = (
+        np.clip(np.searchsorted(ts, tracker_t), 1, N - 1)
+        if N > 1
+        else np.zeros(len(tracker_t), int)
+    )
+    if N > 1:
+        left = np.abs(tracker_t - ts[j - 1]) <= np.abs(ts[j] - tracker_t)
+        j = np.where(left, j - 1, j)
+    dt = np.abs(ts[j] - tracker_t)
+    ok = dt <= tolerance
+    best = np.full(N, np.inf)
+    for k in np.flatnonzero(ok)[np.argsort(dt[ok], kind="stable")[::-1]]:  # closest last wins
+        best[j[k]] = dt[k]
+        out[order[j[k]]] = tracker[k]
+    return out, int(np.count_nonzero(~ok))
+
+
+def _unit_quaternions(q: np.ndarray, where: str) -> np.ndarray:
+    n = np.linalg.norm(q, axis=-1)
+    bad = np.flatnonzero(np.isfinite(n) & (np.abs(n - 1) > 1e-3))
+    if bad.size:
+        raise ValueError(
+            f"{where}: {bad.size} tracker pose(s) without a unit quaternion, first "
+            f"at index {int(bad[0])} (norm {n[bad[0]]:.4g})"
+        )
+    return q / np.where(np.isfinite(n) & (n > 0), n, 1.0)[..., None]
+
+
+# ----------------------------------------------------------------------------- CSV
+def read_csv(path: str | Path, names: Sequence[str]) -> Recording:
+    """A CSV of samples: a ``t`` column (s), optionally ``seq``, one column per channel named
+    as the robot's layout (m), optionally the calibrate format's ``tip_*`` pose columns
+    (ground truth, blank where the tracker has none).  A channel cell may be ``nan`` (that
+    sample is flagged); any other non-number, a missing or unknown column is an error."""
+    p = Path(path)
+    try:
+        text = p.read_text(encoding="utf-8-sig")
+    except OSError as exc:
+        raise ValueError(f"{p}: cannot read it ({exc.strerror or exc})") from None
+    except UnicodeDecodeError as exc:
+        raise ValueError(f"{p}: not a UTF-8 text (CSV) file ({exc.reason})") from None
+    rows = [r for r in csv.reader(io.StringIO(text)) if any(x.strip() for x in r)]
+    if not rows:
+        raise ValueError(f"{p}: empty file; expected a header row (t, channels) and samples")
+    header = [h.strip() for h in rows[0]]
+    dup = sorted({h for h in header if header.count(h) > 1})
+    if dup:
+        raise ValueError(f"{p}: repeated column(s) {dup}")
+    names = list(names)
+    missing = [c for c in ["t", *names] if c not in header]
+    pose = [c for c in POSE_COLUMNS if c in header]
+    if pose and len(pose) != len(POSE_COLUMNS):
+        missing += [c for c in POSE_COLUMNS if c not in header]
+    extra = [c for c in header if c not in {"t", "seq", *names, *POSE_COLUMNS}]
+    if missing or extra:
+        msg = [f"missing column(s) {missing}"] if missing else []
+        msg += [f"unknown column(s) {extra}"] if extra else []
+        raise ValueError(
+            f"{p}: {'; '.join(msg)}; expected t, optionally seq, the robot's channels {names} "
+            f"and optionally {list(POSE_COLUMNS)}"
+        )
+    col = {h: i for i, h in enumerate(header)}
+    body = rows[1:]
+    N = len(body)
+    A = np.full((N, len(header)), np.nan)
+    for i, r in enumerate(body):
+        if len(r) != len(header):
+            raise ValueError(f"{p}: row {i + 2} has {len(r)} cells, the header {len(header)}")
+        for k, cell in enumerate(r):
+            cell = cell.strip()
+            if not cell and header[k] in POSE_COLUMNS:
+                continue  # no tracker pose for this sample
+            try:
+                A[i, k] = float(cell)
+            except ValueError:
+                raise ValueError(
+                    f"{p}: row {i + 2}, column {header[k]}: not a number: {cell!r}"
+                ) from None
+    t = A[:, col["t"]]
+    bad_t = np.flatnonzero(~np.isfinite(t))
+    if bad_t.size:
+        raise ValueError(f"{p}: row {int(bad_t[0]) + 2}, column t: the time must be finite s")
+    if "seq" in col:
+        s = A[:, col["seq"]]
+        if not np.all(np.isfinite(s) & (s >= 0) & (s == np.round(s))):
+            raise ValueError(f"{p}: column seq: sequence numbers must be integers >= 0")
+        seq = s.astype(np.int64)
+    else:
+        seq = np.arange(N, dtype=np.int64)
+    Y = A[:, [col[c] for c in names]]
+    truth = tracker = tracker_t = None
+    if pose:
+        truth = A[:, [col[c] for c in POSE_COLUMNS]]
+        have = np.isfinite(truth).all(axis=1)
+        partial = np.flatnonzero(np.isfinite(truth).any(axis=1) & ~have)
+        if partial.size:
+            raise ValueError(
+                f"{p}: row {int(partial[0]) + 2}: a tip pose needs all of "
+                f"{list(POSE_COLUMNS)} or none"
+            )
+        truth[:, 3:] = _unit_quaternions(truth[:, 3:], str(p))
+        tracker_t, tracker = t[have], truth[have]
+    return Recording(names, t, seq, Y, truth, tracker_t, tracker, source=str(p))
+
+
+# ----------------------------------------------------------------------------- bags
+def _typestore():
+    from rosbags.typesys import Stores, get_typestore
+
+    return get_typestore(Stores.ROS2_HUMBLE)
+
+
+def _stamp(msg, fallback_ns: int) -> float:
+    h = getattr(msg, "header", None)
+    st = getattr(h, "stamp", None)
+    if st is not None:
+        sec = getattr(st, "sec", None)
+        if sec is None:  # ROS 1 time: secs, nsecs
+            sec, ns = getattr(st, "secs", 0), getattr(st, "nsecs", 0)
+        else:
+            ns = st.nanosec
+        if sec or ns:
+            return sec + ns * 1e-9
+    return fallback_ns * 1e-9
+
+
+def is_bag(path: str | Path) -> bool:
+    """A ROS 2 bag folder (metadata.yaml), a ROS 1 .bag, an .mcap or a .db3 file."""
+    p = Path(path)
+    return (p.is_dir() and (p / "metadata.yaml").is_file()) or p.suffix in (".bag", ".mcap", ".db3")
+
+
+def open_bag(path: str | Path):
+    """A ``rosbags.highlevel.AnyReader`` over one bag (not yet opened); errors name the path."""
+    from rosbags.highlevel import AnyReader
+
+    p = Path(path)
+    if not p.exists():
+        raise ValueError(f"{p}: no such bag (a ROS 2 bag folder, a .bag, .mcap or .db3 file)")
+    if p.is_dir() and not (p / "metadata.yaml").is_file():
+        raise ValueError(f"{p}: a folder without metadata.yaml is no ROS 2 bag")
+    try:
+        return AnyReader([p], default_typestore=_typestore())
+    except Exception as exc:  # rosbags' own errors: not a bag of a kind it reads
+        raise ValueError(f"{p}: cannot read it as a bag ({exc})") from None
+
+
+def _topics(reader) -> dict[str, str]:
+    return {c.topic: c.msgtype for c in reader.connections}
+
+
+def _pick_topic(
+    topics: dict[str, str],
+    topic: str | None,
+    types: Sequence[str],
+    what: str,
+    flag: str,
+    where: str,
+) -> str:
+    listed = ", ".join(f"{k} ({v})" for k, v in sorted(topics.items())) or "none"
+    if topic is None:
+        cands = [k for k, v in topics.items() if v in types]
+        if len(cands) != 1:
+            raise ValueError(
+                f"{flag}: {where} has {len(cands)} {what} topics of type {' or '.join(types)}; "
+                f"name one with {flag} (topics: {listed})"
+            )
+        return cands[0]
+    if topic not in topics:
+        raise ValueError(f"{flag}: no topic {topic!r} in {where}; topics: {listed}")
+    if topics[topic] not in types:
+        raise ValueError(
+            f"{flag}: topic {topic!r} is {topics[topic]}, expected {' or '.join(types)}"
+        )
+    return topic
+
+
+def read_bag(
+    path: str | Path,
+    names: Sequence[str],
+    topic: str | None = None,
+    tracker_topic: str | None = None,
+    tolerance: float = DEFAULT_TOLERANCE,
+) -> Recording:
+    """Samples from a bag: ``topic`` (default: the one encoder topic) carries
+    ``sensor_msgs/msg/JointState`` (``name`` = channel names, any order, ``position`` m) or
+    ``std_msgs/msg/Float64MultiArray`` (channel order); ``tracker_topic`` (optional)
+    ``geometry_msgs/msg/PoseStamped``, the end disk in the base frame, matched to the nearest
+    sample within ``tolerance`` s.  Times: the header stamp, else the bag's receive time."""
+    if not (isinstance(tolerance, int | float) and math.isfinite(tolerance) and tolerance >= 0):
+        raise ValueError(f"--tolerance: must be finite and >= 0 s, got {tolerance!r}")
+    p = Path(path)
+    names = list(names)
+    reader = open_bag(p)
+    try:
+        reader.open()
+    except Exception as exc:
+        raise ValueError(f"{p}: cannot open it as a bag ({exc})") from None
+    try:
+        return _read_open_bag(reader, p, names, topic, tracker_topic, tolerance)
+    finally:
+        reader.close()
+
+
+def _read_open_bag(reader, p, names, topic, tracker_topic, tolerance) -> Recording:
+    topics = _topics(reader)
+    enc = _pick_topic(topics, topic, ENCODER_TYPES, "encoder", "--topic", str(p))
+    trk = None
+    if tracker_topic is not None:
+        trk = _pick_topic(
+            topics, tracker_topic, (POSE_STAMPED,), "tracker", "--tracker-topic", str(p)
+        )
+    kind = topics[enc]
+    conns = [c for c in reader.connections if c.topic in (enc, trk)]
+    T, S, Y, TT, TP = [], [], [], [], []
+    perm_cache: dict[tuple, np.ndarray] = {}
+    n = len(names)
+    index = {nm: i for i, nm in enumerate(names)}
+    k = 0
+    for conn, stamp, raw in reader.messages(connections=conns):
+        msg = reader.deserialize(raw, conn.msgtype)
+        if conn.topic == enc:
+            if kind == JOINT_STATE:
+                key = tuple(msg.name)
+                perm = perm_cache.get(key)
+                if perm is None:
+                    unknown = [x for x in key if x not in index]
+                    missing = [x for x in names if x not in key]
+                    if unknown or missing or len(set(key)) != len(key):
+                        raise ValueError(
+                            f"--topic {enc}: message {k}: JointState names {list(key)} do "
+                            f"not match the robot's channels {names} (unknown {unknown}, "
+                            f"missing {missing})"
+                        )
+                    perm = np.array([key.index(x) for x in names])
+                    perm_cache[key] = perm
+                pos = np.asarray(msg.position, dtype=float)
+                if pos.shape != (len(key),):
+                    raise ValueError(
+                        f"--topic {enc}: message {k}: {pos.size} positions for {len(key)} names"
+                    )
+                y = pos[perm]
+            else:
+                y = np.asarray(msg.data, dtype=float)
+                if y.shape != (n,):
+                    raise ValueError(
+                        f"--topic {enc}: message {k}: {y.size} values, the robot has {n} "
+                        f"channels {names} (Float64MultiArray in channel order)"
+                    )
+            T.append(_stamp(msg, stamp))
+            seq = getattr(getattr(msg, "header", None), "seq", None)  # ROS 1 only
+            S.append(k if seq is None else int(seq))
+            Y.append(y)
+            k += 1
+        else:
+            ps = msg.pose
+            TT.append(_stamp(msg, stamp))
+            TP.append(
+                [
+                    ps.position.x,
+                    ps.position.y,
+                    ps.position.z,
+                    ps.orientation.w,
+                    ps.orientation.x,
+                    ps.orientation.y,
+                    ps.orientation.z,
+                ]
+            )
+    if not Y:
+        raise ValueError(f"--topic {enc}: no messages in {p}")
+    t = np.array(T)
+    rec = Recording(names, t, np.array(S, dtype=np.int64), np.array(Y), source=str(p))
+    rec.info = {"topic": enc, "type": kind}
+    if trk is not None:
+        if not TP:
+            raise ValueError(f"--tracker-topic {trk}: no messages in {p}")
+        tp = np.array(TP)
+        tp[:, 3:] = _unit_quaternions(tp[:, 3:], f"--tracker-topic {trk}")
+        rec.tracker_t, rec.tracker = np.array(TT), tp
+        rec.truth, unmatched = match_tracker(t, rec.tracker_t, tp, tolerance)
+        rec.info.update(tracker_topic=trk, tracker_unmatched=unmatched)
+    return rec
+
+
+def read_source(
+    source: str | Path,
+    names: Sequence[str],
+    topic: str | None = None,
+    tracker_topic: str | None = None,
+    tolerance: float = DEFAULT_TOLERANCE,
+) -> Recording:
+    """A recorded source by its kind: a bag (folder, .bag, .mcap, .db3) or a .csv."""
+    p = Path(source)
+    if is_bag(p):
+        return read_bag(p, names, topic, tracker_topic, tolerance)
+    if p.suffix.lower() == ".csv":
+        for flag, v in (("--topic", topic), ("--tracker-topic", tracker_topic)):
+            if v is not None:
+                raise ValueError(f"{flag}: a CSV source has no topics (got {v!r})")
+        if not p.is_file():
+            raise ValueError(f"{p}: no such CSV file")
+        return read_csv(p, names)
+    raise ValueError(
+        f"SOURCE: {str(source)!r} is none of a .csv, a bag (a ROS 2 bag folder, .bag, .mcap, "
+        ".db3) or udp://HOST:PORT"
+    )
+
+
+# ----------------------------------------------------------------------------- UDP
+def parse_udp(text: str, flag: str = "SOURCE") -> tuple[str, int]:
+    """``udp://HOST:PORT`` or ``HOST:PORT`` -> (host, port); errors name ``flag``."""
+    body = text[len("udp://") :] if text.startswith("udp://") else text
+    host, sep, port = body.rpartition(":")
+    if not sep or not host or not port.isdigit() or not 0 <= int(port) < 65536:
+        raise ValueError(f"{flag}: expected udp://HOST:PORT (port 0-65535), got {text!r}")
+    return host.strip("[]"), int(port)
+
+
+@dataclass
+class StreamCounts:
+    """What a live stream did: datagrams received, malformed (by reason), duplicates ignored,
+    accepted samples, the sequence span seen and the samples missing in it (gaps)."""
+
+    received: int = 0
+    malformed: int = 0
+    malformed_reasons: dict = field(default_factory=dict)
+    duplicates: int = 0
+    accepted: int = 0
+    reordered: int = 0
+    first_seq: int | None = None
+    last_seq: int | None = None
+
+    @property
+    def missing(self) -> int:
+        """Samples in [first_seq, last_seq] never received (drops and gaps)."""
+        if self.first_seq is None:
+            return 0
+        return self.last_seq - self.first_seq + 1 - self.accepted
+
+    def to_dict(self) -> dict:
+        return {
+            "received": self.received,
+            "accepted": self.accepted,
+            "malformed": self.malformed,
+            "malformed_reasons": dict(self.malformed_reasons),
+            "duplicates": self.duplicates,
+            "reordered": self.reordered,
+            "missing": self.missing,
+            "first_seq": self.first_seq,
+            "last_seq": self.last_seq,
+        }
+
+
+class UdpSource:
+    """A bound UDP socket that turns datagrams into samples: decoded, duplicates dropped
+    (a window of ``window`` sequence numbers), malformed ones counted by reason, never raised.
+    ``poll(timeout)`` waits up to ``timeout`` s for the first datagram, then drains what is
+    queued: a list of (arrival ns on ``time.perf_counter_ns``, Packet)."""
+
+    def __init__(self, host: str, port: int, n: int, window: int = 1 << 16, rcvbuf: int = 1 << 22):
+        self.n = n
+        self.counts = StreamCounts()
+        self._seen: set[int] = set()
+        self._window = window
+        try:
+            self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+            self.sock.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, rcvbuf)
+            self.sock.bind((host, port))
+        except OSError as exc:
+            raise ValueError(f"SOURCE: cannot listen on udp://{host}:{port} ({exc})") from None
+        self.address = self.sock.getsockname()
+
+    def close(self) -> None:
+        self.sock.close()
+
+    def __enter__(self) -> UdpSource:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    def _accept(self, data: bytes, arrival: int, out: list) -> None:
+        c = self.counts
+        c.received += 1
+        try:
+            pkt = decode(data, self.n)
+        except PacketError as exc:
+            c.malformed += 1
+            reason = str(exc).split(":")[0].split(",")[0]
+            c.malformed_reasons[reason] = c.malformed_reasons.get(reason, 0) + 1
+            return
+        s = pkt.seq
+        if s in self._seen or (c.first_seq is not None and s < c.last_seq - self._window):
+            c.duplicates += 1
+            return
+        self._seen.add(s)
+        if c.first_seq is None:
+            c.first_seq = c.last_seq = s
+        elif s < c.last_seq:
+            c.reordered += 1
+            c.first_seq = min(c.first_seq, s)
+        else:
+            c.last_seq = s
+        if len(self._seen) > 2 * self._window:
+            lo = c.last_seq - self._window
+            self._seen = {x for x in self._seen if x >= lo}
+        c.accepted += 1
+        out.append((arrival, pkt))
+
+    def poll(self, timeout: float) -> list[tuple[int, Packet]]:
+        out: list[tuple[int, Packet]] = []
+        sock = self.sock
+        sock.settimeout(timeout)
+        try:
+            data = sock.recv(65536)
+        except (TimeoutError, BlockingIOError):
+            return out
+        self._accept(data, time.perf_counter_ns(), out)
+        sock.setblocking(False)
+        while True:
+            try:
+                data = sock.recv(65536)
+            except (BlockingIOError, InterruptedError):
+                break
+            self._accept(data, time.perf_counter_ns(), out)
+        return out
