@@ -40,6 +40,9 @@ from sensing import (
 from .fileio import atomic_write, parse_toml
 from .units import parse_quantity
 
+#: the estimator's string length models: the paper's continuous routing, or hole to hole
+LENGTH_MODELS = ("continuous", "discrete")
+
 INF = math.inf
 # calibration offsets of a channel: a zero offset within +-10 cm, a gain error within +-50 %
 # (larger ones are a wrong unit or a wrong channel, not a calibration)
@@ -923,14 +926,26 @@ class RobotSpec(_Spec):
         bias, scale = self.channel_calibration()
         return bool(np.any(bias) or np.any(scale))
 
-    def sensing_model(self, use_strings: bool = True, basis=None, **kwargs) -> SensingModel:
-        """The estimator's model of this robot (continuous routing, the spec's modal basis),
-        with the channels' calibration (:meth:`channel_calibration`) in its measurement model,
-        so it estimates from raw encoder readings.
+    def sensing_model(
+        self,
+        use_strings: bool = True,
+        basis=None,
+        length_model: str = "continuous",
+        **kwargs,
+    ) -> SensingModel:
+        """The estimator's model of this robot: the one factory of every estimator (the
+        scenario runner's, the mismatch run's, calibration's, the design tool's validation),
+        with the channels' calibration (:meth:`channel_calibration`) in its measurement
+        model, so it estimates from raw encoder readings.
 
+        use_strings: strings then actuation channels (True) or actuation only; basis: the
+        spec's modal basis unless given; length_model: "continuous" (the paper's path r(s),
+        eq. 12) or "discrete" (straight segments from hole to hole through the disks).
         Where it has more channels than modes, its ``noise`` defaults to the encoders'
         (:meth:`channel_noise`), so every solve reports the chi-square consistency test of
         its residual (and a reading the noise cannot explain is not ``converged``)."""
+        if length_model not in LENGTH_MODELS:
+            raise ValueError(f"length_model: one of {LENGTH_MODELS}, got {length_model!r}")
         if basis is None:
             basis = self.basis.make(self.length)
         chans = self.channels(use_strings)
@@ -941,6 +956,8 @@ class RobotSpec(_Spec):
             kwargs["encoder_bias"] = tuple(bias.tolist())
         if "encoder_scale" not in kwargs and np.any(scale):
             kwargs["encoder_scale"] = tuple(scale.tolist())
+        if length_model == "discrete":
+            kwargs.update(routing="discrete", holes=tuple(self.disks))
         return SensingModel(basis, self.sensing_lines(), channels=chans, **kwargs)
 
     # ------------------------------------------------------------------ files

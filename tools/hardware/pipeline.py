@@ -58,12 +58,9 @@ class Estimates:
 
 def estimator_model(spec: RobotSpec, routing: str = "continuous") -> SensingModel:
     """The spec's estimator (with its channel calibration), continuous or hole-to-hole."""
-    model = spec.sensing_model()
-    if routing == "discrete":
-        return dataclasses.replace(model, routing="discrete", holes=tuple(spec.disks))
-    if routing != "continuous":
+    if routing not in ("continuous", "discrete"):
         raise ValueError(f"--routing: must be 'continuous' or 'discrete', got {routing!r}")
-    return model
+    return spec.sensing_model(length_model=routing)
 
 
 class SampleEstimator:

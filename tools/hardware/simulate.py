@@ -16,7 +16,7 @@ from scipy.spatial.transform import Rotation
 
 from models.robot import SettleError, VirtualRobot
 from models.spec import RobotSpec
-from tools.scenarios import Step
+from models.steps import Step, apply_step
 
 
 @dataclass
@@ -83,12 +83,6 @@ def random_steps(
     return out
 
 
-def _apply(robot: VirtualRobot, step: Step) -> None:
-    from tools.runner import apply_step
-
-    apply_step(robot, step)
-
-
 def play(
     spec: RobotSpec,
     steps: Sequence[Step],
@@ -121,7 +115,7 @@ def play(
     dt_e, dt_t = 1.0 / encoder_rate, 1.0 / tracker_rate
     next_tracker = 0.0
     for i, st in enumerate(steps):
-        _apply(robot, st)
+        apply_step(robot, st)
         try:
             robot.settle()
         except SettleError:

@@ -2,7 +2,7 @@
 the shape from the readings alone, and compare with the simulated disks (paper Tables IV, VI;
 errors eq. 37 and 49).
 
-What is estimated is a list of :class:`tools.estimators.EstimatorSpec` (by default the
+What is estimated is a list of :class:`tools.scenarios.estimators.EstimatorSpec` (by default the
 paper's model, its hole-to-hole twin, optionally a second basis and the actuation-only
 baseline, and the error budget).  Results are SI arrays indexed by (configuration, estimator,
 metric): metres and radians, turned into mm and degrees only by the table printers here.
@@ -13,7 +13,7 @@ lengths on the simulated shape (modal truncation alone), from the true hole-to-h
 and, for capstans, the tendon stretch the motor encoder cannot see).
 
 Past 400 lines because it is one thing: one configuration loop and the tables and files of
-its :class:`RunResult`; estimator specs live in :mod:`tools.estimators`.
+its :class:`RunResult`; estimator specs live in :mod:`tools.scenarios.estimators`.
 """
 
 from __future__ import annotations
@@ -29,12 +29,13 @@ from dataclasses import dataclass, field
 import numpy as np
 from tqdm import tqdm
 
-from models.robot import SettleError, VirtualRobot
+from models.robot import VirtualRobot
+from models.steps import StepRunner, apply_step  # noqa: F401  (apply_step: re-exported)
 from sensing import SensingModel, angle_error, position_error
+from tools.output import format_table
 
 from .estimators import EstimatorSpec, check_estimators
-from .output import format_table
-from .scenarios import Scenario, Step
+from .scenario import Scenario
 
 # per configuration and estimator: position error at the end disk and at disk k (m), angle
 # error at the end disk and at disk k (rad); eq. 37 and eq. 49
@@ -144,33 +145,6 @@ class RunResult:
         return buf.getvalue()
 
 
-def apply_step(robot: VirtualRobot, step: Step) -> None:
-    """Set the step's commands and loads on ``robot`` (loads replace the previous ones)."""
-    spec = robot.spec
-    robot.clear_loads()
-    n = len(spec.disks)
-    if step.tensions is not None:
-        # one tension per tendon, always (Scenario.validate checks it; never pad with 0 N,
-        # which would drop a tendon below its preload)
-        if len(step.tensions) != len(robot.tendon_names):
-            raise ValueError(
-                f"tensions: {len(step.tensions)} given, the robot has "
-                f"{len(robot.tendon_names)} tendons {robot.tendon_names}"
-            )
-        robot.actuate(tensions=np.asarray(step.tensions, dtype=float))
-    if step.capstan_deg is not None:
-        robot.actuate(capstan_angles=np.radians(step.capstan_deg))
-    if step.base_deg is not None:
-        robot.actuate(base_angle=np.radians(step.base_deg))
-    if any(step.force) or any(step.moment):
-        robot.apply_load(step.force, step.moment, disk=step.load_disk or n, name="wrench")
-    if step.weight:
-        robot.hang_weight(step.weight, disk=n)
-
-
-_apply_step = apply_step  # the old private name
-
-
 def _errors(model: SensingModel, c: np.ndarray, truth: np.ndarray, s: np.ndarray) -> np.ndarray:
     """(4,) SI errors at (end disk, disk k) of the estimate ``c`` against ``truth`` (2, 4, 4)
     given at ``s`` = (s_k, L)."""
@@ -196,15 +170,15 @@ class _Live:
 
 
 def _build(spec, ests: Sequence[EstimatorSpec], names: Sequence[str]) -> list[_Live]:
-    """Models for every estimator; continuous models are shared by basis and channel choice
-    so that a hole-to-hole twin is derived from (and keeps the settings of) its original."""
+    """Models for every estimator, one per (channels, basis, length model): estimators that
+    differ only in their data (the error budget) share one model and its cached grids."""
     cache: dict = {}
     live = []
     for e in ests:
-        key = (e.channels, e.basis)
+        key = (e.channels, e.basis, e.length_model)
         if key not in cache:
-            cache[key] = EstimatorSpec("base", "", channels=e.channels, basis=e.basis).build(spec)
-        model = e.build(spec, base=cache[key])
+            cache[key] = e.build(spec)
+        model = cache[key]
         select = None
         if e.data == "reading":
             # channels chosen by name, so no estimator depends on the reading's ordering
@@ -262,24 +236,23 @@ def run_scenario(
     # pipe it writes an update at most every 5 s instead of 10 a second
     tty = sys.stderr.isatty()
     bar = tqdm(
-        order,
+        total=len(order),
         desc=sc.name,
         unit="config",
         disable=not progress,
         mininterval=0.1 if tty else 5.0,
         file=sys.stderr,
     )
-    for i in bar:
-        step = sc.steps[i]
-        apply_step(robot, step)
-        try:
-            robot.settle()
-        except SettleError as exc:
-            skipped.append({"index": i, "label": step.label, "reason": str(exc)})
+    runner = StepRunner(robot, noise=noise)
+    for out in runner.run_all((sc.steps[i] for i in order), order):
+        i, step = out.index, out.step
+        if not out.settled:
+            skipped.append({"index": i, "label": step.label, "reason": out.reason})
+            bar.update()
             bar.set_postfix(skipped=len(skipped))
             continue
-        truth = robot.disk_poses()[idx]
-        reading = robot.read(noise=noise)
+        truth = out.disks[idx]
+        reading = out.reading
         y = reading.channels
         data = {}
         if "exact continuous" in exact:
@@ -310,6 +283,7 @@ def run_scenario(
         meas.append(y)
         if recorder is not None:
             recorder.log(i, step, robot, live, estimates, y, E, reading.names)
+        bar.update()
         bar.set_postfix(skipped=len(skipped), refresh=False)
     bar.close()
     ne = len(live)
@@ -400,7 +374,7 @@ def write_outputs(res: RunResult, out, stem: str = "results") -> list:
     """``<stem>.csv`` and ``<stem>.json`` into the run directory ``out`` (a
     :class:`tools.output.RunDir` or a plain folder for tests); the JSON carries the CSV's
     sha256 so a reader can tell a pair from different runs apart."""
-    from .output import RunDir, to_json
+    from tools.output import RunDir, to_json
 
     text = res.to_csv()
     doc = res.to_doc()
