@@ -257,8 +257,8 @@ def mismatched_estimator(
 def perturbed_spec(spec: RobotSpec, offsets: dict[str, float]) -> RobotSpec:
     """The RobotSpec whose routing carries ``offsets`` (radius, phase, rx, ry): the "true"
     robot for simulated calibration data.  Anchor offsets cannot be simulated (MuJoCo ties a
-    line at a disk) and are refused by name; encoder bias/scale are not spec fields (apply
-    them to the readings)."""
+    line at a disk) and are refused by name; encoder bias/scale are left to the caller (apply
+    them to the readings, or use :func:`calibrated_spec` to set them as the spec's fields)."""
     bad = [n for n, v in offsets.items() if n.endswith(".anchor") and v]
     if bad:
         raise ValueError(f"perturb: the simulated robot ties lines at disks; anchor offsets {bad}")
@@ -274,6 +274,40 @@ def perturbed_spec(spec: RobotSpec, offsets: dict[str, float]) -> RobotSpec:
             ps = dataclasses.replace(ps, rx=ps.rx + d["rx"], ry=ps.ry + d["ry"])
         lines.append(dataclasses.replace(ln, path=PathSpec(**ps.to_dict())))
     return spec.replace(lines=tuple(lines))
+
+
+def calibrated_spec(spec: RobotSpec, offsets: dict[str, float], calibration=None) -> RobotSpec:
+    """The robot file a calibration writes: ``spec`` with the routing ``offsets`` moved in
+    (:func:`perturbed_spec`; anchors are refused) and every channel's fitted ``.bias`` and
+    ``.scale`` composed with the spec's own (the fit estimated on top of them: bias adds,
+    gains multiply, (1 + k0)(1 + k) - 1), and ``calibration`` (a ``CalibrationSpec``, the
+    provenance) set.  Writing this robot's readings with ``VirtualRobot`` and estimating with
+    its ``sensing_model()`` then applies the same offsets on both sides."""
+    names = {ch.name for ch in spec.channel_layout().channels}
+    bad = [
+        n for n, v in offsets.items()
+        if n.rpartition(".")[2] in ("bias", "scale") and v and n.rpartition(".")[0] not in names
+    ]  # fmt: skip
+    if bad:
+        raise ValueError(f"calibration: {bad} name no channel of {spec.name}")
+    geometry = {n: v for n, v in offsets.items() if n.rpartition(".")[2] not in ("bias", "scale")}
+    out = perturbed_spec(spec, geometry)
+
+    def enc(obj):
+        b = offsets.get(f"{obj.name}.bias", 0.0)
+        k = offsets.get(f"{obj.name}.scale", 0.0)
+        if not (b or k):
+            return obj
+        return dataclasses.replace(obj, bias=obj.bias + b, scale=(1 + obj.scale) * (1 + k) - 1)
+
+    lines = tuple(enc(ln) if ln.name in names else ln for ln in out.lines)
+    act = out.actuation
+    caps = tuple(enc(c) for c in act.capstans)
+    return out.replace(
+        lines=lines,
+        actuation=dataclasses.replace(act, capstans=caps),
+        calibration=calibration,
+    )
 
 
 def channel_encoder(spec: RobotSpec, offsets: dict[str, float]) -> tuple[np.ndarray, np.ndarray]:

@@ -2,7 +2,14 @@
 
 Data: one row per configuration, the encoder channels (named as ``RobotSpec.channels()``, m)
 and the end disk's pose from a tracker in the base frame T(0): ``tip_x, tip_y, tip_z`` (m),
-``tip_qw, tip_qx, tip_qy, tip_qz`` (unit quaternion, w first).
+``tip_qw, tip_qx, tip_qy, tip_qz`` (unit quaternion, w first).  Or a bag with an encoder and a
+tracker topic (``tools.hardware.bag.calibration_data``: poses matched to encoder samples, one
+row per held configuration).
+
+Output: one complete robot file (``--out CAL.toml``): the routing geometry moved, every
+channel's encoder bias (and scale) set, and a ``[calibration]`` provenance table (the data
+file's sha256, configurations, reduced chi-square, each parameter with its std, date, code
+version); ``RobotSpec.load(CAL.toml).sensing_model()`` estimates with the offsets applied.
 
 Fit: joint nonlinear least squares over the geometry parameters g (``sensing.geometry``) and
 every configuration's modal coefficients c_j, residuals weighted by their standard deviations:
@@ -37,9 +44,10 @@ from scipy.optimize import least_squares
 from scipy.spatial.transform import Rotation
 
 from models.fileio import atomic_write, check_target
+from models.perturbation import calibrated_spec
 from models.presets import PRESETS, preset
 from models.robot import SettleError, VirtualRobot
-from models.spec import RobotSpec
+from models.spec import CalibrationSpec, RobotSpec
 from models.units import parse_quantity
 from sensing.geometry import DEFAULT_KINDS, GeometryLayout, select_parameters
 from tools.scenarios.mismatch import Mismatch, channel_encoder, layout_for, perturbed_spec
@@ -685,42 +693,50 @@ def result_doc(res: CalibrationResult) -> dict:
     }
 
 
-def calibration_toml(res: CalibrationResult) -> str:
-    """The sidecar file: every fitted offset with its std (the encoder's bias and scale are
-    not RobotSpec fields; ``sensing.geometry.GeometryLayout.correct`` applies them)."""
-    import tomli_w
+def provenance(res: CalibrationResult, data_path: Path, data_sha256: str) -> CalibrationSpec:
+    """The calibrated robot file's provenance table: the data file and its sha256, the
+    number of configurations, the fit's routing and reduced chi-square, every fitted offset
+    with its standard deviation, the date (UTC) and the code version."""
+    from datetime import UTC, datetime
 
-    doc = {
-        "routing": res.routing,
-        "chi2_reduced": res.chi2_reduced,
-        "parameters": {
-            n: {"offset": float(v), "std": float(s), "unit": u}
-            for n, u, v, s in zip(res.names, res.units, res.g, res.std, strict=True)
-        },
-    }
-    return tomli_w.dumps(doc)
+    from models.spec import FittedParameter
+
+    from .output import code_version
+
+    chi2 = float(res.chi2_reduced)
+    return CalibrationSpec(
+        data=data_path.name or str(data_path),
+        data_sha256=data_sha256,
+        configs=int(res.C.shape[0]),
+        routing=res.routing,
+        chi2_reduced=chi2 if math.isfinite(chi2) and chi2 >= 0 else 0.0,
+        date=datetime.now(UTC).strftime("%Y-%m-%dT%H:%M:%SZ"),
+        code_version=code_version(),
+        parameters=tuple(
+            FittedParameter(n, u, float(v), float(sd) if math.isfinite(sd) else 0.0)
+            for n, u, v, sd in zip(res.names, res.units, res.g, res.std, strict=True)
+        ),
+    )
 
 
 def load_calibration(path: str | Path) -> dict[str, float]:
-    """{parameter name: offset} from a ``*.calibration.toml`` sidecar."""
-    import tomllib
-
-    p = Path(path)
-    data = tomllib.loads(p.read_text())
-    try:
-        return {n: float(v["offset"]) for n, v in data["parameters"].items()}
-    except (KeyError, TypeError, ValueError) as exc:
-        raise ValueError(f"{p}: not a calibration file ({exc})") from None
-
-
-def sidecar_path(out: Path) -> Path:
-    return out.with_name(out.stem + ".calibration.toml")
+    """{parameter name: offset} from a calibrated robot file's provenance table."""
+    spec = RobotSpec.load(path)
+    if spec.calibration is None:
+        raise ValueError(f"{path}: the robot file has no [calibration] table")
+    return {p.name: p.offset for p in spec.calibration.parameters}
 
 
 # ----------------------------------------------------------------------------- command line
 def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("robot", nargs="?", help="ROBOT.toml (a RobotSpec file) or a preset name")
-    p.add_argument("data", nargs="?", type=Path, help="DATA.csv (see the module help)")
+    p.add_argument(
+        "data",
+        nargs="?",
+        type=Path,
+        help="DATA.csv (see the module help) or a bag (ROS 2 folder, .bag, .mcap, .db3) with "
+        "an encoder and a tracker topic",
+    )
     p.add_argument("--out", type=Path, default=None, help="CALIBRATED.toml (or DATA.csv)")
     p.add_argument(
         "--params",
@@ -755,7 +771,52 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--seed", type=int, default=None, help="with --simulate: load and noise seed (0)"
     )
+    p.add_argument("--topic", default=None, help="bag: the encoder topic (default: the only one)")
+    p.add_argument(
+        "--tracker-topic",
+        default=None,
+        help="bag: the end disk's PoseStamped topic (default /stringsense/tracker)",
+    )
+    p.add_argument(
+        "--tolerance", type=float, default=0.01, help="bag: s between a pose and its sample"
+    )
+    p.add_argument(
+        "--no-segment",
+        action="store_true",
+        help="bag: one configuration per tracker pose (default: average each held one)",
+    )
     p.add_argument("--json", action="store_true", help="print one JSON document instead")
+
+
+def _read_any(args, names: list[str]) -> tuple[CalibrationData, str]:
+    """The data set from a CSV or a bag, and the data's sha256."""
+    from .hardware.bag import TRACKER_TOPIC, calibration_data, data_sha256
+    from .hardware.sources import is_bag
+
+    if is_bag(args.data):
+        data = calibration_data(
+            args.data,
+            names,
+            args.topic,
+            args.tracker_topic or TRACKER_TOPIC,
+            tolerance=args.tolerance,
+            segment=not args.no_segment,
+            position_only=args.position_only,
+        )
+    else:
+        bag_only = [
+            f
+            for f, on in (
+                ("--topic", args.topic is not None),
+                ("--tracker-topic", args.tracker_topic is not None),
+                ("--no-segment", args.no_segment),
+            )
+            if on
+        ]
+        if bag_only:
+            raise ValueError(f"{', '.join(bag_only)}: only for a bag (DATA is {args.data})")
+        data = read_data(args.data, names, args.position_only)
+    return data, data_sha256(args.data)
 
 
 def _robot(arg: str, field: str = "robot") -> RobotSpec:
@@ -858,9 +919,9 @@ def run(args: argparse.Namespace) -> int:
         raise ValueError("--out: required: where to write the calibrated robot (.toml)")
     if args.out.suffix != ".toml":
         raise ValueError(f"--out: the calibrated robot is a .toml file, got {args.out}")
-    side = sidecar_path(args.out)
     check_target(args.out, "--out")  # before the fit: a failing write must not waste it
-    check_target(side, "--out (its .calibration.toml sidecar)")
+    if not (math.isfinite(args.tolerance) and args.tolerance >= 0):
+        raise ValueError(f"--tolerance: must be finite and >= 0 s, got {args.tolerance}")
     sigma_p = _std("--tracker-sigma", args.tracker_sigma, "length")
     sigma_a = _std("--tracker-angle-sigma", args.tracker_angle_sigma, "angle")
     sy = None
@@ -868,7 +929,7 @@ def run(args: argparse.Namespace) -> int:
         sy = _std("--channel-sigma", args.channel_sigma, "length")
     spec = _robot(args.robot)
     names = [ch.name for ch in spec.channels()]
-    data = read_data(args.data, names, args.position_only)
+    data, digest = _read_any(args, names)
     if args.position_only:
         data.Q = None
     params = [s for s in args.params.split(",") if s.strip()]
@@ -891,23 +952,21 @@ def run(args: argparse.Namespace) -> int:
         # stay plain text on stderr)
         emit({"error": str(exc), "undetermined": list(exc.report["undetermined"])}, "", True)
         return 2
-    cal = perturbed_spec(
-        spec, {n: v for n, v in res.offsets().items() if not n.endswith(".anchor")}
+    # one complete robot file: the geometry moved, the encoder offsets set, the provenance
+    cal = calibrated_spec(
+        spec,
+        {n: v for n, v in res.offsets().items() if not n.endswith(".anchor")},
+        provenance(res, args.data, digest),
     )
     cal = cal.replace(description=(cal.description + " (calibrated)").strip())
-    text_side, text_cal = calibration_toml(res), cal.to_toml()  # formed before any write
+    text_cal = cal.to_toml()  # formed before any write
     try:
         atomic_write(args.out, text_cal)
-        try:
-            atomic_write(side, text_side)
-        except BaseException:
-            args.out.unlink(missing_ok=True)  # the pair is written as a unit
-            raise
     except OSError as exc:
         raise ValueError(f"--out: cannot write {args.out}: {exc.strerror or exc}") from None
     doc = result_doc(res)
-    doc["files"] = [str(args.out), str(side)]
-    emit(doc, result_text(res) + f"\n\nwrote {args.out}, {side}", args.json)
+    doc["files"] = [str(args.out)]
+    emit(doc, result_text(res) + f"\n\nwrote {args.out}", args.json)
     return 0
 
 

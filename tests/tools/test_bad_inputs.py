@@ -133,8 +133,8 @@ def test_calibrate_refused_fit_writes_nothing(tmp_path, planar_csv, capsys):
     assert not (tmp_path / "out").exists()
 
 
-def test_calibrate_unwritable_out_leaves_no_sidecar(tmp_path, planar_csv, capsys):
-    """--out names a directory: refused before the fit, and the sidecar is not left behind."""
+def test_calibrate_unwritable_out_leaves_nothing(tmp_path, planar_csv, capsys):
+    """--out names a directory: refused before the fit, and nothing is left behind."""
     out = tmp_path / "cal.toml"
     out.mkdir()
     refused(["calibrate", "planar", str(planar_csv), "--out", str(out)], capsys, "--out")

@@ -14,11 +14,13 @@ from tools.calibrate import (
     CalibrationRefused,
     calibrate,
     data_csv,
+    load_calibration,
     read_data,
     simulate,
     tip_errors,
 )
 from tools.cli import main
+from tools.output import sha256_file
 from tools.scenarios.mismatch import DEFAULT_MISMATCH, Mismatch, perturbed_spec
 
 # the issue's acceptance perturbation: radius +0.3 mm, phase +2 deg, bias +-100 um, seeded
@@ -153,30 +155,33 @@ def test_calibration_meets_the_acceptance_on_a_smaller_set(spec, truth, calib_da
 
 
 def test_cli_calibrate_writes_the_robot_and_its_encoder_offsets(tmp_path, calib_data, truth):
+    """One complete robot file (issue 18): geometry moved, encoder offsets set as the lines'
+    fields, and the provenance table; no sidecar."""
     d = tmp_path / "data.csv"
     d.write_text(data_csv(calib_data))
     out = tmp_path / "cal.toml"
     assert main(["calibrate", "soft_helical", str(d), "--out", str(out), "--json"]) == 0
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["cal.toml", "data.csv"]
     cal = RobotSpec.load(out)
-    side = json.loads(json.dumps(_toml(tmp_path / "cal.calibration.toml")))
+    prov = cal.calibration
+    fitted = {p.name: p for p in prov.parameters}
     s3 = next(ln for ln in cal.lines if ln.name == "string3").path
     nominal = next(ln for ln in preset("soft_helical").lines if ln.name == "string3").path
-    p = side["parameters"]["string3.radius"]
-    assert s3.radius - nominal.radius == pytest.approx(p["offset"])
-    assert abs(p["offset"] - truth["string3.radius"]) < 3 * p["std"]
-    assert "tendon1.bias" in side["parameters"]
+    p = fitted["string3.radius"]
+    assert s3.radius - nominal.radius == pytest.approx(p.offset)
+    assert abs(p.offset - truth["string3.radius"]) < 3 * p.std
+    t1 = next(ln for ln in cal.lines if ln.name == "tendon1")
+    assert t1.bias == pytest.approx(fitted["tendon1.bias"].offset) and t1.bias != 0.0
+    assert prov.configs == calib_data.n_configs and prov.routing == "discrete"
+    assert prov.data == "data.csv" and prov.data_sha256 == sha256_file(d)
+    assert prov.chi2_reduced > 0 and prov.date.startswith("20") and prov.code_version
+    assert load_calibration(out) == {n: q.offset for n, q in fitted.items()}
 
 
 def _z(res, truth):
     """(estimate - truth) / reported std per parameter."""
     true = np.array([truth.get(n, 0.0) for n in res.names])
     return (res.g - true) / res.std
-
-
-def _toml(path):
-    import tomllib
-
-    return tomllib.loads(path.read_text())
 
 
 def test_unseparable_parameters_are_refused_by_name(spec, calib_data):

@@ -15,6 +15,7 @@ rows averaged while the channels stay within ``step`` of the segment's first row
 
 from __future__ import annotations
 
+import hashlib
 import os
 import shutil
 import tempfile
@@ -165,3 +166,18 @@ def calibration_data(
         P = np.array([P[g].mean(axis=0) for g in groups])
         Q = np.array([_mean_quaternion(Q[g]) for g in groups])
     return CalibrationData(list(names), Y, P, None if position_only else Q)
+
+
+def data_sha256(path: str | Path) -> str:
+    """sha256 of a data file, or of a bag folder (every file's relative path and contents,
+    in sorted order)."""
+    p = Path(path)
+    h = hashlib.sha256()
+    files = sorted(x for x in p.rglob("*") if x.is_file()) if p.is_dir() else [p]
+    for f in files:
+        if p.is_dir():
+            h.update(str(f.relative_to(p)).encode() + b"\0")
+        with open(f, "rb") as fh:
+            for block in iter(lambda: fh.read(1 << 20), b""):
+                h.update(block)
+    return h.hexdigest()
