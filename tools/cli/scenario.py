@@ -21,6 +21,7 @@ from pathlib import Path
 from models.fileio import check_folder, check_target
 from models.presets import PRESETS, preset
 from models.units import quantity_type
+from tools.hardware.scenario_bag import add_bag_arguments, bag_text, check_bag_arguments, run_bag
 from tools.output import RunDir, code_version, emit, format_table, machine, sha256_file, sha256_text
 from tools.scenarios import SCENARIOS, get_scenario
 from tools.scenarios.estimators import slug
@@ -78,6 +79,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         help="estimate also on a perturbed geometry: a mismatch TOML file or 'default' "
         "(see tools/mismatch.py); prints exact and mismatched tables side by side",
     )
+    add_bag_arguments(p)  # issue 18: --bag DIR and its rates (tools.hardware.scenario_bag)
 
 
 ROUTINGS = {
@@ -267,7 +269,12 @@ def run(args: argparse.Namespace) -> int:
                 f"--mismatch: prints tables and writes no files; it does not take {ignored} "
                 "(use --limit to shorten it)"
             )
+    check_bag_arguments(args)
     variants, sweep = _variants(args)
+    if args.bag is not None:  # the run as the hardware would record it, as a bag
+        doc = run_bag(args, variants, noise_seed)
+        emit(doc, bag_text(doc), args.json)
+        return 0
     if getattr(args, "mismatch", None) is not None:  # issue 13: a side-by-side mismatch run
         from tools.scenarios.mismatch import Mismatch, mismatch_text, run_mismatch
 

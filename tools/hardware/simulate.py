@@ -161,3 +161,20 @@ def play(
         np.array(TP).reshape(-1, 7),
         skipped,
     )
+
+
+def redundant_spec(spec: RobotSpec, like: str = "string1", name: str = "string5") -> RobotSpec:
+    """``spec`` with one more string: ``like``'s routing turned by 180 deg (helical phase + pi,
+    or the constant pitch mirrored), so the estimator has a redundant channel and every
+    solve its chi-square consistency test (the faults acceptance run's robot)."""
+    import dataclasses
+
+    ln = next((x for x in spec.lines if x.name == like), None)
+    if ln is None or ln.role != "string":
+        raise ValueError(f"like: {like!r} is not a string of {spec.name}")
+    p = ln.path
+    if p.kind == "helical":
+        path = dataclasses.replace(p, phase=p.phase + math.pi)
+    else:
+        path = dataclasses.replace(p, rx=-p.rx, ry=-p.ry)
+    return spec.replace(lines=(*spec.lines, dataclasses.replace(ln, name=name, path=path)))
