@@ -33,3 +33,8 @@ def playback(spec):
 @pytest.fixture(scope="session")
 def bag(tmp_path_factory, playback):
     return write_bag(tmp_path_factory.mktemp("bags") / "run", playback)
+
+
+@pytest.fixture(scope="session")
+def redundant_playback(redundant):
+    return play(redundant, random_steps(redundant, 4, seed=5), hold=0.2, encoder_rate=150.0)

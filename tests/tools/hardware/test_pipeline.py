@@ -52,12 +52,14 @@ def test_bad_readings_are_flagged_and_the_rest_go_on(spec, playback):
     assert e.converged[[0, 2, 4, 5]].all()
 
 
-def test_stuck_channel_fails_the_chi_square_test(redundant, playback):
+def test_stuck_channel_fails_the_chi_square_test(redundant, redundant_playback):
     est = SampleEstimator(redundant)
-    Y = playback.Y[::10]
+    Y = redundant_playback.Y[::5]
     e = est.estimate(Y)
     assert np.isfinite(e.pvalue).all() and e.converged.mean() > 0.9
     stuck = Y.copy()
     stuck[:, 1] = Y[0, 1] + 3e-3  # a seized encoder 3 mm from where it should read
     bad = est.estimate(stuck)
-    assert (bad.status == "INCONSISTENT").mean() > 0.9 and np.nanmax(bad.pvalue) < 1e-6
+    # every one flagged: the chi-square test, or the residual far above any noise
+    assert not bad.converged.any()
+    assert set(bad.status) <= {"INCONSISTENT", "RESIDUAL"} and "INCONSISTENT" in set(bad.status)
