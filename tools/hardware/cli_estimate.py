@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import argparse
 import signal
+import sys
 import threading
 import time
 from pathlib import Path
@@ -195,8 +196,8 @@ def _run_live(args, spec, est) -> int:
     recorder = None
     try:
         with UdpSource(host, port, est.n) as src:
-            if not args.json:
-                print(f"listening on udp://{host}:{src.address[1]}", flush=True)
+            # on stderr, also with --json: a sender (or a test) waits for this line
+            print(f"listening on udp://{host}:{src.address[1]}", file=sys.stderr, flush=True)
             recorder = _recorder(args, spec, est)
             res = run_live(
                 src,
