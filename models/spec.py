@@ -805,13 +805,20 @@ class RobotSpec(_Spec):
                             f"{key}), got {getattr(ln, key):g}"
                         )
         if self.calibration is not None:
-            known = set(names) | {c.name for c in act.capstans}
+            own = {ln.name: ln for ln in self.lines} | {c.name: c for c in act.capstans}
             for par in self.calibration.parameters:
-                owner = par.name.rpartition(".")[0]
-                if owner not in known:
+                owner, _, kind = par.name.rpartition(".")
+                if owner not in own:
                     raise ValueError(
                         f"CalibrationSpec.parameters: {par.name!r} names no line or capstan of "
-                        f"this robot (expected <line or capstan>.<kind>; known: {sorted(known)})"
+                        f"this robot (expected <line or capstan>.<kind>; known: {sorted(own)})"
+                    )
+                if kind in ("bias", "scale") and par.offset and not getattr(own[owner], kind):
+                    cls = type(own[owner]).__name__
+                    raise ValueError(
+                        f"{cls}.{kind} of {owner!r}: the calibration fitted {par.name} = "
+                        f"{par.offset:g} {par.unit} but the robot file sets none: its encoder "
+                        "offsets are missing (restore them, or remove the [calibration] table)"
                     )
         if self.torsion == "stiff" and self.basis.orders[2] != 0:
             raise ValueError(

@@ -148,3 +148,20 @@ def test_geometry_jacobian_on_a_calibrated_nominal_model():
         d[j] = h
         fd = (layout.measure(c, g + d) - layout.measure(c, g - d)) / (2 * h)
         np.testing.assert_allclose(Jg[:, j], fd, rtol=1e-5, atol=1e-8)
+
+
+def test_offsets_missing_where_the_calibration_fitted_them():
+    """A calibrated file whose encoder offsets were lost (hand-edited) is refused by name."""
+    cal = calibrated("soft_helical").replace(calibration=PROVENANCE)  # string1.bias fitted
+    assert cal.calibration.parameters[0].name == "string1.bias"
+    lines = tuple(
+        dataclasses.replace(ln, bias=0.0) if ln.name == "string1" else ln for ln in cal.lines
+    )
+    with pytest.raises(ValueError, match=r"LineSpec\.bias of 'string1'.*offsets are missing"):
+        cal.replace(lines=lines)
+    text = cal.to_toml()  # the same through the loader: the string1 table without its bias
+    i = text.index('name = "string1"')
+    j = text.index("bias = ", i)
+    lost = text[:j] + text[text.index("\n", j) + 1 :]
+    with pytest.raises(ValueError, match=r"LineSpec\.bias of 'string1'.*offsets are missing"):
+        RobotSpec.from_toml(lost)

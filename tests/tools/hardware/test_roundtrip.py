@@ -1,0 +1,21 @@
+"""The issue's round trip through the real commands, small: a perturbed "true" soft_helical
+(radius, phase, encoder bias) writes a calibration and a test bag with ``scenario --bag``;
+``calibrate`` reads the bag and writes one robot file; ``estimate`` with that file alone is
+within 1.5x of the exact robot's end-disk error on the same samples, the nominal is not."""
+
+from __future__ import annotations
+
+from models.spec import RobotSpec
+from tools.hardware.acceptance import roundtrip
+
+
+def test_calibrate_from_a_bag_then_estimate_with_the_robot_file_alone(tmp_path):
+    doc = roundtrip("soft_helical", tmp_path, n_cal=20, n_test=4, hold=0.3)
+    cal = RobotSpec.load(tmp_path / "CAL.toml")
+    assert cal.calibrated and cal.calibration.configs == 20  # held configurations averaged
+    assert cal.calibration.data == "calbag" and len(cal.calibration.data_sha256) == 64
+    assert doc["max_abs_z"] < 3.5  # the true offsets within the reported std
+    for routing, r in doc["routing"].items():
+        assert r["samples"] >= 8, routing
+        assert r["calibrated_over_exact"] <= 1.5, (routing, r)
+        assert r["nominal_over_exact"] > 3.0, (routing, r)
