@@ -70,6 +70,10 @@ def scenario_file(path: Path, robot_file: str, steps, name: str) -> Path:
             d["tensions"] = list(st.tensions)
         if st.capstan_deg is not None:
             d["capstan_deg"] = list(st.capstan_deg)
+        if st.base_deg is not None:
+            d["base_deg"] = st.base_deg
+        if st.weight:
+            d["weight"] = st.weight
         out.append(d)
     doc = {"name": name, "robot": robot_file, "intermediate_disk": 1, "steps": out}
     path.write_text(tomli_w.dumps(doc))

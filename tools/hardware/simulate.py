@@ -49,8 +49,10 @@ def random_steps(
     moment: float = 1.0,
 ) -> list[Step]:
     """n random configurations: tension mode, the tendons' preloads plus up to ``tension`` N in
-    a random bending direction; capstan mode, every capstan at a uniform angle within half its
-    range; both with a tip force (N) and moment (N m) uniform in a ball."""
+    a random bending direction and a tip force (N) and moment (N m) uniform in a ball; capstan
+    mode, every capstan at a uniform angle within 60 % of its range, the base tilted by up to
+    90 deg (where it has the joint), up to 0.5 kg on the end disk and a tip force of up to
+    ``force / 2`` N (the variety that makes the string holes observable)."""
     if isinstance(n, bool) or not isinstance(n, int) or n < 1:
         raise ValueError(f"configs: an integer >= 1, got {n!r}")
     rng = np.random.default_rng([seed, 18])
@@ -76,10 +78,19 @@ def random_steps(
                 )
             )
     else:
-        top = np.array([math.degrees(c.max_angle) / 2 for c in spec.actuation.capstans])
+        top = np.array([0.6 * math.degrees(c.max_angle) for c in spec.actuation.capstans])
         for i in range(n):
             a = rng.uniform(-top, top)
-            out.append(Step(f"random {i}", capstan_deg=tuple(a.tolist()), force=ball(force / 5)))
+            base = float(rng.uniform(0.0, 90.0)) if spec.actuation.base_joint else None
+            out.append(
+                Step(
+                    f"random {i}",
+                    capstan_deg=tuple(a.tolist()),
+                    base_deg=base,
+                    force=ball(force / 2),
+                    weight=float(rng.uniform(0.0, 0.5)),
+                )
+            )
     return out
 
 

@@ -1,0 +1,149 @@
+"""``bench hardware``: the hardware path's acceptance measurements (issue 18):
+offline ``estimate`` on a 9,000-sample bag end to end against the one-solve-per-sample loop,
+live ``stream`` -> ``estimate`` on loopback at 150 Hz and 1 kHz with rerun logging (loss,
+p99 latency, CPU share), the faults run (drops, duplicates, reordering, a stuck channel on a
+redundant robot), and the calibrate -> estimate round trip through bags.
+
+Register it with ``"hardware": "tools.bench.hardware"`` in ``tools.bench.SUITES``.
+"""
+
+from __future__ import annotations
+
+from tools.hardware.acceptance import live_run, offline_speed, roundtrip
+from tools.output import format_table
+
+from .framework import Goal, Suite
+
+FAULTS = {"drop": 0.05, "duplicate": 0.01, "reorder": 0.01}
+
+
+def bench_hardware(repeats: int = 3, quick: bool = False) -> dict:
+    seconds = 10.0 if quick else 60.0
+    off = offline_speed(seconds=seconds, repeats=max(1, min(repeats, 3)))
+    live = {rate: live_run(rate, 5.0 if quick else 20.0) for rate in (150.0, 1000.0)}
+    faults = live_run(
+        150.0, 5.0 if quick else 20.0, robot="redundant", faults=FAULTS, stuck="string2@2.0"
+    )
+    rt = {
+        name: roundtrip(
+            name,
+            n_cal=20 if name == "soft_helical" else 40,
+            n_test=5 if quick else 30,
+            params=None if name == "soft_helical" else "default,-tendon*",
+        )
+        for name in (("soft_helical",) if quick else ("soft_helical", "bellows"))
+    }
+    goals = [
+        Goal(
+            "offline estimate, samples/s end to end",
+            off["end_to_end_per_s"],
+            1e4,
+            ">=",
+            "1/s",
+            "absolute",
+        ),
+        Goal("offline estimate / one solve per sample", off["ratio_to_one_by_one"], 1.0, ">="),
+    ]
+    for rate, r in live.items():
+        goals.append(
+            Goal(
+                f"live {rate:.0f} Hz: samples lost beyond drops",
+                r["lost_beyond_drops"],
+                0,
+                "<=",
+                "",
+                "accuracy",
+            )
+        )
+        goals.append(
+            Goal(
+                f"live {rate:.0f} Hz: p99 latency with rerun",
+                r["latency_ms"]["p99"],
+                2.0,
+                "<=",
+                "ms",
+                "absolute",
+            )
+        )
+    rx, tx = faults["received"], faults["sent"]
+    goals += [
+        Goal(
+            "faults: every drop counted (missing - dropped)",
+            rx["missing"] - tx["dropped"],
+            0,
+            "<=",
+            "",
+            "accuracy",
+        ),
+        Goal(
+            "faults: stuck channel flagged, share",
+            faults["flagged_after_stuck"],
+            0.9,
+            ">=",
+            "",
+            "accuracy",
+        ),
+    ]
+    for name, r in rt.items():
+        for routing, v in r["routing"].items():
+            goals.append(
+                Goal(
+                    f"round trip {name} {routing}: calibrated / exact",
+                    v["calibrated_over_exact"],
+                    1.5,
+                    "<=",
+                )
+            )
+    return {
+        "suite": "hardware",
+        "goals": goals,
+        "offline": off,
+        "live": live,
+        "faults": faults,
+        "roundtrip": rt,
+    }
+
+
+def bench_hardware_text(doc: dict) -> str:
+    off = doc["offline"]
+    rows = [
+        [
+            "offline, 60 s bag at 150 Hz",
+            f"{off['end_to_end_per_s']:,.0f} samples/s",
+            f"{off['ratio_to_one_by_one']:.1f}x one solve per sample "
+            f"({off['one_by_one_per_s']:,.0f}/s)",
+        ]
+    ]
+    for rate, r in doc["live"].items():
+        lat = r["latency_ms"]
+        rows.append(
+            [
+                f"live {float(rate):.0f} Hz, rerun on",
+                f"lost {r['lost_beyond_drops']}, p99 {lat['p99']:.2f} ms",
+                f"CPU {100 * r['cpu_share']:.0f} % of a core",
+            ]
+        )
+    f = doc["faults"]
+    rows.append(
+        [
+            "faults 5 % drop, 1 % dup + reorder",
+            f"missing {f['received']['missing']} (sent dropped {f['sent']['dropped']}), "
+            f"duplicates {f['received']['duplicates']}",
+            f"stuck channel flagged {100 * f['flagged_after_stuck']:.0f} %",
+        ]
+    )
+    for name, r in doc["roundtrip"].items():
+        for routing, v in r["routing"].items():
+            mm = v["end_disk_mm"]
+            rows.append(
+                [
+                    f"round trip {name} ({routing})",
+                    f"calibrated {mm['calibrated']['mean']:.3f} mm, exact "
+                    f"{mm['exact']['mean']:.3f}, nominal {mm['nominal']['mean']:.3f}",
+                    f"{v['calibrated_over_exact']:.2f}x exact",
+                ]
+            )
+    return format_table(["what", "measured", "against"], rows)
+
+
+SUITE = Suite(bench_hardware, bench_hardware_text)
