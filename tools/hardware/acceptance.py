@@ -275,6 +275,7 @@ def live_run(
     *,
     robot: str = "soft_helical",
     rerun: bool = True,
+    covariance: bool = True,
     faults: dict | None = None,
     stuck: str | None = None,
     work: Path | None = None,
@@ -308,6 +309,8 @@ def live_run(
         ]
         if rerun:
             rx += ["--save", str(work / "live.rrd")]
+        if not covariance:
+            rx += ["--no-covariance"]
         proc = subprocess.Popen(rx, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         try:
             line = proc.stderr.readline()

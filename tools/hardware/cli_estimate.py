@@ -80,7 +80,10 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--duration", type=float, default=None, help="live: stop after this many s")
     p.add_argument("--samples", type=int, default=None, help="live: stop after this many samples")
     p.add_argument(
-        "--idle", type=float, default=None, help="live: stop after this many s without a datagram"
+        "--idle",
+        type=float,
+        default=None,
+        help="live: stop after this many s without a datagram (after the first)",
     )
     p.add_argument("--json", action="store_true", help="print one JSON document instead")
 

@@ -1,7 +1,7 @@
 """The live loop: datagrams from a :class:`~.sources.UdpSource`, estimated in the batches
 they arrive in (each warm-started from the last converged estimate), logged to rerun, kept
 for the output table.  Ends after ``duration`` s, ``samples`` samples, ``idle`` s without a
-datagram, or when ``stop()`` says so (the command's SIGINT / SIGTERM handler).
+datagram (after the first), or when ``stop()`` says so (the command's SIGINT / SIGTERM handler).
 """
 
 from __future__ import annotations
@@ -81,7 +81,7 @@ def run_live(
         if samples is not None and n_done >= samples:
             why = "samples"
             break
-        if idle is not None and now - last_rx >= idle:
+        if idle is not None and n_done and now - last_rx >= idle:
             why = "idle"
             break
         got = source.poll(0.02)

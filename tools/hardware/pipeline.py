@@ -15,7 +15,6 @@ import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.spatial.transform import Rotation
 from threadpoolctl import threadpool_limits
 
 from models.spec import RobotSpec
@@ -26,6 +25,7 @@ NON_FINITE_READING = "NON_FINITE_READING"
 OUT_OF_RANGE = "OUT_OF_RANGE"
 FLAGS = (NON_FINITE_READING, OUT_OF_RANGE)
 FRAME_STEPS = 8
+SINGLE_SOLVES = 4  # up to this many samples at once are solved one by one (live batches)
 
 
 @dataclass
@@ -54,6 +54,37 @@ class Estimates:
         return cls(
             *(np.concatenate([getattr(p, f.name) for p in parts]) for f in dataclasses.fields(cls))
         )
+
+
+def quaternions(R: np.ndarray) -> np.ndarray:
+    """Rotation matrices (..., 3, 3) -> unit quaternions (..., 4) w-x-y-z with w >= 0
+    (Shepperd's four branches, vectorised: scipy's Rotation costs 0.2 ms per disk set)."""
+    m00, m11, m22 = R[..., 0, 0], R[..., 1, 1], R[..., 2, 2]
+    tr = m00 + m11 + m22
+    d = np.stack([tr, m00, m11, m22], axis=-1)
+    k = np.argmax(d, axis=-1)
+    big = np.take_along_axis(d, k[..., None], -1)[..., 0]
+    r = np.sqrt(np.maximum(1.0 + 2.0 * big - tr, 1e-300))
+    f = 0.5 / r
+    a, b, c = R[..., 2, 1] - R[..., 1, 2], R[..., 0, 2] - R[..., 2, 0], R[..., 1, 0] - R[..., 0, 1]
+    xy, xz, yz = (
+        R[..., 0, 1] + R[..., 1, 0],
+        R[..., 0, 2] + R[..., 2, 0],
+        R[..., 1, 2] + R[..., 2, 1],
+    )
+    h = 0.5 * r
+    cand = np.stack(
+        [
+            np.stack([h, a * f, b * f, c * f], -1),
+            np.stack([a * f, h, xy * f, xz * f], -1),
+            np.stack([b * f, xy * f, h, yz * f], -1),
+            np.stack([c * f, xz * f, yz * f, h], -1),
+        ],
+        axis=-2,
+    )
+    q = np.take_along_axis(cand, k[..., None, None], -2)[..., 0, :]
+    q = q * np.where(q[..., :1] < 0, -1.0, 1.0)
+    return q / np.linalg.norm(q, axis=-1, keepdims=True)
 
 
 def estimator_model(spec: RobotSpec, routing: str = "continuous") -> SensingModel:
@@ -131,28 +162,45 @@ class SampleEstimator:
             return est
         if c0 is not None and np.ndim(c0) == 2:
             c0 = np.asarray(c0)[idx]
-        res = self.model.solve_batch(Y[idx], c0=c0, alpha=self.alpha)
-        est.status[idx] = [s.name for s in res.status]
-        est.converged[idx] = res.converged
-        with np.errstate(over="ignore", invalid="ignore"):
-            est.residual[idx] = np.sqrt(np.einsum("bi,bi->b", res.residual, res.residual))
-        est.pvalue[idx] = res.chi2_pvalue
-        est.C[idx] = res.c
-        fin = np.isfinite(res.c).all(axis=1)
+        if idx.size <= SINGLE_SOLVES:  # a few live samples: single solves are 6x faster
+            self._solve_each(Y, idx, c0, est)
+        else:
+            res = self.model.solve_batch(Y[idx], c0=c0, alpha=self.alpha)
+            est.status[idx] = [s.name for s in res.status]
+            est.converged[idx] = res.converged
+            with np.errstate(over="ignore", invalid="ignore"):
+                est.residual[idx] = np.sqrt(np.einsum("bi,bi->b", res.residual, res.residual))
+            est.pvalue[idx] = res.chi2_pvalue
+            est.C[idx] = res.c
+        fin = np.isfinite(est.C[idx]).all(axis=1)
         j = idx[fin]
         if j.size:
-            C = res.c[fin]
-            T, J = self.frames_model.frames_and_jacobian(C, self.s)
+            C = est.C[j]
+            if self.covariance:
+                T, J = self.frames_model.frames_and_jacobian(C, self.s)
+            else:
+                T = self.frames_model.frames(C, self.s)
             est.P[j] = T[..., :3, 3]
             R = T[..., :3, :3]
-            est.Q[j] = (
-                Rotation.from_matrix(R.reshape(-1, 3, 3))
-                .as_quat(scalar_first=True)
-                .reshape(len(j), k, 4)
-            )
+            est.Q[j] = quaternions(R)
             if self.covariance:
                 est.std[j] = self._position_std(C, R, J)
         return est
+
+    def _solve_each(self, Y: np.ndarray, idx: np.ndarray, c0, est: Estimates) -> None:
+        """``SensingModel.solve`` per sample (its fast Gauss-Newton route), each warm-started
+        from the previous converged one (the first from ``c0``)."""
+        c = None if c0 is None else np.asarray(c0, dtype=float)
+        for k, i in enumerate(idx):
+            start = c if c is None or c.ndim == 1 else c[k]
+            r = self.model.solve(Y[i], c0=start, alpha=self.alpha)
+            est.status[i] = r.status.name
+            est.converged[i] = r.converged
+            est.residual[i] = float(np.sqrt(np.dot(r.residual, r.residual)))
+            est.pvalue[i] = r.chi2_pvalue
+            est.C[i] = r.c
+            if r.converged and (c is None or c.ndim == 1):
+                c = r.c
 
     def _position_std(self, C: np.ndarray, R: np.ndarray, J: np.ndarray) -> np.ndarray:
         """(B, k, 3) m: the diagonal of the disk position covariance in the base frame."""
@@ -170,7 +218,7 @@ class SampleEstimator:
 
 
 def estimate_recording(
-    est: SampleEstimator, Y: np.ndarray, chunk: int = 256, stride: int = 16
+    est: SampleEstimator, Y: np.ndarray, chunk: int = 512, stride: int = 32
 ) -> Estimates:
     """Every sample of a recording, in chunks of ``chunk`` samples, with one BLAS thread
     (threaded BLAS on 8 x 8 problems only contends: measured 25x slower on a loaded 2-core

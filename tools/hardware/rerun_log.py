@@ -6,9 +6,10 @@ Entities (timeline ``t``, seconds of sample time): ``world/estimate/disks`` (Poi
 ``world/estimate/uncertainty`` (Ellipsoids3D, 3 std per base-frame axis at every disk),
 ``world/tracker`` (Transform3D and a point, where a tracker pose exists), and the time series
 ``series/residual_um``, ``series/status`` (0 converged, else the status number) and
-``series/chi2_pvalue``.  Every call sends whole columns (``rr.send_columns``); the 3D
-entities are thinned to at most ``rate_3d`` samples per second of sample time, the series
-are not.  A saved recording is written beside its target and renamed when closed.
+``series/chi2_pvalue``.  Samples are buffered and sent as whole columns
+(``rr.send_columns``) every ``flush_s`` s of sample time (each call costs about a
+millisecond: per datagram it would be most of the live budget); the 3D entities are thinned
+to at most ``rate_3d`` samples per second of sample time, the series are not.  A saved recording is written beside its target and renamed when closed.
 """
 
 from __future__ import annotations
@@ -68,6 +69,7 @@ class HardwareRecorder:
         serve: int | None = None,
         rate_3d: float = 30.0,
         points: int = 21,
+        flush_s: float = 0.25,
     ) -> None:
         self.spec, self.model = spec, model
         self.rate_3d = float(rate_3d)
@@ -100,11 +102,40 @@ class HardwareRecorder:
             recording=self.rec,
         )
         self._closed = False
+        self.flush_s = float(flush_s)
+        self._buf: list = []
+        self._buffered = 0
+        self._t_first = np.inf
 
     def log(self, t: np.ndarray, est: Estimates, tracker_t=None, tracker=None) -> None:
-        """Send one batch of samples (times t (B,) s) and the tracker poses among them."""
+        """Buffer one batch of samples (times t (B,) s) and the tracker poses among them; the
+        buffer is sent when it spans ``flush_s`` s of sample time (each ``send_columns``
+        costs about a millisecond, so a live run sends a few times a second, not per
+        datagram) and on :meth:`close`."""
+        self._buf.append((np.asarray(t, dtype=float), est, tracker_t, tracker))
+        self._buffered += len(t)
+        t = self._buf[-1][0]
+        if len(t):
+            self._t_first = min(self._t_first, float(t.min()))
+            if float(t.max()) - self._t_first >= self.flush_s or self._buffered >= 50_000:
+                self.flush()
+        elif tracker_t is not None:
+            self.flush()
+
+    def flush(self) -> None:
+        """Send what is buffered."""
+        if not self._buf:
+            return
+        parts, self._buf, self._buffered, self._t_first = self._buf, [], 0, np.inf
+        t = np.concatenate([p[0] for p in parts])
+        est = Estimates.concat([p[1] for p in parts])
+        trk = [(p[2], p[3]) for p in parts if p[2] is not None and len(p[2])]
+        tracker_t = np.concatenate([a for a, _ in trk]) if trk else None
+        tracker = np.concatenate([b for _, b in trk]) if trk else None
+        self._send(t, est, tracker_t, tracker)
+
+    def _send(self, t: np.ndarray, est: Estimates, tracker_t=None, tracker=None) -> None:
         rec = self.rec
-        t = np.asarray(t, dtype=float)
         if len(t):
             idx = [rr.TimeColumn("t", duration=t)]
             with np.errstate(invalid="ignore"):
@@ -198,6 +229,8 @@ class HardwareRecorder:
             return None
         self._closed = True
         try:
+            if keep:
+                self.flush()
             self.rec.flush()
         finally:
             self.rec.disconnect()

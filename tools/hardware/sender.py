@@ -99,7 +99,7 @@ def send(
     held: bytes | None = None
     sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
     try:
-        sock.connect((host, port))
+        dest = (host, port)  # unconnected: a receiver not (yet) listening is no error here
         start = time.perf_counter()
         for i in range(len(Y)):
             if stop is not None and stop():
@@ -131,10 +131,10 @@ def send(
                 held = out.pop(0)
                 rep.reordered.append(seq)
             for d in out:
-                sock.send(d)
+                sock.sendto(d, dest)
                 rep.sent += 1
         if held is not None:
-            sock.send(held)
+            sock.sendto(held, dest)
             rep.sent += 1
         rep.seconds = time.perf_counter() - start
     finally:
