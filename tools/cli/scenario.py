@@ -271,7 +271,7 @@ def run(args: argparse.Namespace) -> int:
             )
     check_bag_arguments(args)
     variants, sweep = _variants(args)
-    if args.bag is not None:  # the run as the hardware would record it, as a bag
+    if getattr(args, "bag", None) is not None:  # the run as the hardware records it: a bag
         doc = run_bag(args, variants, noise_seed)
         emit(doc, bag_text(doc), args.json)
         return 0

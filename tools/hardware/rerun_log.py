@@ -9,7 +9,8 @@ Entities (timeline ``t``, seconds of sample time): ``world/estimate/disks`` (Poi
 ``series/chi2_pvalue``.  Samples are buffered and sent as whole columns
 (``rr.send_columns``) every ``flush_s`` s of sample time (each call costs about a
 millisecond: per datagram it would be most of the live budget); the 3D entities are thinned
-to at most ``rate_3d`` samples per second of sample time, the series are not.  A saved recording is written beside its target and renamed when closed.
+to at most ``rate_3d`` samples per second of sample time, the series are not.  A saved
+recording is written beside its target and renamed when closed.
 """
 
 from __future__ import annotations

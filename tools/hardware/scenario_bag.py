@@ -52,8 +52,8 @@ DEFAULTS = {
 
 def check_bag_arguments(args) -> None:
     """Refuse --bag's options without --bag, and options --bag does not use, by name."""
-    if args.bag is None:
-        given = [k for k in BAG_ONLY if getattr(args, k) != DEFAULTS[k]]
+    if getattr(args, "bag", None) is None:  # demo runs the scenario without these options
+        given = [k for k in BAG_ONLY if getattr(args, k, DEFAULTS[k]) != DEFAULTS[k]]
         if given:
             flags = ", ".join("--" + k.replace("_", "-") for k in given)
             raise ValueError(f"{flags}: only with --bag")
