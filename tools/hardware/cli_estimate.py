@@ -112,7 +112,10 @@ def _recorder(args, spec, est):
         return None
     from .rerun_log import HardwareRecorder
 
-    return HardwareRecorder(spec, est.frames_model, save=args.save, serve=args.serve)
+    rec = HardwareRecorder(spec, est.frames_model, save=args.save, serve=args.serve)
+    if rec.url:
+        print(f"rerun: connect a viewer with `rerun --connect {rec.url}`", file=sys.stderr)
+    return rec
 
 
 def run(args: argparse.Namespace) -> int:
@@ -152,7 +155,7 @@ def run(args: argparse.Namespace) -> int:
         try:
             recorder.log(rec.t, e, rec.tracker_t, rec.tracker)
             if recorder.url:
-                print(f"serving at {recorder.url}; Ctrl-C to stop", flush=True)
+                print(f"serving at {recorder.url}; Ctrl-C to stop", file=sys.stderr, flush=True)
                 _wait_for_signal()
         finally:
             recorder.close()
