@@ -547,9 +547,15 @@ class VirtualRobot:
             meas[lin] = meas[lin] + self.bias[lin]
             if enc.noise:
                 meas[lin] = meas[lin] + self._rng.normal(scale=enc.noise, size=meas[lin].shape)
-        if self._cal_bias.any() or self._cal_scale.any():  # the calibration is no noise
-            meas = meas + self._cal_scale * (meas - self._home_channels) + self._cal_bias
+        meas = self.calibrated(meas)  # the calibration is no noise: always applied
         return Reading(meas, list(self._channel_names), self.line_lengths())
+
+    def calibrated(self, channels: np.ndarray) -> np.ndarray:
+        """Channel values (..., n) as this robot's calibrated encoders report them
+        (``RobotSpec.channel_calibration``): y + scale (y - y_home) + bias."""
+        if not (self._cal_bias.any() or self._cal_scale.any()):
+            return channels
+        return channels + self._cal_scale * (channels - self._home_channels) + self._cal_bias
 
     def element_curvature(self) -> np.ndarray:
         """The simulated backbone's curvature, constant per element: the joint's relative

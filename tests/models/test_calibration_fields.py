@@ -165,3 +165,23 @@ def test_offsets_missing_where_the_calibration_fitted_them():
     lost = text[:j] + text[text.index("\n", j) + 1 :]
     with pytest.raises(ValueError, match=r"LineSpec\.bias of 'string1'.*offsets are missing"):
         RobotSpec.from_toml(lost)
+
+
+def test_scenario_error_budget_on_a_calibrated_robot():
+    """The exact hole-to-hole budget row carries the calibration like the readings do, so a
+    calibrated robot's budget equals the uncalibrated one's."""
+    from models.steps import Step
+    from tools.scenarios import Scenario
+    from tools.scenarios.runner import run_scenario
+
+    steps = [Step("a", tensions=(120.0, 25.0, 40.0, 25.0)), Step("b", tensions=(25, 90, 25, 60))]
+    res = []
+    for spec in (preset("soft_helical"), calibrated("soft_helical")):
+        sc = Scenario("t", "", spec, steps, intermediate_disk=4)
+        res.append(run_scenario(sc, noise=False, progress=False))
+    k = res[0].keys.index("plus_hole_to_hole_strings")  # the exact hole-to-hole lengths
+    # positions (m) to 2 um, angles (rad) to 3e-5: the gain error scales the change from the
+    # robot's own straight (hole-to-hole) home, the estimator's from its continuous one
+    for j in (k, res[0].keys.index("truncation_only")):
+        np.testing.assert_allclose(res[1].errors[:, j, :2], res[0].errors[:, j, :2], atol=2e-6)
+        np.testing.assert_allclose(res[1].errors[:, j, 2:], res[0].errors[:, j, 2:], atol=3e-5)

@@ -261,7 +261,8 @@ def run_scenario(
                 np.array([cont[ln.name] for ln in primary.model.lines])
             )
         if "exact hole-to-hole" in exact:
-            data["exact hole-to-hole"] = robot.true_channels()
+            # exact lengths as the robot's (calibrated) encoders would report them
+            data["exact hole-to-hole"] = robot.calibrated(robot.true_channels())
         E = np.empty((len(live), 4))
         C = np.empty(len(live), dtype=bool)
         estimates = {}
