@@ -27,7 +27,8 @@ from models.spec import RobotSpec
 
 from .output import check_out, columns, summary, summary_text, write_table
 from .pipeline import SampleEstimator, estimate_recording
-from .sources import DEFAULT_TOLERANCE, UdpSource, parse_udp, read_source
+from .sources import DEFAULT_TOLERANCE, read_source
+from .udp import UdpSource, parse_udp
 
 
 def load_robot(arg: str, flag: str = "ROBOT") -> RobotSpec:

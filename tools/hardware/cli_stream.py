@@ -18,7 +18,8 @@ import numpy as np
 
 from .cli_estimate import load_robot
 from .sender import Faults, send
-from .sources import is_bag, parse_udp, read_source
+from .sources import is_bag, read_source
+from .udp import parse_udp
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:

@@ -14,7 +14,7 @@ import numpy as np
 from threadpoolctl import threadpool_limits
 
 from .pipeline import Estimates, SampleEstimator
-from .sources import StreamCounts, UdpSource
+from .udp import StreamCounts, UdpSource
 
 
 @dataclass

@@ -20,7 +20,7 @@ from tools.hardware.live import run_live
 from tools.hardware.output import read_table
 from tools.hardware.pipeline import SampleEstimator
 from tools.hardware.sender import Faults, send
-from tools.hardware.sources import UdpSource
+from tools.hardware.udp import UdpSource
 
 
 def _free_port() -> int:
