@@ -14,6 +14,7 @@ import threading
 import time
 
 import numpy as np
+import pytest
 
 from tools.cli import main
 from tools.hardware.live import run_live
@@ -87,7 +88,9 @@ def test_stream_command_feeds_the_live_loop(spec):
     assert len(res.seq) == 160 and res.counts.missing == 0 and res.est.converged.all()
 
 
-def test_sigterm_leaves_a_complete_table(tmp_path, playback):
+@pytest.mark.parametrize("sig, code", [(signal.SIGTERM, 128 + signal.SIGTERM), (signal.SIGINT, 0)])
+def test_a_signal_leaves_a_complete_table(tmp_path, playback, sig, code):
+    """SIGTERM (exit 143) or Ctrl-C (SIGINT, exit 0): every sample so far is written."""
     port = _free_port()
     out = tmp_path / "live.parquet"
     cli = "import sys; from tools.cli import main; sys.exit(main(sys.argv[1:]))"
@@ -110,12 +113,12 @@ def test_sigterm_leaves_a_complete_table(tmp_path, playback):
         assert line.startswith("listening on udp://127.0.0.1:"), line
         rep = send("127.0.0.1", port, playback.t[:200], playback.Y[:200], 400.0)
         time.sleep(0.5)
-        proc.send_signal(signal.SIGTERM)
+        proc.send_signal(sig)
         stdout, stderr = proc.communicate(timeout=60)
     finally:
         if proc.poll() is None:
             proc.kill()
-    assert proc.returncode == 128 + signal.SIGTERM, stderr
+    assert proc.returncode == code, stderr
     doc = json.loads(stdout)
     assert doc["stopped_by"] == "signal" and doc["samples"] == rep.samples == 200
     tab = read_table(out)
