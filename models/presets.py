@@ -7,10 +7,12 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from pathlib import Path
 
 from sensing.paper import (
     BELLOWS_KINEMATIC_RADIUS,
     BELLOWS_LENGTH,
+    BELLOWS_ROUTINGS,
     BELLOWS_STRING_RADIUS,
     BELLOWS_TENDON_ANGLES,
     HELICAL_CHAR_LENGTH,
@@ -19,7 +21,6 @@ from sensing.paper import (
     HELICAL_ROUTINGS,
     HELICAL_TENDON_ANCHORS,
     HELICAL_TENDON_ANGLES,
-    ROUTINGS,
     STRING_ANGLES,
     helical_twist_rate,
 )
@@ -99,8 +100,8 @@ def bellows(routing: str = "end disk") -> RobotSpec:
     Disks: 75 mm radius, 8 mm, an effective 1100 kg/m^3 for hollowed aluminium with
     electronics, 0.155 kg each (assumed).  A revolute joint at the base tilts the segment.
     """
-    if routing not in ROUTINGS:
-        raise ValueError(f"routing: must be one of {sorted(ROUTINGS)}, got {routing!r}")
+    if routing not in BELLOWS_ROUTINGS:
+        raise ValueError(f"routing: must be one of {sorted(BELLOWS_ROUTINGS)}, got {routing!r}")
     L = BELLOWS_LENGTH
     n = 6
     Ls = L / n
@@ -114,7 +115,7 @@ def bellows(routing: str = "end disk") -> RobotSpec:
             mount="end",
             preload=3.3,
         )
-        for i, (a, d) in enumerate(zip(STRING_ANGLES, ROUTINGS[routing], strict=True))
+        for i, (a, d) in enumerate(zip(STRING_ANGLES, BELLOWS_ROUTINGS[routing], strict=True))
     ]
     cols = BELLOWS_TENDON_ANGLES
     lines += [
@@ -244,3 +245,23 @@ def preset(name: str) -> RobotSpec:
         return PRESETS[name]()
     except KeyError:
         raise ValueError(f"preset: unknown {name!r}; valid presets: {sorted(PRESETS)}") from None
+
+
+def resolve_robot(robot, field: str = "robot") -> RobotSpec:
+    """The one preset-or-file resolver: a RobotSpec as it is, a preset by name, or a RobotSpec
+    TOML file by path (``str`` or ``Path``).  Errors name ``field`` (the option or key that
+    gave it): a missing file, or a name that is neither a preset nor a ``.toml`` file."""
+    if isinstance(robot, RobotSpec):
+        return robot
+    if isinstance(robot, str | Path):
+        name = str(robot)
+        if name in PRESETS:
+            return PRESETS[name]()
+        p = Path(name)
+        if p.suffix == ".toml":
+            if not p.is_file():
+                raise ValueError(f"{field}: file {p} does not exist")
+            return RobotSpec.load(p)
+    raise ValueError(
+        f"{field}: {robot!r} is neither a preset {sorted(PRESETS)} nor a robot file (.toml)"
+    )

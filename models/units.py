@@ -48,6 +48,59 @@ UNITS: dict[str, tuple[str, float]] = {
     "%": ("dimensionless", 1e-2),
 }
 
+#: the one display table: SI unit -> the unit a person reads it in.  Results stay SI; tables,
+#: messages and sensitivities convert here (a gain error of 1e-3 is shown as 0.1 %).
+DISPLAY: dict[str, str] = {"m": "mm", "rad": "deg", "1": "%"}
+# SI -> display factors, written so that 1e3 * x is what the tables have always printed
+_PER_SI = {"mm": 1e3, "deg": 180 / math.pi, "%": 1e2}
+
+
+def display_unit(si_unit: str) -> str:
+    """The display unit of an SI unit ("m" -> "mm"); an unknown one is named."""
+    if si_unit not in DISPLAY:
+        raise ValueError(f"unit: no display unit for {si_unit!r}; known: {sorted(DISPLAY)}")
+    return DISPLAY[si_unit]
+
+
+def to_display(value, si_unit: str):
+    """``value`` (SI, scalar or array) in its display unit (m -> mm, rad -> deg, 1 -> %)."""
+    return _PER_SI[display_unit(si_unit)] * value
+
+
+def display_step(si_unit: str) -> float:
+    """The SI size of one display unit (1 mm = 1e-3 m, 1 deg, 1 % = 1e-2), from the parse
+    table :data:`UNITS`: what a sensitivity "per unit" is per."""
+    return UNITS[display_unit(si_unit)][1]
+
+
+# units a message writes a quantity in, largest first (no cm: people write mm)
+_WRITE = {
+    "length": ("m", "mm", "um"),
+    "angle": ("rad", "deg"),
+    "force": ("kN", "N", "mN"),
+    "moment": ("N*m", "N*mm"),
+    "mass": ("kg", "g"),
+    "time": ("s", "ms"),
+}
+
+
+def format_quantity(value: float, dimension: str) -> str:
+    """``value`` (SI) as a person writes it: ``-9.999999999999999e-06`` m -> ``-10 um``,
+    0.002 -> ``2 mm``; angles in deg; 4 significant digits at most."""
+    v = float(value)
+    if dimension == "angle":
+        return f"{math.degrees(v):.4g} deg"
+    units = _WRITE.get(dimension)
+    if units is None or not math.isfinite(v) or v == 0:
+        si = next((u for u, (d, f) in UNITS.items() if d == dimension and f == 1.0), "")
+        return f"{v:.4g} {si}".strip()
+    for u in units:
+        x = v / UNITS[u][1]
+        if abs(float(f"{x:.4g}")) >= 1:
+            return f"{x:.4g} {u}"
+    return f"{v / UNITS[units[-1]][1]:.4g} {units[-1]}"
+
+
 _QTY = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(\S*)\s*$")
 
 

@@ -8,9 +8,10 @@ noisy end-disk pose as ``geometry_msgs/msg/PoseStamped`` (frame ``base``) at its
 folder is written hidden and renamed into place: whole or not at all.
 
 :func:`calibration_data` reads a bag with an encoder and a tracker topic as the data set
-``stringsense calibrate`` fits (``tools.calibrate.CalibrationData``): one row per tracker pose
-matched to an encoder sample, or, with ``segment``, one row per held configuration (matched
-rows averaged while the channels stay within ``step`` of the segment's first row).
+``stringsense calibrate`` fits (``tools.calibration.data.CalibrationData``): one row per
+tracker pose matched to an encoder sample, or, with ``segment``, one row per held
+configuration (matched rows averaged while the channels stay within ``step`` of the
+segment's first row).
 """
 
 from __future__ import annotations
@@ -145,9 +146,9 @@ def calibration_data(
     step: float = 5e-5,
     position_only: bool = False,
 ):
-    """A bag as ``tools.calibrate.CalibrationData`` (see the module docstring).  Errors name
+    """A bag as ``tools.calibration.data.CalibrationData`` (see the module docstring).  Errors name
     the topic; a bag without tracker poses matched to encoder samples is refused."""
-    from tools.calibrate import CalibrationData
+    from tools.calibration.data import CalibrationData
 
     if tracker_topic is None:
         raise ValueError("--tracker-topic: calibration needs the tracker's end-disk poses")
