@@ -1,6 +1,6 @@
 """Calibration reports and files: the parameter table, the result as text and as a JSON
-document, the identifiability text, the calibrated RobotSpec TOML and the encoder-offset
-sidecar (``<out>.calibration.toml``)."""
+document, the identifiability text, and the calibrated robot file (geometry moved, encoder
+offsets set, a ``[calibration]`` provenance table)."""
 
 from __future__ import annotations
 
@@ -8,20 +8,19 @@ import math
 from pathlib import Path
 
 from models.fileio import atomic_write
-from models.perturbation import perturbed_spec
-from models.spec import RobotSpec
+from models.perturbation import calibrated_spec as spec_with_offsets
+from models.spec import CalibrationSpec, FittedParameter, RobotSpec
 from sensing.calibration import WEAK_TOL, CalibrationResult
 from tools.output import format_table
 
 __all__ = [
     "calibrated_spec",
-    "calibration_toml",
     "identifiability_text",
     "load_calibration",
     "parameter_rows",
+    "provenance",
     "result_doc",
     "result_text",
-    "sidecar_path",
     "write_calibration",
 ]
 
@@ -109,59 +108,54 @@ def result_doc(res: CalibrationResult) -> dict:
     }
 
 
-def calibrated_spec(spec: RobotSpec, res: CalibrationResult) -> RobotSpec:
-    """The nominal ``spec`` with the fitted hole positions (anchors, which the hole-to-hole
-    fit has not and a RobotSpec's routing keeps, and encoder offsets are left out)."""
-    cal = perturbed_spec(
-        spec, {n: v for n, v in res.offsets().items() if not n.endswith(".anchor")}
+def provenance(res: CalibrationResult, data_path: Path, data_sha256: str) -> CalibrationSpec:
+    """The calibrated robot file's ``[calibration]`` table: the data file and its sha256, the
+    number of configurations, the fit's length model and reduced chi-square, every fitted
+    offset with its standard deviation, the date (UTC) and the code version."""
+    from datetime import UTC, datetime
+
+    from tools.output import code_version
+
+    chi2 = float(res.chi2_reduced)
+    return CalibrationSpec(
+        data=Path(data_path).name or str(data_path),
+        data_sha256=data_sha256,
+        configs=int(res.C.shape[0]),
+        routing=res.routing,
+        chi2_reduced=chi2 if math.isfinite(chi2) and chi2 >= 0 else 0.0,
+        date=datetime.now(UTC).strftime("%Y-%m-%dT%H:%M:%SZ"),
+        code_version=code_version(),
+        parameters=tuple(
+            FittedParameter(n, u, float(v), float(sd) if math.isfinite(sd) else 0.0)
+            for n, u, v, sd in zip(res.names, res.units, res.g, res.std, strict=True)
+        ),
     )
+
+
+def calibrated_spec(
+    spec: RobotSpec, res: CalibrationResult, calibration: CalibrationSpec | None = None
+) -> RobotSpec:
+    """One complete robot file (issue 18): the nominal ``spec`` with the fitted hole positions
+    moved in, every channel's fitted encoder bias and scale set as its line's or capstan's
+    fields (``models.perturbation.calibrated_spec``), and the provenance ``calibration``.
+    Anchor offsets, which the hole-to-hole fit has not and a RobotSpec's routing keeps at the
+    disks, are left out."""
+    offsets = {n: v for n, v in res.offsets().items() if not n.endswith(".anchor")}
+    cal = spec_with_offsets(spec, offsets, calibration)
     return cal.replace(description=(cal.description + " (calibrated)").strip())
 
 
-def write_calibration(out: Path, spec: RobotSpec, res: CalibrationResult) -> Path:
-    """Write the calibrated robot to ``out`` and its sidecar beside it, as a pair (a failing
-    sidecar write removes ``out``); returns the sidecar's path.  OSError on a failed write."""
-    side = sidecar_path(out)
-    text_side, text_cal = calibration_toml(res), calibrated_spec(spec, res).to_toml()
-    atomic_write(out, text_cal)
-    try:
-        atomic_write(side, text_side)
-    except BaseException:
-        out.unlink(missing_ok=True)  # the pair is written as a unit
-        raise
-    return side
-
-
-# ----------------------------------------------------------------------------- the sidecar
-# The encoder offsets (bias, scale), which a RobotSpec does not hold, are written beside the
-# calibrated robot.  This section is what issue #18 replaces with spec fields.
-def sidecar_path(out: Path) -> Path:
-    return out.with_name(out.stem + ".calibration.toml")
-
-
-def calibration_toml(res: CalibrationResult) -> str:
-    """The sidecar file: every fitted offset with its std (the encoder's bias and scale are
-    not RobotSpec fields; ``sensing.geometry.GeometryLayout.correct`` applies them)."""
-    import tomli_w
-
-    doc = {
-        "length_model": res.length_model,
-        "chi2_reduced": res.chi2_reduced,
-        "parameters": {
-            n: {"offset": float(v), "std": float(s), "unit": u}
-            for n, u, v, s in zip(res.names, res.units, res.g, res.std, strict=True)
-        },
-    }
-    return tomli_w.dumps(doc)
+def write_calibration(
+    out: Path, spec: RobotSpec, res: CalibrationResult, calibration: CalibrationSpec | None = None
+) -> Path:
+    """Write the calibrated robot (:func:`calibrated_spec`) to ``out``, whole or not at all;
+    returns ``out``.  OSError on a failed write."""
+    return atomic_write(out, calibrated_spec(spec, res, calibration).to_toml())
 
 
 def load_calibration(path: str | Path) -> dict[str, float]:
-    """{parameter name: offset} from a ``*.calibration.toml`` sidecar."""
-    import tomllib
-
-    p = Path(path)
-    data = tomllib.loads(p.read_text())
-    try:
-        return {n: float(v["offset"]) for n, v in data["parameters"].items()}
-    except (KeyError, TypeError, ValueError) as exc:
-        raise ValueError(f"{p}: not a calibration file ({exc})") from None
+    """{parameter name: offset} from a calibrated robot file's ``[calibration]`` table."""
+    spec = RobotSpec.load(path)
+    if spec.calibration is None:
+        raise ValueError(f"{path}: not a calibrated robot file (no [calibration] table)")
+    return {p.name: p.offset for p in spec.calibration.parameters}

@@ -42,6 +42,14 @@ COMMANDS: dict[str, tuple[str, str]] = {
         "tools.cli.baselines",
         "train and evaluate SB3 baselines on the envs (extra rl)",
     ),
+    "estimate": (
+        "tools.hardware.cli_estimate",
+        "estimate shapes from recorded (CSV, bag, MCAP) or live UDP encoder readings",
+    ),
+    "stream": (
+        "tools.hardware.cli_stream",
+        "send the virtual robot's (or a recording's) readings as live UDP datagrams",
+    ),
 }
 
 

@@ -19,6 +19,7 @@ from tests.tools.calibration.acceptance import ACCEPTANCE
 from tests.tools.cli_helpers import files_under, help_text, refused, run_cli
 from tools.calibration.data import CalibrationData, data_csv, read_data
 from tools.cli import main
+from tools.output import sha256_file
 
 
 # ----------------------------------------------------------------------------- results
@@ -37,24 +38,26 @@ def test_cli_refuses_bad_data_and_writes_nothing(tmp_path, spec, calib_data, cap
 
 
 def test_cli_calibrate_writes_the_robot_and_its_encoder_offsets(tmp_path, calib_data, truth):
+    """One complete robot file (issue 18): geometry moved, encoder offsets set as the lines'
+    fields, and the provenance table; no sidecar."""
     d = tmp_path / "data.csv"
     d.write_text(data_csv(calib_data))
     out = tmp_path / "cal.toml"
     assert main(["calibrate", "soft_helical", str(d), "--out", str(out), "--json"]) == 0
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["cal.toml", "data.csv"]
     cal = RobotSpec.load(out)
-    side = json.loads(json.dumps(_toml(tmp_path / "cal.calibration.toml")))
+    prov = cal.calibration
+    fitted = {p.name: p for p in prov.parameters}
     s3 = next(ln for ln in cal.lines if ln.name == "string3").path
     nominal = next(ln for ln in preset("soft_helical").lines if ln.name == "string3").path
-    p = side["parameters"]["string3.radius"]
-    assert s3.radius - nominal.radius == pytest.approx(p["offset"])
-    assert abs(p["offset"] - truth["string3.radius"]) < 3 * p["std"]
-    assert "tendon1.bias" in side["parameters"]
-
-
-def _toml(path):
-    import tomllib
-
-    return tomllib.loads(path.read_text())
+    p = fitted["string3.radius"]
+    assert s3.radius - nominal.radius == pytest.approx(p.offset)
+    assert abs(p.offset - truth["string3.radius"]) < 3 * p.std
+    t1 = next(ln for ln in cal.lines if ln.name == "tendon1")
+    assert t1.bias == pytest.approx(fitted["tendon1.bias"].offset) and t1.bias != 0.0
+    assert prov.configs == calib_data.n_configs and prov.routing == "discrete"
+    assert prov.data == "data.csv" and prov.data_sha256 == sha256_file(d)
+    assert prov.chi2_reduced > 0 and prov.date.startswith("20") and prov.code_version
 
 
 def test_cli_simulate_writes_the_documented_columns(tmp_path, spec, capsys):
