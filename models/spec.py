@@ -654,14 +654,14 @@ class FittedParameter(_Spec):
 @dataclass(frozen=True)
 class CalibrationSpec(_Spec):
     """Where a robot file's calibration came from (``stringsense calibrate --out``): the data
-    file and its sha256, how many configurations, the fit's routing model and reduced
+    file and its sha256, how many configurations, the fit's length model and reduced
     chi-square, each parameter with its standard deviation, the date (ISO 8601) and the code
     version.  The offsets themselves are the lines' and capstans' fields."""
 
     data: str = field(metadata={"nonempty": True})
     data_sha256: str
     configs: int = field(metadata=qi(1))
-    routing: Literal["continuous", "discrete"]
+    length_model: Literal["continuous", "discrete"]
     chi2_reduced: float = field(metadata=qn(0, INF, lo_open=False, hi_open=True))
     date: str
     code_version: str = field(metadata={"nonempty": True})

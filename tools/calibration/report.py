@@ -121,7 +121,7 @@ def provenance(res: CalibrationResult, data_path: Path, data_sha256: str) -> Cal
         data=Path(data_path).name or str(data_path),
         data_sha256=data_sha256,
         configs=int(res.C.shape[0]),
-        routing=res.routing,
+        length_model=res.length_model,
         chi2_reduced=chi2 if math.isfinite(chi2) and chi2 >= 0 else 0.0,
         date=datetime.now(UTC).strftime("%Y-%m-%dT%H:%M:%SZ"),
         code_version=code_version(),

@@ -55,7 +55,7 @@ def test_cli_calibrate_writes_the_robot_and_its_encoder_offsets(tmp_path, calib_
     assert abs(p.offset - truth["string3.radius"]) < 3 * p.std
     t1 = next(ln for ln in cal.lines if ln.name == "tendon1")
     assert t1.bias == pytest.approx(fitted["tendon1.bias"].offset) and t1.bias != 0.0
-    assert prov.configs == calib_data.n_configs and prov.routing == "discrete"
+    assert prov.configs == calib_data.n_configs and prov.length_model == "discrete"
     assert prov.data == "data.csv" and prov.data_sha256 == sha256_file(d)
     assert prov.chi2_reduced > 0 and prov.date.startswith("20") and prov.code_version
 
