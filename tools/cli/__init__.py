@@ -43,11 +43,11 @@ COMMANDS: dict[str, tuple[str, str]] = {
         "train and evaluate SB3 baselines on the envs (extra rl)",
     ),
     "estimate": (
-        "tools.hardware.cli_estimate",
+        "tools.cli.estimate",
         "estimate shapes from recorded (CSV, bag, MCAP) or live UDP encoder readings",
     ),
     "stream": (
-        "tools.hardware.cli_stream",
+        "tools.cli.stream",
         "send the virtual robot's (or a recording's) readings as live UDP datagrams",
     ),
 }

@@ -15,6 +15,7 @@ shapes out.
 - :mod:`.simulate`: the virtual robot playing the hardware (configurations held for a time,
   sampled at the encoder and tracker rates);
 - :mod:`.sender`: the UDP stream sender (real time, with drops, duplicates and reordering);
-- :mod:`.cli_estimate`, :mod:`.cli_stream`: the ``estimate`` and ``stream`` commands;
+- the ``estimate`` and ``stream`` commands are :mod:`tools.cli.estimate` and
+  :mod:`tools.cli.stream`;
   :mod:`.scenario_bag`: ``scenario --bag``; :mod:`.acceptance`: the issue's measurements.
 """

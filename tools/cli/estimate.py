@@ -22,23 +22,18 @@ from pathlib import Path
 import numpy as np
 
 from models.fileio import check_target
-from models.presets import PRESETS, preset
+from models.presets import resolve_robot
 from models.spec import RobotSpec
-
-from .output import check_out, columns, summary, summary_text, write_table
-from .pipeline import SampleEstimator, estimate_recording
-from .sources import DEFAULT_TOLERANCE, read_source
-from .udp import UdpSource, parse_udp
+from tools.hardware.output import check_out, columns, summary, summary_text, write_table
+from tools.hardware.pipeline import SampleEstimator, estimate_recording
+from tools.hardware.sources import DEFAULT_TOLERANCE, read_source
+from tools.hardware.udp import UdpSource, parse_udp
 
 
 def load_robot(arg: str, flag: str = "ROBOT") -> RobotSpec:
-    """A preset by name or a RobotSpec TOML file; errors name ``flag``."""
-    if arg in PRESETS:
-        return preset(arg)
-    p = Path(arg)
-    if p.suffix != ".toml" or not p.is_file():
-        raise ValueError(f"{flag}: {arg!r} is neither a preset {sorted(PRESETS)} nor a .toml file")
-    return RobotSpec.load(p)
+    """A preset by name or a RobotSpec TOML file (the project's one resolver); errors name
+    ``flag``."""
+    return resolve_robot(arg, field=flag)
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:

@@ -16,10 +16,10 @@ from pathlib import Path
 
 import numpy as np
 
-from .cli_estimate import load_robot
-from .sender import Faults, send
-from .sources import is_bag, read_source
-from .udp import parse_udp
+from tools.cli.estimate import load_robot
+from tools.hardware.sender import Faults, send
+from tools.hardware.sources import is_bag, read_source
+from tools.hardware.udp import parse_udp
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
