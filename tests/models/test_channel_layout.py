@@ -8,7 +8,7 @@ import pytest
 
 from models import PRESETS, VirtualRobot, preset
 
-README = Path(__file__).resolve().parents[2] / "README.md"
+README = Path(__file__).resolve().parents[2] / "docs" / "inputs.md"
 BLOCK = re.compile(r"<!-- channel-layout:begin -->\n(.*?)<!-- channel-layout:end -->", re.S)
 
 
@@ -28,7 +28,7 @@ def layout_text() -> str:
 
 def test_readme_table_matches_the_code():
     found = BLOCK.search(README.read_text())
-    assert found, "README.md has no channel-layout block"
+    assert found, "docs/inputs.md has no channel-layout block"
     assert found.group(1).strip() == layout_text().strip()
 
 

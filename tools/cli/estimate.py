@@ -107,7 +107,7 @@ def _check(args) -> None:
 def _recorder(args, spec, est):
     if args.save is None and args.serve is None:
         return None
-    from .rerun_log import HardwareRecorder
+    from tools.hardware.rerun_log import HardwareRecorder
 
     rec = HardwareRecorder(spec, est.frames_model, save=args.save, serve=args.serve)
     if rec.url:
@@ -185,7 +185,7 @@ def _emit(args, doc: dict) -> None:
 
 
 def _run_live(args, spec, est) -> int:
-    from .live import run_live
+    from tools.hardware.live import run_live
 
     for flag, v in (("--topic", args.topic), ("--tracker-topic", args.tracker_topic)):
         if v is not None:

@@ -44,7 +44,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 def _samples(args) -> tuple[list[str], np.ndarray, np.ndarray]:
     """(channel names, times (N,) s, readings (N, n) m) of the SOURCE."""
-    from .simulate import play, random_steps
+    from tools.hardware.simulate import play, random_steps
 
     src = args.source
     if src == "random" or (not is_bag(src) and not src.lower().endswith(".csv")):

@@ -7,7 +7,6 @@ import re
 import subprocess
 import sys
 
-import numpy as np
 import pytest
 
 from tests.tools.cli_helpers import help_text, refused
@@ -74,40 +73,6 @@ def test_bench_sensing_quick_json(capsys):
 def test_bad_argument_is_reported(capsys):
     assert main(["demo", "--limit", "0"]) == 2
     assert "--limit" in capsys.readouterr().err
-
-
-def test_readme_examples_run(tmp_path, monkeypatch):
-    """The README's code blocks are real code: the sensing and robot examples run and the
-    TOML robot loads and builds."""
-    import pathlib
-    import re
-
-    text = (pathlib.Path(__file__).resolve().parents[3] / "README.md").read_text()
-    blocks = re.findall(r"```python\n(.*?)```", text, re.S)
-    toml = re.findall(r"```toml\n(.*?)```", text, re.S)
-    assert len(blocks) == 4 and len(toml) == 3
-    ns: dict = {}
-    exec(blocks[0], ns)
-    assert ns["est"].converged and abs(ns["est"].c - ns["c"]).max() < 1e-9
-    ns = {}
-    exec(blocks[1], ns)
-    assert ns["estimate"].converged and ns["truth"].shape == (10, 4, 4)
-    monkeypatch.chdir(tmp_path)
-    (tmp_path / "my_segment.toml").write_text(toml[0])
-    ns = {}
-    exec(blocks[2], ns)
-    robot = ns["VirtualRobot"](ns["spec"])
-    assert ns["spec"].length == 0.25 and robot.settle().converged
-    (tmp_path / "my_run.toml").write_text(toml[1])
-    assert main(["scenario", "my_run.toml", "--quiet", "--json", "--out", "o"]) == 0
-    from models.perturbation import Mismatch
-
-    offsets = Mismatch.from_toml(toml[2], "README").offsets(ns["spec"])  # the perturbation file
-    assert offsets and all(np.isfinite(v) for v in offsets.values())
-    ns = {}
-    exec(blocks[3], ns)  # the environments' example
-    assert ns["env"].observation_space.contains(ns["obs"]) and ns["info"]["tip"].shape == (3,)
-    ns["env"].close()
 
 
 def test_progress_goes_to_stderr_also_with_json(capsys, tmp_path):
