@@ -25,6 +25,7 @@ from dm_control.mujoco import engine
 from dm_control.mujoco.wrapper import core
 
 from models import RobotSpec, SettleError, VirtualRobot
+from models.robot import MAX_STEP_ROTATION
 
 # Importing dm_control routes MuJoCo's warnings to absl logging for the whole process; hand
 # them back to MuJoCo (which prints them and appends them to its log file, whose location the
@@ -89,7 +90,7 @@ class RobotPhysics(engine.Physics):
         self._start_qpos = robot.data.qpos.copy()
         self._start_ctrl = robot.data.ctrl.copy()
         self._start_caps = robot.capstan_angles.copy()
-        self._start_settled = getattr(robot, "_settled", None)
+        self._start_settled = robot.last_equilibrium
         ball = np.flatnonzero(m.jnt_type == mujoco.mjtJoint.mjJNT_BALL)
         self._has_ball = ball.size > 0
         self._ball_q = (m.jnt_qposadr[ball][:, None] + np.arange(4)).astype(int)
@@ -97,7 +98,7 @@ class RobotPhysics(engine.Physics):
         delta = robot.info.torsion_delta
         self._delta = np.zeros(ball.size) if delta is None else np.asarray(delta, dtype=float)
         self._torsion = np.zeros(m.nv)
-        self._tension_ids = np.array(list(robot._motor.values()), dtype=int)
+        self._tension_ids = robot.tendon_actuator_ids
         super().__init__(core.MjData(robot.data))
 
     # ------------------------------------------------------------------ state
@@ -109,7 +110,7 @@ class RobotPhysics(engine.Physics):
         # a VirtualRobot that remembers its last equilibrium (and Newton's tangent there) for
         # the next settle: keep the start state's memory, so that every episode's settles
         # start from the same memory and reset(seed) gives the same episode bit for bit
-        self._start_settled = getattr(self.robot, "_settled", None)
+        self._start_settled = self.robot.last_equilibrium
 
     def reset(self, keyframe_id=None) -> None:
         d = self.robot.data
@@ -117,8 +118,7 @@ class RobotPhysics(engine.Physics):
         d.qpos[:] = self._start_qpos
         d.ctrl[:] = self._start_ctrl
         self.robot.capstan_angles = self._start_caps.copy()
-        if hasattr(self.robot, "_settled"):
-            self.robot._settled = self._start_settled
+        self.robot.last_equilibrium = self._start_settled
         self.failure = ""
         self.set_tip_wrench(np.zeros(6))
 
@@ -161,23 +161,22 @@ class RobotPhysics(engine.Physics):
             d.time = t + nstep * m.opt.timestep
             return
         num = d.warning.number  # a live view of MuJoCo's warning counters
-        count = int(num.sum())
+        limit = MAX_STEP_ROTATION / m.opt.timestep
         for _ in range(int(nstep)):
             # MuJoCo's ball spring is isotropic; the torsion difference (GJ - EI)/h comes from
             # the robot (VirtualRobot.step does the same, with per-call overheads we avoid)
             if self._has_ball:
                 d.qfrc_applied[:] = self.torsion_correction(d.qpos)
             t = d.time
+            num[:] = 0
             mujoco.mj_step(m, d)
-            # on divergence MuJoCo resets mjData (time back to 0, counters zeroed) and counts
-            # the warning, then carries on: a changed count catches a divergence at t = 0, the
-            # time going back one after a previous divergence (when the count can repeat)
-            if not d.time > t or int(num.sum()) != count:
-                names = [mujoco.mjtWarning(i).name for i in np.flatnonzero(num)]
-                self.failure = (
-                    f"simulation diverged at t = {t:.4g} s (MuJoCo warnings {names}; it reset "
-                    "its data)"
-                )
+            # the robot's own check, in the step in which it happens (MuJoCo would flag a
+            # blown-up state only a step or more later, or reset its data and carry on)
+            if d.time > t and not num.any() and float(np.abs(d.qvel).max()) <= limit:
+                continue
+            why = r.step_failure(t, num)
+            if why:
+                self.failure = f"simulation diverged at t = {t:.4g} s ({why})"
                 return
         if not np.all(np.isfinite(d.qpos)):
             self.failure = f"simulation diverged at t = {d.time:.4g} s (non-finite state)"

@@ -35,10 +35,9 @@ from pathlib import Path
 
 import numpy as np
 
-from sensing import SensingModel
 from sensing.geometry import KINDS, LINE_KINDS, GeometryLayout, all_parameters
 
-from .fileio import parse_toml
+from .fileio import parse_toml, read_toml
 from .spec import PathSpec, RobotSpec
 from .units import parse_quantity
 
@@ -93,7 +92,12 @@ class Mismatch:
 
     @classmethod
     def from_toml(cls, text: str, where: str = "mismatch") -> Mismatch:
-        data = parse_toml(text, where)
+        return cls.from_dict(parse_toml(text, where), where)
+
+    @classmethod
+    def from_dict(cls, data: dict, where: str = "mismatch") -> Mismatch:
+        """A parsed mismatch file; errors start with ``where``."""
+        data = dict(data)
         seed = data.pop("seed", 0)
         if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
             raise ValueError(f"{where}.seed: must be an integer >= 0, got {seed!r}")
@@ -138,11 +142,7 @@ class Mismatch:
         p = Path(arg)
         if not p.is_file():
             raise ValueError(f"{field}: {p} is not a file (or use 'default')")
-        try:
-            text = p.read_text(encoding="utf-8")
-        except UnicodeDecodeError as exc:
-            raise ValueError(f"{field}: {p.name} is not a UTF-8 TOML file ({exc.reason})") from None
-        return cls.from_toml(text, p.name)
+        return cls.from_dict(read_toml(p, f"{field}: mismatch file", where=p.name), p.name)
 
     def offsets(self, spec: RobotSpec, check: bool = False) -> dict[str, float]:
         """Offsets of every geometry parameter of the spec's estimator model ({name: SI}).
@@ -223,15 +223,10 @@ class Mismatch:
 
 
 def layout_for(spec: RobotSpec, routing: str = "continuous", names=None) -> GeometryLayout:
-    """The geometry layout of the spec's estimator (continuous, or hole-to-hole through the
-    disks) over ``names`` (default: every parameter that routing has)."""
-    model = spec.sensing_model()
-    if routing == "discrete":
-        model = SensingModel(
-            model.basis, model.lines, channels=model.channels, routing="discrete", holes=spec.disks
-        )
-    elif routing != "continuous":
-        raise ValueError(f"routing: must be 'continuous' or 'discrete', got {routing!r}")
+    """The geometry layout of the spec's estimator (``routing``: its length model, continuous
+    or hole-to-hole through the disks; built by the one factory, so it keeps the encoders'
+    noise and its chi-square test) over ``names`` (default: every parameter it has)."""
+    model = spec.sensing_model(length_model=routing)
     if names is None:
         names = [
             p.name

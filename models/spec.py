@@ -37,8 +37,11 @@ from sensing import (
     make_basis,
 )
 
-from .fileio import atomic_write, parse_toml
+from .fileio import atomic_write, parse_toml, read_toml
 from .units import parse_quantity
+
+#: the estimator's string length models: the paper's continuous routing, or hole to hole
+LENGTH_MODELS = ("continuous", "discrete")
 
 INF = math.inf
 # significant digits kept when writing TOML: 0.20509999999999998 is written 0.2051; the value
@@ -796,17 +799,31 @@ class RobotSpec(_Spec):
         sd = np.sqrt(np.array(var))
         return sd if np.all(sd > 0) else None
 
-    def sensing_model(self, use_strings: bool = True, basis=None, **kwargs) -> SensingModel:
-        """The estimator's model of this robot (continuous routing, the spec's modal basis).
+    def sensing_model(
+        self,
+        use_strings: bool = True,
+        basis=None,
+        length_model: str = "continuous",
+        **kwargs,
+    ) -> SensingModel:
+        """The estimator's model of this robot: the one factory of every estimator (the
+        scenario runner's, the mismatch run's, calibration's, the design tool's validation).
 
+        use_strings: strings then actuation channels (True) or actuation only; basis: the
+        spec's modal basis unless given; length_model: "continuous" (the paper's path r(s),
+        eq. 12) or "discrete" (straight segments from hole to hole through the disks).
         Where it has more channels than modes, its ``noise`` defaults to the encoders'
         (:meth:`channel_noise`), so every solve reports the chi-square consistency test of
         its residual (and a reading the noise cannot explain is not ``converged``)."""
+        if length_model not in LENGTH_MODELS:
+            raise ValueError(f"length_model: one of {LENGTH_MODELS}, got {length_model!r}")
         if basis is None:
             basis = self.basis.make(self.length)
         chans = self.channels(use_strings)
         if "noise" not in kwargs and len(chans) > basis.m:
             kwargs["noise"] = self.channel_noise(use_strings)
+        if length_model == "discrete":
+            kwargs.update(routing="discrete", holes=tuple(self.disks))
         return SensingModel(basis, self.sensing_lines(), channels=chans, **kwargs)
 
     # ------------------------------------------------------------------ files
@@ -827,13 +844,7 @@ class RobotSpec(_Spec):
     def load(cls, path: str | FsPath) -> RobotSpec:
         """A robot file; a missing or unreadable file is a ValueError naming it."""
         p = FsPath(path)
-        try:
-            text = p.read_text()
-        except OSError as exc:
-            raise ValueError(f"robot file {p}: cannot read it ({exc.strerror or exc})") from None
-        except UnicodeDecodeError as exc:
-            raise ValueError(f"robot file {p}: not a text file ({exc.reason})") from None
-        return cls.from_toml(text, where=p.name)
+        return cls.from_dict(read_toml(p, "robot file", where=p.name), p.name)
 
     def replace(self, **changes) -> RobotSpec:
         """A copy with ``changes``, checked like a new spec; an unknown field is named."""

@@ -173,6 +173,18 @@ def test_divergence_truncates_with_reason():
     assert not trunc
 
 
+def test_a_tip_force_that_blows_the_chain_up_truncates_in_that_step():
+    """1e7 N at the tip folds the chain inside the first MuJoCo step; MuJoCo itself would
+    flag it a step later.  The env ends the episode in the step in which it happens, every
+    time, with the robot's reason."""
+    env = gym.make("stringsense/TipReach-v0").unwrapped
+    for seed in range(10):
+        env.reset(seed=seed)
+        env.physics.set_tip_wrench(np.array([1e7, 0, 0, 0, 0, 0]))
+        *_, trunc, info = env.step(np.zeros(4, dtype=np.float32))
+        assert trunc and "diverged" in info["failure"], info["failure"]
+
+
 def test_divergence_ends_dm_episode_as_truncation():
     d = dm.load("TipReach", seed=0)
     d.reset()
@@ -196,7 +208,7 @@ def test_second_divergence_is_caught_too():
 @pytest.mark.parametrize(
     "kwargs,match",
     [
-        ({"preset": "nope"}, r"preset: must be one of \['bellows', 'planar', 'soft_helical'\]"),
+        ({"preset": "nope"}, r"preset: 'nope' is neither a preset \['bellows', 'planar'"),
         ({"observation": "camera"}, r"observation: must be one of \['sensors', 'estimate'"),
         ({"control_hz": 33.0}, r"control_hz: must divide the 200 Hz physics rate .*50"),
         ({"control_hz": -1}, r"control_hz: must divide"),
@@ -205,7 +217,7 @@ def test_second_divergence_is_caught_too():
         ({"disturbance": -1.0}, r"disturbance: must be a number >= 0 N"),
         ({"noise": -1e-3}, r"noise: must be None \(the spec's\) or >= 0 m"),
         ({"colour": "red"}, r"unknown option\(s\) \['colour'\]; valid options"),
-        ({"preset": "missing.toml"}, r"preset: no such TOML file"),
+        ({"preset": "missing.toml"}, r"preset: file .*missing.toml does not exist"),
     ],
 )
 def test_bad_options_name_the_option(kwargs, match):

@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import importlib
 import os
+import re
 import signal
 import sys
 import threading
@@ -39,6 +40,18 @@ COMMANDS: dict[str, tuple[str, str]] = {
 }
 
 
+def kept() -> str:
+    """What an interrupted command left: files are written whole or not at all, so nothing
+    new; the run folders it was replacing keep their last complete run."""
+    rundir = sys.modules.get("tools.output.rundir")  # never import here: an interrupt may
+    if rundir is None:  # have left numpy half-imported; no run folder exists without it
+        return "nothing was written"
+    folders = [str(t) for t, had in rundir.interrupted_targets() if had]
+    if folders:
+        return f"nothing new was written; {', '.join(folders)} keeps its last complete run"
+    return "nothing was written"
+
+
 class Terminated(BaseException):
     """SIGTERM, raised in the main thread so that every ``with`` and ``finally`` block runs
     (temporary run folders and recordings are removed) before the process exits."""
@@ -66,13 +79,55 @@ class HelpFormatter(argparse.ArgumentDefaultsHelpFormatter):
         return super()._get_help_string(action)
 
 
+class CommandParser(argparse.ArgumentParser):
+    """A subcommand's parser that remembers which options take one value (argparse keeps
+    its actions private)."""
+
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        self.value_options: set[str] = set()
+
+    def add_argument(self, *args, **kwargs):
+        action = super().add_argument(*args, **kwargs)
+        if action.option_strings and action.nargs is None:
+            self.value_options.update(action.option_strings)
+        return action
+
+
+_NEGATIVE = re.compile(r"^-\.?\d")  # "-10um", "-1e-3", "-.5": a value, not an option
+
+
+def join_negative_values(parser: argparse.ArgumentParser, argv: list[str]) -> list[str]:
+    """``--noise -10um`` as ``--noise=-10um``: argparse reads a token that starts with "-" as
+    an option unless it is a plain number, so a negative quantity with a unit would be
+    "expected one argument" instead of the option's own range error."""
+    words = list(argv)
+    first = next((i for i, w in enumerate(words) if not w.startswith("-")), None)
+    sub = parser.subcommand_parsers.get(words[first]) if first is not None else None
+    if sub is None:
+        return words
+    takes_one = getattr(sub, "value_options", set())
+    out, i = [], 0
+    while i < len(words):
+        w = words[i]
+        if w in takes_one and i + 1 < len(words) and _NEGATIVE.match(words[i + 1]):
+            out.append(f"{w}={words[i + 1]}")
+            i += 2
+            continue
+        out.append(w)
+        i += 1
+    return out
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="stringsense",
         description="Shape sensing of continuum robots with string encoders: a virtual testbed.",
     )
     parser.add_argument("--version", action="version", version=f"stringsense {_version()}")
-    sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
+    sub = parser.add_subparsers(
+        dest="command", metavar="COMMAND", required=True, parser_class=CommandParser
+    )
     subparsers: dict[str, argparse.ArgumentParser] = {}
     parser.subcommand_parsers = subparsers  # for main(): a subcommand's errors show its usage
     for name, (module, help_text) in COMMANDS.items():
@@ -84,32 +139,39 @@ def build_parser() -> argparse.ArgumentParser:
         )
         subparsers[name] = p
         importlib.import_module(module).add_arguments(p)
-        p.set_defaults(_module=module)
+        p.set_defaults(command_module=module)
     return parser
 
 
 def main(argv: list[str] | None = None) -> int:
     """Run one subcommand: its exit code; 2 for a bad input or a failed run (the message
-    names the argument), 143 after SIGTERM (partial outputs removed)."""
-    parser = build_parser()
-    # parse_args would report a subcommand's unknown option with the top-level usage; the
-    # subcommand's own parser reports it with its usage (exit 2 either way)
-    args, extra = parser.parse_known_args(argv)
-    if extra:
-        parser.subcommand_parsers[args.command].error(f"unrecognized arguments: {' '.join(extra)}")
+    names the argument), 130 after Ctrl-C and 143 after SIGTERM (one line saying so; partial
+    outputs removed, previous results kept), also while the command's modules load."""
     old = None
     if threading.current_thread() is threading.main_thread():
         old = signal.signal(signal.SIGTERM, _on_sigterm)
+    words = sys.argv[1:] if argv is None else list(argv)
+    first = next((w for w in words if not w.startswith("-")), None)
+    name = f"stringsense {first}" if first in COMMANDS else "stringsense"
     try:
-        return int(importlib.import_module(args._module).run(args) or 0)
+        parser = build_parser()
+        # parse_args would report a subcommand's unknown option with the top-level usage; the
+        # subcommand's own parser reports it with its usage (exit 2 either way)
+        args, extra = parser.parse_known_args(join_negative_values(parser, words))
+        name = f"stringsense {args.command}"
+        if extra:
+            parser.subcommand_parsers[args.command].error(
+                f"unrecognized arguments: {' '.join(extra)}"
+            )
+        return int(importlib.import_module(args.command_module).run(args) or 0)
     except (ValueError, RuntimeError) as exc:
-        print(f"stringsense {args.command}: error: {exc}", file=sys.stderr)
+        print(f"{name}: error: {exc}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:
+        print(f"{name}: interrupted (Ctrl-C); {kept()}", file=sys.stderr)
+        return 128 + signal.SIGINT
     except Terminated:
-        print(
-            f"stringsense {args.command}: terminated (SIGTERM); nothing was published",
-            file=sys.stderr,
-        )
+        print(f"{name}: terminated (SIGTERM); {kept()}", file=sys.stderr)
         return 128 + signal.SIGTERM
     finally:
         if old is not None:

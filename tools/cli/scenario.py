@@ -20,11 +20,12 @@ from pathlib import Path
 
 from models.fileio import check_folder, check_target
 from models.presets import PRESETS, preset
-from models.units import quantity_type
+from models.units import format_quantity, quantity_type
 from tools.output import RunDir, code_version, emit, format_table, machine, sha256_file, sha256_text
 from tools.scenarios import SCENARIOS, get_scenario
 from tools.scenarios.estimators import slug
-from tools.scenarios.runner import RunResult, budget_table, error_table, run_scenario, write_outputs
+from tools.scenarios.runner import RunResult, run_scenario, write_outputs
+from tools.scenarios.tables import budget_table, error_table
 
 IN_RUN_FOLDER = "<run folder>"
 
@@ -76,11 +77,12 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         "--mismatch",
         default=None,
         help="estimate also on a perturbed geometry: a mismatch TOML file or 'default' "
-        "(see tools/mismatch.py); prints exact and mismatched tables side by side",
+        "(see models/perturbation.py); prints exact and mismatched tables side by side",
     )
 
 
-ROUTINGS = {
+#: the anchor routings each built-in scenario runs (its preset's string routings)
+SCENARIO_ROUTINGS = {
     "bellows-sweep": ("end disk", "third disk"),
     "soft-helical-loads": ("end disk", "fourth disk"),
 }
@@ -128,7 +130,7 @@ def _variants(args) -> tuple[list[tuple[str, object, str | None]], bool]:
     if args.strings is not None:
         kwargs["strings"] = args.strings
     sweep = args.name == "planar-wrenches" and args.strings is None
-    routings = ROUTINGS.get(args.name) if args.routing is None else None
+    routings = SCENARIO_ROUTINGS.get(args.name) if args.routing is None else None
     if kwargs and (args.name not in SCENARIOS or routings):
         # a scenario file, or a both-routings scenario, would ignore them silently
         flags = ", ".join(f"--{k}" for k in sorted(kwargs))
@@ -239,7 +241,8 @@ def run(args: argparse.Namespace) -> int:
     if args.noise is not None:
         if not (math.isfinite(args.noise) and args.noise >= 0):
             raise ValueError(
-                f"--noise: encoder noise std must be finite and >= 0 m, got {args.noise}"
+                "--noise: encoder noise std must be finite and >= 0 m, got "
+                f"{format_quantity(args.noise, 'length')}"
             )
         if args.no_noise:
             raise ValueError("--noise and --no-noise: give one or the other")
