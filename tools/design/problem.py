@@ -8,11 +8,10 @@ from __future__ import annotations
 import dataclasses
 import math
 from dataclasses import dataclass, field
-from pathlib import Path
 
 import numpy as np
 
-from models.presets import PRESETS
+from models.presets import PRESETS, resolve_robot
 from models.spec import BasisSpec, LineSpec, PathSpec, RobotSpec
 from sensing import AdmissibleWorkspace, disk_collision_radius
 from sensing.design import DesignSpace, RoutingFamily, check_epsilon
@@ -272,11 +271,6 @@ def apply_design(problem: DesignProblem, d: int) -> RobotSpec:
 
 
 def load_robot(name: str) -> tuple[RobotSpec, str | None]:
-    if name in PRESETS:
-        return PRESETS[name](), name
-    p = Path(name)
-    if p.suffix == ".toml":
-        if not p.exists():
-            raise ValueError(f"robot: file {p} does not exist")
-        return RobotSpec.load(p), None
-    raise ValueError(f"robot: unknown {name!r}; give a preset {sorted(PRESETS)} or a .toml file")
+    """The robot of a preset name or a RobotSpec TOML file (:func:`models.presets.resolve_robot`)
+    and its preset name (None for a file): the preset picks the paper's defaults."""
+    return resolve_robot(name), (name if name in PRESETS else None)

@@ -61,7 +61,7 @@ def _routings(out, designs):
             "--scheduler: cannot reach",
         ),
         (["bellows", "--workers", "1", "--scheduler", "tcp://x:1"], "--workers, --scheduler"),
-        (["nonsense"], "robot: unknown"),
+        (["nonsense"], "robot: 'nonsense' is neither a preset"),
         (["bellows", "--epsilon", "1"], "every design is singular"),
     ],
 )
