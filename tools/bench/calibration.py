@@ -7,7 +7,10 @@ import numpy as np
 
 from models.perturbation import Mismatch, layout_for
 from models.presets import preset
-from tools.calibrate import CalibrationRefused, calibrate, simulate, tip_errors
+from sensing.calibration import CalibrationRefused
+from tools.calibration.evaluate import tip_errors
+from tools.calibration.fit import calibrate
+from tools.calibration.simulate import simulate
 from tools.output import format_table
 
 from .framework import Goal, Suite

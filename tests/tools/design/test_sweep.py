@@ -39,8 +39,8 @@ def test_aliasing_score_equals_the_runners_truncation_only_error():
 
 
 def test_local_cluster_equals_serial_and_survives_a_killed_worker():
-    """One LocalCluster of 2 processes (``--workers 2``): a sweep equals the
-    serial run; then a worker is killed mid-sweep and dask's retries still complete the sweep
+    """One LocalCluster of 2 processes (``--workers 2``): a sweep equals the serial run;
+    then a worker is killed mid-sweep and dask's retries still complete the sweep
     with the same results."""
     spec = preset("soft_helical")
     problem = build_problem(spec, "soft_helical", samples=8, anchor_disks=(2, 4, 6, 8, 10))
