@@ -54,10 +54,14 @@ class SensingModel:
     lines: routed strings and tendons; channels: optional measurement channels;
     quadrature: "gauss" (composite Gauss-Legendre) or "trapezoid"; panels, nodes: its size;
     magnus_order: 4 or 6; steps: uniform Magnus intervals over [0, L] (query points are added);
-    routing: "continuous" (the paper's path r(s), eq. 12) or "discrete" (straight segments
+    length_model: "continuous" (the paper's path r(s), eq. 12) or "discrete" (straight segments
     from hole to hole at the arc lengths ``holes`` plus the base plate at s = 0, as a real
     string runs; lengths from forward kinematics at the disks); noise: the channels' noise
-    std (m, scalar or per channel), the default ``sigma`` of the estimator's consistency test.
+    std (m, scalar or per channel), the default ``sigma`` of the estimator's consistency test;
+    encoder_bias, encoder_scale: per-channel calibration (n,) of the encoders (m, 1; default
+    none): the sensors report y = ybar + scale (ybar - ybar(0)) + bias, with ybar the channel
+    value of the routing and ybar(0) its straight value (0 for a relative channel), so
+    ``measure`` predicts, and ``solve`` takes, raw readings (``sensing.geometry``'s model).
     """
 
     basis: ModalBasis
@@ -69,9 +73,11 @@ class SensingModel:
     nodes: int = 12
     magnus_order: int = 4
     steps: int = 32
-    routing: str = "continuous"
+    length_model: str = "continuous"
     holes: Sequence[float] | None = None
     noise: float | Sequence[float] | None = None
+    encoder_bias: float | Sequence[float] | None = None
+    encoder_scale: float | Sequence[float] | None = None
     _grids: dict = field(default_factory=dict, init=False, repr=False)
 
     def __post_init__(self) -> None:
@@ -91,16 +97,18 @@ class SensingModel:
             raise ValueError(f"magnus_order: must be 4 or 6, got {self.magnus_order!r}")
         if int(self.steps) < 1:
             raise ValueError(f"steps: must be >= 1, got {self.steps!r}")
-        if self.routing not in ("continuous", "discrete"):
-            raise ValueError(f"routing: must be 'continuous' or 'discrete', got {self.routing!r}")
+        if self.length_model not in ("continuous", "discrete"):
+            raise ValueError(
+                f"length_model: must be 'continuous' or 'discrete', got {self.length_model!r}"
+            )
         self._build_quadrature()
-        if self.routing == "discrete":
+        if self.length_model == "discrete":
             self._build_discrete()
         self._build_channels()
         # Constant J_lc (eq. 35, 38, 43-44, 48): straight paths and no torsion make w' = e3 (1 +
         # r_y u_x - r_x u_y), linear in c while the path has no cusp.
         self.constant_jacobian = (
-            self.routing == "continuous"
+            self.length_model == "continuous"
             and self.basis.orders[2] == 0
             and all(ln.path.constant_pitch for ln in self.lines)
         )
@@ -109,7 +117,7 @@ class SensingModel:
             zero = np.zeros(self.m)
             self.closed_form = ClosedForm.of(self.measure(zero), self.measurement_jacobian(zero))
         self.gauss_newton = None
-        if self.routing == "continuous":
+        if self.length_model == "continuous":
             self.gauss_newton = BorderedGaussNewton(
                 Kht=self._Kht, agg=self._C @ self._agg, shape=self._vshape, Mzh=self._Mzh
             )
@@ -268,8 +276,36 @@ class SensingModel:
         # (relative channels read from their value at c = 0) and whether any is relative
         self.channel_shape = (len(chans),)
         rel = np.array([ch.relative for ch in chans], dtype=bool)
-        self.channel_offset = np.where(rel, C @ self.lengths(np.zeros(self.m)), 0.0)
-        self.has_relative_channels = bool(rel.any())
+        off = np.where(rel, C @ self.lengths(np.zeros(self.m)), 0.0)
+        bias = self._encoder_array("encoder_bias", self.encoder_bias, len(chans))
+        scale = self._encoder_array("encoder_scale", self.encoder_scale, len(chans))
+        if np.any(scale <= -1.0):
+            raise ValueError(f"encoder_scale: a relative gain error must be > -1, got {scale}")
+        self.bias_vector, self.scale_vector = bias, scale
+        if np.any(bias) or np.any(scale):
+            # y = (1 + k) ybar - k ybar(0) + b with ybar = C l - off: fold k and b into C, off
+            ybar0 = C @ self.lengths(np.zeros(self.m)) - off
+            C = (1.0 + scale)[:, None] * C
+            off = (1.0 + scale) * off + scale * ybar0 - bias
+            self._C = C
+        self.channel_offset = off
+        # the solver adds the offset to readings (relative channels, or a calibration)
+        self.has_relative_channels = bool(np.any(off != 0.0))
+
+    @staticmethod
+    def _encoder_array(name: str, value, n: int) -> np.ndarray:
+        """A per-channel calibration vector (n,): None is zeros, a scalar is broadcast."""
+        if value is None:
+            return np.zeros(n)
+        try:
+            v = np.asarray(value, dtype=float)
+        except (TypeError, ValueError):
+            raise ValueError(f"{name}: expected {n} numbers, got {value!r}") from None
+        if v.shape not in ((), (n,)):
+            raise ValueError(f"{name}: expected a scalar or ({n},) per channel, got {v.shape}")
+        if not np.all(np.isfinite(v)):
+            raise ValueError(f"{name}: must be finite, got {v}")
+        return np.array(np.broadcast_to(v, (n,)))
 
     def grid(self, s: np.ndarray) -> MagnusGrid:
         key = tuple(np.round(np.atleast_1d(estimation.as_floats("s", s)), 15))
@@ -299,14 +335,14 @@ class SensingModel:
 
     def lengths(self, c: np.ndarray) -> np.ndarray:
         """Line lengths (eq. 12): c (..., m) -> (..., p), metres."""
-        if self.routing == "discrete":
+        if self.length_model == "discrete":
             return self._discrete_lengths_and_jacobian(c)[0]
         n = np.linalg.norm(self._wprime(c), axis=-1)
         return np.einsum("...pq,pq->...p", n, self._w)
 
     def lengths_and_jacobian(self, c: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Lengths (..., p) and J_lc (..., p, m) of eq. 18 from one pass over the nodes."""
-        if self.routing == "discrete":
+        if self.length_model == "discrete":
             return self._discrete_lengths_and_jacobian(c)
         wp = self._wprime(c)
         n = np.linalg.norm(wp, axis=-1)

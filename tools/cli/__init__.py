@@ -4,16 +4,14 @@ from __future__ import annotations
 
 import argparse
 import importlib
-import os
 import re
 import signal
 import sys
 import threading
 from importlib.metadata import PackageNotFoundError, version
 
-# headless offscreen rendering (``stringsense render``); MuJoCo picks its GL backend when it is
-# first imported, which the subcommand modules below do, so this has to come first
-os.environ.setdefault("MUJOCO_GL", "egl")
+# MUJOCO_GL is left as the caller set it: rendering makes its own GL context when it is asked
+# for (models.rendering), so nothing here chooses a GL backend for the whole process
 
 # name -> (its command module, one-line help).  A module gives add_arguments(p) and run(args).
 COMMANDS: dict[str, tuple[str, str]] = {
@@ -32,10 +30,25 @@ COMMANDS: dict[str, tuple[str, str]] = {
         "tools.cli.export_models",
         "write the presets' (or a TOML robot's) MuJoCo folders (models/<preset>)",
     ),
-    "render": ("tools.render", "render a preset or a TOML robot to a PNG (headless, offscreen)"),
+    "render": (
+        "tools.cli.render",
+        "render a preset or a TOML robot to a PNG (headless, offscreen)",
+    ),
     "control": (
         "tools.cli.control",
         "closed-loop control of a stringsense env; success and tip error",
+    ),
+    "baselines": (
+        "tools.cli.baselines",
+        "train and evaluate SB3 baselines on the envs (extra rl)",
+    ),
+    "estimate": (
+        "tools.hardware.cli_estimate",
+        "estimate shapes from recorded (CSV, bag, MCAP) or live UDP encoder readings",
+    ),
+    "stream": (
+        "tools.hardware.cli_stream",
+        "send the virtual robot's (or a recording's) readings as live UDP datagrams",
     ),
 }
 

@@ -1,6 +1,7 @@
 """``stringsense calibrate``: identify a robot's routing geometry and encoder offsets from data
-(``ROBOT DATA.csv --out CALIBRATED.toml``), or write a simulated data set (``--simulate PRESET
---perturb FILE.toml --configs N --out DATA.csv``).
+(``ROBOT DATA.csv|BAG --out CALIBRATED.toml``: one robot file with the geometry moved, the
+encoder offsets set and a ``[calibration]`` provenance table), or write a simulated data set
+(``--simulate PRESET --perturb FILE.toml --configs N --out DATA.csv``).
 
 The command: its arguments, the calls into the library and what it prints.  The data file is
 :mod:`tools.calibration.data`, the simulated data :mod:`tools.calibration.simulate`, the fit
@@ -25,9 +26,9 @@ from tools.calibration.data import data_csv, read_data
 from tools.calibration.fit import calibrate
 from tools.calibration.report import (
     identifiability_text,
+    provenance,
     result_doc,
     result_text,
-    sidecar_path,
     write_calibration,
 )
 from tools.calibration.simulate import CannotSimulate, simulate
@@ -36,7 +37,13 @@ from tools.output import emit, format_table
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("robot", nargs="?", help="ROBOT.toml (a RobotSpec file) or a preset name")
-    p.add_argument("data", nargs="?", type=Path, help="DATA.csv (see the module help)")
+    p.add_argument(
+        "data",
+        nargs="?",
+        type=Path,
+        help="DATA.csv (see the module help) or a bag (ROS 2 folder, .bag, .mcap, .db3) with "
+        "an encoder and a tracker topic",
+    )
     p.add_argument("--out", type=Path, default=None, help="CALIBRATED.toml (or DATA.csv)")
     p.add_argument(
         "--params",
@@ -48,11 +55,12 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     )
     p.add_argument("--position-only", action="store_true", help="the tracker gives no rotation")
     p.add_argument(
-        "--routing",
+        "--length-model",
         choices=("discrete", "continuous"),
         default="discrete",
-        help="length model of the fit (discrete: hole to hole)",
+        help="the string length model of the fit (discrete: hole to hole)",
     )
+    p.add_argument("--routing", default=None, help=argparse.SUPPRESS)  # renamed: refused
     p.add_argument("--tracker-sigma", default="0.1 mm", help="tracker position std")
     p.add_argument("--tracker-angle-sigma", default="0.1 deg", help="tracker rotation std")
     p.add_argument(
@@ -71,7 +79,53 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--seed", type=int, default=None, help="with --simulate: load and noise seed (0)"
     )
+    p.add_argument("--topic", default=None, help="bag: the encoder topic (default: the only one)")
+    p.add_argument(
+        "--tracker-topic",
+        default=None,
+        help="bag: the end disk's PoseStamped topic (default /stringsense/tracker)",
+    )
+    p.add_argument(
+        "--tolerance", type=float, default=0.01, help="bag: s between a pose and its sample"
+    )
+    p.add_argument(
+        "--no-segment",
+        action="store_true",
+        help="bag: one configuration per tracker pose (default: average each held one)",
+    )
     p.add_argument("--json", action="store_true", help="print one JSON document instead")
+
+
+def _read_any(args, names: list[str]):
+    """The data set from a CSV or a bag (``tools.hardware.bag.calibration_data``), and the
+    data's sha256 (a bag folder: every file in it)."""
+    from tools.hardware.bag import TRACKER_TOPIC, calibration_data, data_sha256
+    from tools.hardware.sources import is_bag
+
+    if is_bag(args.data):
+        data = calibration_data(
+            args.data,
+            names,
+            args.topic,
+            args.tracker_topic or TRACKER_TOPIC,
+            tolerance=args.tolerance,
+            segment=not args.no_segment,
+            position_only=args.position_only,
+        )
+    else:
+        bag_only = [
+            f
+            for f, on in (
+                ("--topic", args.topic is not None),
+                ("--tracker-topic", args.tracker_topic is not None),
+                ("--no-segment", args.no_segment),
+            )
+            if on
+        ]
+        if bag_only:
+            raise ValueError(f"{', '.join(bag_only)}: only for a bag (DATA is {args.data})")
+        data = read_data(args.data, names, args.position_only)
+    return data, data_sha256(args.data)
 
 
 def _robot(arg: str, field: str = "robot") -> RobotSpec:
@@ -119,7 +173,7 @@ def _run_simulate(args) -> int:
             ("ROBOT", args.robot is not None),
             ("DATA", args.data is not None),
             ("--params", args.params != ",".join(DEFAULT_KINDS)),
-            ("--routing", args.routing != "discrete"),
+            ("--length-model", args.length_model != "discrete"),
             ("--channel-sigma", args.channel_sigma is not None),
         )
         if on
@@ -177,6 +231,11 @@ def _run_simulate(args) -> int:
 
 
 def run(args: argparse.Namespace) -> int:
+    if args.routing is not None:
+        raise ValueError(
+            "--routing: renamed --length-model (the strings' length model, discrete or "
+            f"continuous): use --length-model {args.routing}"
+        )
     if args.simulate is not None:
         return _run_simulate(args)
     only_sim = [
@@ -198,9 +257,9 @@ def run(args: argparse.Namespace) -> int:
         raise ValueError("--out: required: where to write the calibrated robot (.toml)")
     if args.out.suffix != ".toml":
         raise ValueError(f"--out: the calibrated robot is a .toml file, got {args.out}")
-    side = sidecar_path(args.out)
     check_target(args.out, "--out")  # before the fit: a failing write must not waste it
-    check_target(side, "--out (its .calibration.toml sidecar)")
+    if not (math.isfinite(args.tolerance) and args.tolerance >= 0):
+        raise ValueError(f"--tolerance: must be finite and >= 0 s, got {args.tolerance}")
     sigma_p = _std("--tracker-sigma", args.tracker_sigma, "length")
     sigma_a = _std("--tracker-angle-sigma", args.tracker_angle_sigma, "angle")
     sy = None
@@ -208,7 +267,7 @@ def run(args: argparse.Namespace) -> int:
         sy = _std("--channel-sigma", args.channel_sigma, "length")
     spec = _robot(args.robot)
     names = [ch.name for ch in spec.channels()]
-    data = read_data(args.data, names, args.position_only)
+    data, digest = _read_any(args, names)
     if args.position_only:
         data.Q = None
     params = [s for s in args.params.split(",") if s.strip()]
@@ -219,7 +278,7 @@ def run(args: argparse.Namespace) -> int:
             spec,
             data,
             params=params,
-            routing=args.routing,
+            length_model=args.length_model,
             sigma_channels=sy,
             sigma_position=sigma_p,
             sigma_angle=sigma_a,
@@ -234,11 +293,11 @@ def run(args: argparse.Namespace) -> int:
         return 2
     except CalibrationFailed as exc:
         raise RuntimeError(f"calibrate: {exc}") from None
-    try:
-        write_calibration(args.out, spec, res)
+    try:  # one complete robot file: geometry moved, encoder offsets set, the provenance
+        write_calibration(args.out, spec, res, provenance(res, args.data, digest))
     except OSError as exc:
         raise ValueError(f"--out: cannot write {args.out}: {exc.strerror or exc}") from None
     doc = result_doc(res)
-    doc["files"] = [str(args.out), str(side)]
-    emit(doc, result_text(res) + f"\n\nwrote {args.out}, {side}", args.json)
+    doc["files"] = [str(args.out)]
+    emit(doc, result_text(res) + f"\n\nwrote {args.out}", args.json)
     return 0

@@ -1,5 +1,5 @@
-"""tools.calibration.report: the result as text and JSON, the calibrated RobotSpec and its
-sidecar written as a pair, and the sidecar read back."""
+"""tools.calibration.report: the result as text and JSON, and the calibrated robot file
+(geometry moved, encoder offsets set, the provenance table) written whole or not at all."""
 
 from __future__ import annotations
 
@@ -10,9 +10,9 @@ from tools.calibration import report
 from tools.calibration.report import (
     load_calibration,
     parameter_rows,
+    provenance,
     result_doc,
     result_text,
-    sidecar_path,
     write_calibration,
 )
 
@@ -27,7 +27,7 @@ def test_text_and_document(calib_result):
     assert len(rows) == len(res.names) and all(len(r) == 6 for r in rows)
     doc = result_doc(res)
     assert list(doc) == [
-        "routing",
+        "length_model",
         "parameters",
         "chi2_reduced",
         "residuals",
@@ -41,27 +41,33 @@ def test_text_and_document(calib_result):
     assert "std" not in doc["identifiability"]
 
 
-def test_calibrated_robot_and_sidecar_are_written_as_a_pair(tmp_path, calib_result, monkeypatch):
+def test_one_calibrated_robot_file_whole_or_not_at_all(tmp_path, calib_result, monkeypatch):
     spec = preset("soft_helical")
     out = tmp_path / "cal.toml"
-    side = write_calibration(out, spec, calib_result)
-    assert side == sidecar_path(out) == tmp_path / "cal.calibration.toml"
-    assert RobotSpec.load(out).description.endswith("(calibrated)")
-    assert load_calibration(side) == pytest.approx(calib_result.offsets())
-    with pytest.raises(ValueError, match="not a calibration file"):
-        load_calibration(out)
-    # the sidecar's write fails: the robot file is removed too
-    real = report.atomic_write
-    calls = []
+    prov = provenance(calib_result, tmp_path / "data.csv", "ab" * 32)
+    assert write_calibration(out, spec, calib_result, prov) == out
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["cal.toml"]  # no sidecar
+    cal = RobotSpec.load(out)
+    assert cal.description.endswith("(calibrated)") and cal.calibration.isclose(prov)
+    assert prov.configs == calib_result.C.shape[0] and prov.data == "data.csv"
+    assert load_calibration(out) == pytest.approx(calib_result.offsets())
+    bias = {n: v for n, v in calib_result.offsets().items() if n.endswith(".bias")}
+    lines = {ln.name: ln for ln in cal.lines}
+    for n, v in bias.items():  # the encoder offsets are the lines' fields now
+        assert lines[n.rsplit(".", 1)[0]].bias == pytest.approx(v)
+    with pytest.raises(ValueError, match="not a calibrated robot file"):
+        load_calibration(_nominal(tmp_path, spec))
 
-    def fail_second(path, text):
-        calls.append(path)
-        if len(calls) == 2:
-            raise OSError(28, "No space left on device")
-        real(path, text)
+    # the write fails: nothing is left behind
+    def fail(path, text):
+        raise OSError(28, "No space left on device")
 
-    monkeypatch.setattr(report, "atomic_write", fail_second)
+    monkeypatch.setattr(report, "atomic_write", fail)
     out2 = tmp_path / "again.toml"
     with pytest.raises(OSError):
-        write_calibration(out2, spec, calib_result)
-    assert not out2.exists() and not sidecar_path(out2).exists()
+        write_calibration(out2, spec, calib_result, prov)
+    assert not out2.exists()
+
+
+def _nominal(tmp_path, spec):
+    return spec.save(tmp_path / "nominal.toml")

@@ -1,0 +1,88 @@
+"""``stringsense baselines``: train and evaluate Stable-Baselines3 agents on the envs (the
+optional extra ``.[rl]``) and write the baseline table and learning curves.  The runs, their
+held-out evaluation and the report are :mod:`tools.rl`; torch is imported only when a run
+trains."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from models.fileio import check_folder, check_target
+from tools.output import emit
+from tools.rl.baselines import RUNS, require_extra, train
+from tools.rl.report import write_report
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "--runs",
+        default=",".join(RUNS),
+        help=f"comma-separated run names, in order; default all: {', '.join(RUNS)}",
+    )
+    p.add_argument("--seeds", default="0", help="comma-separated training seeds")
+    p.add_argument("--out", type=Path, default=Path("out/baselines"), help="run folders")
+    p.add_argument("--steps", type=int, default=None, help="override every run's budget")
+    p.add_argument(
+        "--report-only", action="store_true", help="train nothing; write the report of OUT"
+    )
+    p.add_argument(
+        "--docs",
+        type=Path,
+        default=None,
+        help="write the table and figure into this markdown file (its baselines markers) "
+        "and the figure beside it, e.g. docs/envs.md",
+    )
+    p.add_argument("--json", action="store_true", help="print one JSON document instead")
+
+
+def _names(text: str) -> list[str]:
+    names = [n.strip() for n in text.split(",") if n.strip()]
+    bad = [n for n in names if n not in RUNS]
+    if bad or not names:
+        raise ValueError(f"--runs: unknown run(s) {bad}; known: {', '.join(RUNS)}")
+    return names
+
+
+def _seeds(text: str) -> list[int]:
+    try:
+        seeds = [int(s) for s in text.split(",") if s.strip()]
+    except ValueError:
+        raise ValueError(f"--seeds: must be comma-separated integers >= 0, got {text!r}") from None
+    if not seeds or min(seeds) < 0:
+        raise ValueError(f"--seeds: must be comma-separated integers >= 0, got {text!r}")
+    return seeds
+
+
+def run(args: argparse.Namespace) -> int:
+    names, seeds = _names(args.runs), _seeds(args.seeds)
+    if args.steps is not None and args.steps < 1:
+        raise ValueError(f"--steps: must be an integer >= 1, got {args.steps}")
+    out = check_folder(args.out, "--out")  # every path checked before any work
+    if args.docs is not None:
+        if not args.docs.is_file():
+            raise ValueError(f"--docs: {args.docs} is not an existing markdown file")
+        check_target(args.docs, "--docs")
+        check_target(args.docs.parent / "baselines_curves.png", "--docs")
+    if args.report_only:
+        if not any(out.glob("*/result.json")):
+            raise ValueError(f"--out: no trained runs (*/result.json) under {out}")
+    else:
+        try:
+            out.mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            raise ValueError(f"--out: cannot create {out}: {exc.strerror or exc}") from None
+    log = (lambda m: print(m, file=sys.stderr, flush=True)) if args.json else print
+    if not args.report_only:
+        require_extra()
+        for name in names:
+            for seed in seeds:
+                if (out / f"{name}-s{seed}" / "result.json").is_file():
+                    log(f"{name} s{seed}: done before, kept")
+                    continue
+                train(name, seed, out, args.steps, log=lambda m: log(m) or sys.stdout.flush())
+
+    text, doc = write_report(out, args.docs)
+    emit(doc, text, args.json)
+    return 0
