@@ -14,6 +14,7 @@ from __future__ import annotations
 import numpy as np
 
 from models import RobotSpec
+from models.steps import Step, StepRunner
 
 from .physics import RobotPhysics, make_robot
 
@@ -27,13 +28,13 @@ def random_tensions(spec: RobotSpec, n: int, seed: int = 0) -> np.ndarray:
 def static_errors(spec: RobotSpec, commands: np.ndarray) -> np.ndarray:
     """(n, disks) |p_reduced - p_full| of the settled shapes (m), tension mode."""
     out = []
-    robots = [make_robot(spec, "reduced"), make_robot(spec, "full")]
-    for c in commands:
-        P = []
-        for r in robots:
-            r.actuate(tensions=c)
-            r.settle()
-            P.append(r.disk_poses()[:, :3, 3])
+    runners = [
+        StepRunner(make_robot(spec, model), noise=None, on_failure="raise")
+        for model in ("reduced", "full")
+    ]
+    for i, c in enumerate(commands):
+        step = Step(f"command {i}", tensions=tuple(float(t) for t in c))
+        P = [runner.run(step, i).disks[:, :3, 3] for runner in runners]
         out.append(np.linalg.norm(P[0] - P[1], axis=1))
     return np.array(out)
 
@@ -60,8 +61,9 @@ def command_sequence(spec: RobotSpec, kind: str, seconds: float = 5.0, hz: float
 def trajectory(spec: RobotSpec, model: str, tensions: np.ndarray, hz: float = 50.0):
     """Tip positions (steps, 3) after each control step, from the settled first command."""
     r = make_robot(spec, model)
-    r.actuate(tensions=tensions[0])
-    r.settle()
+    StepRunner(r, noise=None, on_failure="raise").run(
+        Step("start", tensions=tuple(float(t) for t in tensions[0]))
+    )
     p = RobotPhysics(r)
     n = round(1.0 / (hz * r.model.opt.timestep))
     out = []
