@@ -11,7 +11,7 @@ with unchanged_environ():  # threadpoolctl sets KMP_DUPLICATE_LIB_OK at its impo
     from .presets import PRESETS, preset
     from .robot import Reading, SimulationDiverged, VirtualRobot
     from .spec import RobotSpec
-    from .statics import Load, SettleError, SettleResult, Statics, settle
+    from .statics import Load, SettleError, SettleResult, SettleStatus, Statics, settle
 
 __all__ = [
     "PRESETS",
@@ -20,6 +20,7 @@ __all__ = [
     "RobotSpec",
     "SettleError",
     "SettleResult",
+    "SettleStatus",
     "SimulationDiverged",
     "Statics",
     "VirtualRobot",

@@ -52,6 +52,7 @@ one evaluation record (``_Eval``) and one tangent (``_Tangent``) and are used on
 
 from __future__ import annotations
 
+import enum
 import math
 import numbers
 from collections.abc import Callable
@@ -86,24 +87,48 @@ class SettleError(RuntimeError):
         self.result = result
 
 
-@dataclass
+class SettleStatus(enum.Enum):
+    """How :func:`settle` ended; only CONVERGED is an equilibrium the robot may report."""
+
+    CONVERGED = 0  # a stable static equilibrium within the tolerance
+    CONTINUATION_FAILED = 1  # Newton's load continuation gave up before the full load
+    RESIDUAL = 2  # the end state's residual force is above the tolerance
+    UNSTABLE = 3  # only an unstable equilibrium was found (the stiffness is not definite)
+
+    @property
+    def converged(self) -> bool:
+        return self is SettleStatus.CONVERGED
+
+
+@dataclass(frozen=True)
 class SettleResult:
-    """Outcome of :func:`settle`.  ``residual``: max |generalised force| (N m or N) at the end;
-    ``evaluations``: residual evaluations (nv of them cost one finite-difference Jacobian);
-    ``stable``: the stiffness' symmetric part was positive definite (None: not tested);
-    ``min_stiffness``: its smallest eigenvalue (N m/rad), computed only when a test failed."""
+    """Outcome of :func:`settle`, frozen and built by keyword.  ``status``: a
+    :class:`SettleStatus` (``converged`` is ``status.converged``); ``residual``: max
+    |generalised force| (N m or N) at the end; ``evaluations``: residual evaluations (nv of
+    them cost one finite-difference Jacobian); ``stable``: the stiffness' symmetric part was
+    positive definite (None: not tested); ``min_stiffness``: its smallest eigenvalue
+    (N m/rad), computed only when a test failed."""
 
     converged: bool
     residual: float
     iterations: int
     load_steps: int
     message: str = ""
+    status: SettleStatus | None = None
     evaluations: int = 0
     stable: bool | None = None
     min_stiffness: float = float("nan")
     # Newton's tangent at the equilibrium: pass it back in ``start`` to skip the first
     # finite-difference sweep of the next settle from here (valid for the same Statics)
     tangent: object = field(default=None, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        status = self.status
+        if status is None:  # from the flag alone: a failure whose cause was not given
+            status = SettleStatus.CONVERGED if self.converged else SettleStatus.CONTINUATION_FAILED
+            object.__setattr__(self, "status", status)
+        if status.converged != bool(self.converged):
+            raise ValueError(f"SettleResult: converged={self.converged} contradicts {status}")
 
 
 @dataclass
@@ -681,6 +706,7 @@ def settle(
     iters = steps = 0
     msg = ""
     ok = True
+    why = SettleStatus.CONVERGED
     q = q_prev.copy()
     T, ev = None, None
     blas = _one_blas_thread()
@@ -717,6 +743,7 @@ def settle(
                 step /= 4
                 if steps > max_load_steps or step < 1e-4:
                     ok = False
+                    why = SettleStatus.CONTINUATION_FAILED
                     msg = f"Newton failed at load fraction {target:.4g} (reached {lam:.4g})"
                     break
         m.opt.gravity[:] = g
@@ -729,6 +756,7 @@ def settle(
             res = float(np.max(np.abs(ev.r), initial=0.0))
             ok = res <= tol * 10
             if not ok:
+                why = SettleStatus.RESIDUAL
                 msg = f"residual {res:.3g} above tolerance {tol:.3g}"
         if ok and stability and m.nv:
             K = T.matrix(ev) if T is not None else None
@@ -751,6 +779,7 @@ def settle(
                         good, kmin2, _ = statics.stable(K, stability_tol)
                     if not good:
                         ok = False
+                        why = SettleStatus.UNSTABLE
                         msg = (
                             f"unstable equilibrium: the stiffness has eigenvalue {kmin:.3g} "
                             "N m/rad < 0 and no stable one was found from there"
@@ -764,7 +793,15 @@ def settle(
             d.qvel[:] = 0.0
             mujoco.mj_forward(m, d)
             result = SettleResult(
-                False, float("nan"), iters, steps, msg, count.evaluations, stable, kmin
+                converged=False,
+                residual=float("nan"),
+                iterations=iters,
+                load_steps=steps,
+                message=msg,
+                status=why,
+                evaluations=count.evaluations,
+                stable=stable,
+                min_stiffness=kmin,
             )
             if strict:
                 raise SettleError(f"settle: {msg}", result)
@@ -775,7 +812,16 @@ def settle(
         d.qacc[:] = 0.0
         mujoco.mj_forward(m, d)
         return SettleResult(
-            True, res, iters, steps, "converged", count.evaluations, stable, kmin, T
+            converged=True,
+            residual=res,
+            iterations=iters,
+            load_steps=steps,
+            message="converged",
+            status=SettleStatus.CONVERGED,
+            evaluations=count.evaluations,
+            stable=stable,
+            min_stiffness=kmin,
+            tangent=T,
         )
     finally:
         blas.restore_original_limits()

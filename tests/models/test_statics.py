@@ -13,7 +13,7 @@ from scipy.special import ellipe, ellipk
 from models.presets import preset
 from models.robot import SimulationDiverged, VirtualRobot
 from models.spec import RobotSpec, RodSpec
-from models.statics import SettleError, Statics, settle
+from models.statics import SettleError, SettleResult, SettleStatus, Statics, settle
 
 
 def _rod(elements=20, length=0.3):
@@ -163,9 +163,28 @@ def test_an_unstable_equilibrium_with_no_way_off_raises():
     r.apply_load(force=(0, 0, -10 * np.pi**2 * EI / (4 * L**2)), s=L)
     q0 = r.data.qpos.copy()
     r.max_joint_step = 1e-12  # the walk-off cannot leave the straight rod
-    with pytest.raises(SettleError, match="unstable"):
+    with pytest.raises(SettleError, match="unstable") as e:
         r.settle()
     assert np.array_equal(r.data.qpos, q0)
+    assert e.value.result.status is SettleStatus.UNSTABLE and not e.value.result.converged
+
+
+def test_settle_result_is_frozen_and_its_status_earned():
+    """CONVERGED only for a reached equilibrium; a continuation that runs out of steps says
+    so; the flag and the status cannot disagree; the result cannot be edited."""
+    r = VirtualRobot(_rod(elements=10))
+    ok = r.settle()
+    assert ok.status is SettleStatus.CONVERGED and ok.converged
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        ok.converged = False  # type: ignore[misc]
+    r.apply_load(force=(1e6, 0, 0), s=r.spec.length)
+    bad = r.settle(max_iter=2, max_load_steps=2, strict=False)
+    assert not bad.converged and bad.status is SettleStatus.CONTINUATION_FAILED
+    assert "load fraction" in bad.message
+    with pytest.raises(ValueError, match="contradicts"):
+        SettleResult(
+            converged=True, residual=0.0, iterations=1, load_steps=1, status=SettleStatus.RESIDUAL
+        )
 
 
 @pytest.mark.parametrize("name", ["soft_helical", "bellows"])
