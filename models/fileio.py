@@ -94,15 +94,39 @@ def check_folder(path: str | os.PathLike, field: str) -> Path:
     return path
 
 
+def read_text(path: str | os.PathLike, prefix: str = "", kind: str = "text") -> str:
+    """A text file's content (a byte-order mark dropped: spreadsheets write one); a missing or
+    unreadable file, or one that is not UTF-8, is a ValueError that starts with ``prefix``
+    and the path and names ``kind`` ("text", "text (CSV)")."""
+    p = Path(path)
+    try:
+        return p.read_text(encoding="utf-8-sig")
+    except OSError as exc:
+        raise ValueError(f"{prefix}{p}: cannot read it ({exc.strerror or exc})") from None
+    except UnicodeDecodeError as exc:
+        raise ValueError(f"{prefix}{p}: not a UTF-8 {kind} file ({exc.reason})") from None
+
+
+def csv_table(text: str, where: str, expected: str) -> tuple[list[str], list[list[str]]]:
+    """(header, rows) of CSV text, blank rows dropped; an empty file or a repeated column is a
+    ValueError starting with ``where`` (``expected`` says what a good file holds)."""
+    import csv
+    import io
+
+    rows = [r for r in csv.reader(io.StringIO(text)) if any(x.strip() for x in r)]
+    if not rows:
+        raise ValueError(f"{where}: empty file; expected {expected}")
+    header = [h.strip() for h in rows[0]]
+    dup = sorted({h for h in header if header.count(h) > 1})
+    if dup:
+        raise ValueError(f"{where}: repeated column(s) {dup}")
+    return header, rows[1:]
+
+
 def read_toml(path: str | os.PathLike, what: str, where: str | None = None) -> dict:
     """A TOML file as a dict, the one way the project reads one: errors start with ``what``
     and the path (missing or unreadable, not text), or with ``where`` (default the path) for
     invalid TOML."""
     p = Path(path)
-    try:
-        text = p.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise ValueError(f"{what} {p}: cannot read it ({exc.strerror or exc})") from None
-    except UnicodeDecodeError as exc:
-        raise ValueError(f"{what} {p}: not a UTF-8 text file ({exc.reason})") from None
+    text = read_text(p, f"{what} ")
     return parse_toml(text, str(p) if where is None else where)

@@ -15,6 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
+from models.fileio import csv_table, read_text
 from sensing.calibration import min_configs
 
 __all__ = ["POSE_COLUMNS", "CalibrationData", "data_csv", "min_configs", "read_data"]
@@ -55,17 +56,8 @@ def read_data(path: str | Path, channel_names: list[str], position_only: bool) -
     p = Path(path)
     if not p.is_file():
         raise ValueError(f"{p}: data file does not exist")
-    try:
-        text = p.read_text(encoding="utf-8-sig")  # a spreadsheet's byte-order mark is not a column
-    except UnicodeDecodeError as exc:
-        raise ValueError(f"data: {p} is not a UTF-8 text (CSV) file ({exc.reason})") from None
-    rows = list(csv.reader(io.StringIO(text)))
-    if not rows:
-        raise ValueError(f"{p}: empty file; expected a header row and one row per configuration")
-    header = [h.strip() for h in rows[0]]
-    dup = sorted({h for h in header if header.count(h) > 1})
-    if dup:
-        raise ValueError(f"{p}: repeated column(s) {dup}")
+    text = read_text(p, "data: ", "text (CSV)")
+    header, rows = csv_table(text, str(p), "a header row and one row per configuration")
     need = list(channel_names) + list(POSE_COLUMNS[:3])
     optional = list(POSE_COLUMNS[3:]) if position_only else []
     if not position_only:
@@ -83,7 +75,7 @@ def read_data(path: str | Path, channel_names: list[str], position_only: bool) -
             f"{list(POSE_COLUMNS)}"
         )
     col = {h: i for i, h in enumerate(header)}
-    body = [r for r in rows[1:] if any(x.strip() for x in r)]
+    body = rows
     A = np.empty((len(body), len(need)))
     for j, r in enumerate(body):
         if len(r) != len(header):

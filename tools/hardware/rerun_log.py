@@ -23,15 +23,16 @@ import numpy as np
 import rerun as rr
 import rerun.blueprint as rrb
 
-from models.fileio import default_mode
 from models.spec import RobotSpec
 from sensing import SolveStatus
+from tools.output.recording import EST_RGB as _EST_RGB
+from tools.output.recording import finish_recording
 
 from .pipeline import FLAGS, Estimates
 
 STATUS_CODE = {s.name: 0 if s.converged else s.value for s in SolveStatus}
 STATUS_CODE.update({f: len(SolveStatus) + 1 + i for i, f in enumerate(FLAGS)})
-EST_RGB = np.array([240, 140, 30], dtype=np.uint8)
+EST_RGB = np.array(_EST_RGB, dtype=np.uint8)  # the project's estimate colour
 TRACKER_RGB = np.array([70, 130, 220], dtype=np.uint8)
 
 
@@ -229,17 +230,4 @@ class HardwareRecorder:
         if self._closed:
             return None
         self._closed = True
-        try:
-            if keep:
-                self.flush()
-            self.rec.flush()
-        finally:
-            self.rec.disconnect()
-        if self._tmp is None:
-            return None
-        if keep:
-            os.chmod(self._tmp, default_mode())
-            os.replace(self._tmp, self.path)
-            return self.path
-        self._tmp.unlink(missing_ok=True)
-        return None
+        return finish_recording(self.rec, self._tmp, self.path, keep, flush=self.flush)

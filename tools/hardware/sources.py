@@ -11,14 +11,14 @@ live source is :mod:`.udp`.
 
 from __future__ import annotations
 
-import csv
-import io
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+
+from models.fileio import csv_table, read_text
 
 POSE_COLUMNS = ("tip_x", "tip_y", "tip_z", "tip_qw", "tip_qx", "tip_qy", "tip_qz")
 JOINT_STATE = "sensor_msgs/msg/JointState"
@@ -97,19 +97,8 @@ def read_csv(path: str | Path, names: Sequence[str]) -> Recording:
     (ground truth, blank where the tracker has none).  A channel cell may be ``nan`` (that
     sample is flagged); any other non-number, a missing or unknown column is an error."""
     p = Path(path)
-    try:
-        text = p.read_text(encoding="utf-8-sig")
-    except OSError as exc:
-        raise ValueError(f"{p}: cannot read it ({exc.strerror or exc})") from None
-    except UnicodeDecodeError as exc:
-        raise ValueError(f"{p}: not a UTF-8 text (CSV) file ({exc.reason})") from None
-    rows = [r for r in csv.reader(io.StringIO(text)) if any(x.strip() for x in r)]
-    if not rows:
-        raise ValueError(f"{p}: empty file; expected a header row (t, channels) and samples")
-    header = [h.strip() for h in rows[0]]
-    dup = sorted({h for h in header if header.count(h) > 1})
-    if dup:
-        raise ValueError(f"{p}: repeated column(s) {dup}")
+    text = read_text(p, "", "text (CSV)")
+    header, rows = csv_table(text, str(p), "a header row (t, channels) and samples")
     names = list(names)
     missing = [c for c in ["t", *names] if c not in header]
     pose = [c for c in POSE_COLUMNS if c in header]
@@ -124,7 +113,7 @@ def read_csv(path: str | Path, names: Sequence[str]) -> Recording:
             f"and optionally {list(POSE_COLUMNS)}"
         )
     col = {h: i for i, h in enumerate(header)}
-    body = rows[1:]
+    body = rows
     N = len(body)
     A = np.full((N, len(header)), np.nan)
     for i, r in enumerate(body):

@@ -318,20 +318,38 @@ class Recorder:
         if self._closed:
             return None
         self._closed = True
-        try:
-            if keep:
-                self.flush()
-            self.rec.flush()
-        finally:
-            self.rec.disconnect()
-        if keep:
-            os.chmod(self._tmp, default_mode())
-            os.replace(self._tmp, self.path)
-            return self.path
-        self._tmp.unlink(missing_ok=True)
-        for p in self._made:  # a discarded recording leaves no folder it created
-            try:
-                p.rmdir()
-            except OSError:
-                break
+        return finish_recording(
+            self.rec, self._tmp, self.path, keep, flush=self.flush, made=self._made
+        )
+
+
+def finish_recording(
+    rec: rr.RecordingStream,
+    tmp: Path | None,
+    path: Path | None,
+    keep: bool,
+    flush=None,
+    made: list[Path] = (),
+) -> Path | None:
+    """End a recording written to ``tmp``: with ``keep``, send what ``flush`` buffers, flush
+    the stream and rename ``tmp`` over ``path`` (whole or not at all); else remove ``tmp``
+    and the folders the recording created (``made``, innermost first).  The path, or None."""
+    try:
+        if keep and flush is not None:
+            flush()
+        rec.flush()
+    finally:
+        rec.disconnect()
+    if tmp is None:
         return None
+    if keep:
+        os.chmod(tmp, default_mode())
+        os.replace(tmp, path)
+        return path
+    tmp.unlink(missing_ok=True)
+    for p in made:
+        try:
+            p.rmdir()
+        except OSError:
+            break
+    return None
