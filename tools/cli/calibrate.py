@@ -32,6 +32,7 @@ from tools.calibration.report import (
     write_calibration,
 )
 from tools.calibration.simulate import CannotSimulate, simulate
+from tools.cli.options import add_length_model, check_renamed
 from tools.output import emit, format_table
 
 
@@ -54,13 +55,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         "(only exclusions: from the default; write --params=-ENTRY)",
     )
     p.add_argument("--position-only", action="store_true", help="the tracker gives no rotation")
-    p.add_argument(
-        "--length-model",
-        choices=("discrete", "continuous"),
-        default="discrete",
-        help="the string length model of the fit (discrete: hole to hole)",
-    )
-    p.add_argument("--routing", default=None, help=argparse.SUPPRESS)  # renamed: refused
+    add_length_model(p, "discrete")
     p.add_argument("--tracker-sigma", default="0.1 mm", help="tracker position std")
     p.add_argument("--tracker-angle-sigma", default="0.1 deg", help="tracker rotation std")
     p.add_argument(
@@ -231,11 +226,7 @@ def _run_simulate(args) -> int:
 
 
 def run(args: argparse.Namespace) -> int:
-    if args.routing is not None:
-        raise ValueError(
-            "--routing: renamed --length-model (the strings' length model, discrete or "
-            f"continuous): use --length-model {args.routing}"
-        )
+    check_renamed(args)
     if args.simulate is not None:
         return _run_simulate(args)
     only_sim = [

@@ -24,6 +24,7 @@ import numpy as np
 from models.fileio import check_target
 from models.presets import resolve_robot
 from models.spec import RobotSpec
+from tools.cli.options import add_length_model, check_renamed
 from tools.hardware.output import check_out, columns, summary, summary_text, write_table
 from tools.hardware.pipeline import SampleEstimator, estimate_recording
 from tools.hardware.sources import DEFAULT_TOLERANCE, read_source
@@ -62,13 +63,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         default=DEFAULT_TOLERANCE,
         help="s: a tracker pose matches the nearest sample within this (0.01)",
     )
-    p.add_argument(
-        "--length-model",
-        choices=("continuous", "discrete"),
-        default="continuous",
-        help="the strings' length model: the paper's continuous path or hole to hole",
-    )
-    p.add_argument("--routing", default=None, help=argparse.SUPPRESS)  # renamed: refused
+    add_length_model(p, "continuous")
     p.add_argument(
         "--no-covariance",
         action="store_true",
@@ -116,11 +111,7 @@ def _recorder(args, spec, est):
 
 
 def run(args: argparse.Namespace) -> int:
-    if args.routing is not None:
-        raise ValueError(
-            "--routing: renamed --length-model (the strings' length model, continuous or "
-            f"discrete): use --length-model {args.routing}"
-        )
+    check_renamed(args)
     _check(args)
     spec = load_robot(args.robot)
     live = args.source.startswith("udp://")
