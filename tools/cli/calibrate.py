@@ -17,7 +17,7 @@ from pathlib import Path
 
 from models.fileio import atomic_write, check_target
 from models.perturbation import Mismatch
-from models.presets import PRESETS, preset
+from models.presets import PRESETS, resolve_robot
 from models.spec import RobotSpec
 from models.units import parse_quantity
 from sensing.calibration import CalibrationFailed, CalibrationRefused, CalibrationStatus
@@ -124,12 +124,8 @@ def _read_any(args, names: list[str]):
 
 
 def _robot(arg: str, field: str = "robot") -> RobotSpec:
-    if arg in PRESETS:
-        return preset(arg)
-    p = Path(arg)
-    if not p.is_file():
-        raise ValueError(f"{field}: {arg!r} is neither a preset {sorted(PRESETS)} nor a file")
-    return RobotSpec.load(p)
+    """A preset or a robot file, by the project's one resolver; errors name ``field``."""
+    return resolve_robot(arg, field=field)
 
 
 def _std(flag: str, value: str, dimension: str) -> float:
