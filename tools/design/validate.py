@@ -6,8 +6,8 @@ from __future__ import annotations
 
 import dataclasses
 
-import numpy as np
-
+from models.units import to_display
+from sensing.metrics import METRIC_UNITS, POSE_METRICS
 from tools.output import format_table
 from tools.scenarios.estimators import without_comparison
 
@@ -113,10 +113,13 @@ def validate(
 
 
 def _display_units(summary: dict) -> dict:
-    """The runner's SI summary (m, rad) in mm and deg, as the validation table prints it."""
-    scale = {"p_e(L)": 1e3, "p_e(s_k)": 1e3, "theta_e(L)": 180 / np.pi, "theta_e(s_k)": 180 / np.pi}
+    """The runner's SI summary (m, rad) in the display units (mm, deg; models.units), as the
+    validation table prints it."""
+    unit = dict(zip(POSE_METRICS, METRIC_UNITS, strict=True))
     return {
-        key: {m: {k: v * scale[m] for k, v in d.items()} for m, d in ms.items() if m in scale}
+        key: {
+            m: {k: to_display(v, unit[m]) for k, v in d.items()} for m, d in ms.items() if m in unit
+        }
         for key, ms in summary.items()
     }
 
@@ -124,7 +127,16 @@ def _display_units(summary: dict) -> dict:
 def agreement(doc: dict, t: int) -> str:
     """Where the ranking by score and the measured error agree, and where not."""
     lines = []
-    items = list(doc.items())
+    # picks that are one design (the robot's routing may be the best) are ranked once, as one
+    names: dict[int, list[str]] = {}
+    for k, v in doc.items():
+        names.setdefault(v["design"], []).append(k)
+    for d, ks in names.items():
+        if len(ks) > 1:
+            lines.append(
+                f"{' and '.join(ks)} are the same design ({d}): one routing, run once each"
+            )
+    items = [(" = ".join(ks), doc[ks[0]]) for ks in names.values()]
     by_noise = sorted(items, key=lambda kv: -kv[1]["aleph_g_Jlxi"])
     by_meas = sorted(items, key=lambda kv: kv[1]["measured"]["p_e(s_k)"]["mean"])
     lines.append(

@@ -37,3 +37,27 @@ def test_validate_reports_scores_beside_measured_errors(capsys, tmp_path):
         assert rec["configurations"] == 2
         assert rec["measured"]["p_e(s_k)"]["mean"] > 0
     assert v["best (noise)"]["aleph_g_Jlxi"] >= v["worst non-singular"]["aleph_g_Jlxi"]
+
+
+def test_agreement_ranks_one_design_once_and_says_so():
+    """When the best design is the robot's own routing, the ranking does not print it as two
+    routings ('best (noise) > robot's routing')."""
+    from tools.design.validate import agreement
+
+    def rec(d, aleph, pe):
+        return {
+            "design": d,
+            "aleph_g_Jlxi": aleph,
+            "alias_score_mm": None,
+            "measured": {"p_e(s_k)": {"mean": pe, "max": pe}},
+        }
+
+    doc = {
+        "best (noise)": rec(7, 0.9, 1.0),
+        "robot's routing": rec(7, 0.9, 1.0),
+        "worst non-singular": rec(3, 0.1, 4.0),
+    }
+    text = agreement(doc, 4)
+    assert "best (noise) and robot's routing are the same design (7)" in text
+    assert "best (noise) = robot's routing > worst non-singular" in text
+    assert "best (noise) > robot's routing" not in text
