@@ -58,18 +58,18 @@ TIPREACH, GOAL, SHAPE = (
     "stringsense/ShapeTrack-v0",
 )
 
-#: budgets: SAC runs at 20-60 env steps/s on one thread here (its gradient step is the cost;
-#: the low end on a loaded machine), so only the acceptance run (SAC, privileged) gets
-#: 100,000 steps; the others get what a session's background queue allows (the table says
-#: each run's budget; the learning curves compare them at equal steps)
+#: budgets: SAC runs at 12-40 env steps/s on one thread of this shared 2-core machine (its
+#: gradient step is the cost), so only the acceptance run (SAC, privileged) gets 100,000
+#: steps; the others get what one session's background queue allowed (the table says each
+#: run's budget; the learning curves compare them at equal steps)
 RUNS: dict[str, Run] = {
     "sac-privileged": Run("SAC", TIPREACH, "privileged", 100_000),
-    "sac-privileged-rel": Run("SAC", TIPREACH, "privileged", 60_000, relative=True),
-    "ppo-privileged": Run("PPO", TIPREACH, "privileged", 100_000),
-    "sac-sensors": Run("SAC", TIPREACH, "sensors", 15_000),
-    "sac-estimate": Run("SAC", TIPREACH, "estimate", 15_000),
-    "sac-her-goal": Run("SAC+HER", GOAL, "privileged", 15_000),
-    "sac-shapetrack": Run("SAC", SHAPE, "privileged", 10_000),
+    "sac-privileged-rel": Run("SAC", TIPREACH, "privileged", 50_000, relative=True),
+    "ppo-privileged": Run("PPO", TIPREACH, "privileged", 50_000),
+    "sac-sensors": Run("SAC", TIPREACH, "sensors", 10_000),
+    "sac-estimate": Run("SAC", TIPREACH, "estimate", 10_000),
+    "sac-her-goal": Run("SAC+HER", GOAL, "privileged", 10_000),
+    "sac-shapetrack": Run("SAC", SHAPE, "privileged", 5_000),
     "ppo-privileged-raw": Run("PPO", TIPREACH, "privileged", 100_000, vecnormalize=False),
     "ppo-sensors": Run("PPO", TIPREACH, "sensors", 100_000),
     "ppo-estimate": Run("PPO", TIPREACH, "estimate", 100_000),
