@@ -70,10 +70,10 @@ RUNS: dict[str, Run] = {
     "sac-estimate": Run("SAC", TIPREACH, "estimate", 10_000),
     "sac-her-goal": Run("SAC+HER", GOAL, "privileged", 10_000),
     "sac-shapetrack": Run("SAC", SHAPE, "privileged", 5_000),
-    "ppo-privileged-raw": Run("PPO", TIPREACH, "privileged", 100_000, vecnormalize=False),
-    "ppo-sensors": Run("PPO", TIPREACH, "sensors", 100_000),
-    "ppo-estimate": Run("PPO", TIPREACH, "estimate", 100_000),
-    "sac-privileged-raw": Run("SAC", TIPREACH, "privileged", 15_000, vecnormalize=False),
+    "ppo-privileged-raw": Run("PPO", TIPREACH, "privileged", 50_000, vecnormalize=False),
+    "ppo-sensors": Run("PPO", TIPREACH, "sensors", 50_000),
+    "ppo-estimate": Run("PPO", TIPREACH, "estimate", 50_000),
+    "sac-privileged-raw": Run("SAC", TIPREACH, "privileged", 10_000, vecnormalize=False),
 }
 
 BEGIN, END = "<!-- baselines:begin -->", "<!-- baselines:end -->"
