@@ -64,7 +64,7 @@ TIPREACH, GOAL, SHAPE = (
 #: run's budget; the learning curves compare them at equal steps)
 RUNS: dict[str, Run] = {
     "sac-privileged": Run("SAC", TIPREACH, "privileged", 100_000),
-    "sac-privileged-rel": Run("SAC", TIPREACH, "privileged", 50_000, relative=True),
+    "sac-privileged-rel": Run("SAC", TIPREACH, "privileged", 30_000, relative=True),
     "ppo-privileged": Run("PPO", TIPREACH, "privileged", 50_000),
     "sac-sensors": Run("SAC", TIPREACH, "sensors", 10_000),
     "sac-estimate": Run("SAC", TIPREACH, "estimate", 10_000),
