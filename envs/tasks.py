@@ -271,7 +271,10 @@ class RobotTask(control.Task):
             self.cache = dict(self.cache, reward=0.0, failure=physics.failure)
             self.cache["info"] = dict(self.cache["info"], failure=physics.failure)
             return
-        y = physics.channels()
+        # the encoders are read (and their noise drawn) only where something uses them: the
+        # privileged observation without the estimator skips ~15 % of its env step
+        mode = self.observation_mode
+        y = physics.channels() if self.needs_estimate or mode == "sensors" else None
         disks = physics.disk_positions()
         obs: OrderedDict = OrderedDict()
         info: dict = {}
@@ -284,7 +287,6 @@ class RobotTask(control.Task):
             info["estimated_tip"] = est_disks[-1].copy()
             info["estimation_error"] = float(np.linalg.norm(est_disks[-1] - disks[-1]))
             info["estimation_error_disks"] = np.linalg.norm(est_disks - disks, axis=1)
-        mode = self.observation_mode
         if mode == "sensors":
             obs["channels"] = y
         elif mode == "estimate":
