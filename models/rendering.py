@@ -50,25 +50,21 @@ def floor_height(spec: RobotSpec) -> float:
 def add_scene(s: mujoco.MjSpec, spec: RobotSpec) -> mujoco.MjSpec:
     """Add :data:`STYLE`'s sky, floor and lights to an MjSpec of ``spec``'s robot."""
     L = spec.length
-    sky = s.add_texture(
-        name="sky",
-        type=mujoco.mjtTexture.mjTEXTURE_SKYBOX,
-        builtin=mujoco.mjtBuiltin.mjBUILTIN_GRADIENT,
-        rgb1=list(STYLE["sky"][0]),
-        rgb2=list(STYLE["sky"][1]),
-        width=256,
-        height=256,
+    textures = (
+        ("sky", mujoco.mjtTexture.mjTEXTURE_SKYBOX, mujoco.mjtBuiltin.mjBUILTIN_GRADIENT, 256),
+        ("grid", mujoco.mjtTexture.mjTEXTURE_2D, mujoco.mjtBuiltin.mjBUILTIN_CHECKER, 512),
     )
-    del sky
-    s.add_texture(
-        name="grid",
-        type=mujoco.mjtTexture.mjTEXTURE_2D,
-        builtin=mujoco.mjtBuiltin.mjBUILTIN_CHECKER,
-        rgb1=list(STYLE["floor"][0]),
-        rgb2=list(STYLE["floor"][1]),
-        width=512,
-        height=512,
-    )
+    for (name, kind, builtin, size), key in zip(textures, ("sky", "floor"), strict=True):
+        rgb1, rgb2 = STYLE[key]
+        s.add_texture(
+            name=name,
+            type=kind,
+            builtin=builtin,
+            rgb1=list(rgb1),
+            rgb2=list(rgb2),
+            width=size,
+            height=size,
+        )
     mat = s.add_material(name="grid", texrepeat=[STYLE["floor_repeat"]] * 2, reflectance=0.0)
     mat.textures[mujoco.mjtTextureRole.mjTEXROLE_RGB] = "grid"
     h = STYLE["headlight"]
