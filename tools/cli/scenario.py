@@ -241,10 +241,11 @@ def run(args: argparse.Namespace) -> int:
     if args.every < 1:
         raise ValueError(f"--every: must be >= 1, got {args.every}")
     if args.noise is not None:
-        if not (math.isfinite(args.noise) and args.noise >= 0):
+        if not (math.isfinite(args.noise) and 0 <= args.noise <= 1):
             raise ValueError(
-                "--noise: encoder noise std must be finite and >= 0 m, got "
-                f"{format_quantity(args.noise, 'length')}"
+                "--noise: encoder noise std must be finite and in [0, 1] m, got "
+                f"{format_quantity(args.noise, 'length')} (a bare number is in metres: write "
+                "units, e.g. --noise 10um)"
             )
         if args.no_noise:
             raise ValueError("--noise and --no-noise: give one or the other")
