@@ -141,7 +141,9 @@ class SolveResult:
 @dataclass(frozen=True)
 class BatchSolveResult:
     """Result of :meth:`SensingModel.solve_batch`: one row per problem, the fields of
-    :class:`SolveResult` stacked ((B, m), (B,), (B, n), ...); ``status`` a tuple."""
+    :class:`SolveResult` stacked ((B, m), (B,), (B, n), ...); ``status`` a tuple;
+    ``jacobian`` (B, n, m) d measure / dc at each solution (m per 1/m), as the iteration
+    left it (so a caller need not evaluate it again)."""
 
     c: np.ndarray
     converged: np.ndarray
@@ -153,6 +155,7 @@ class BatchSolveResult:
     redundancy: int
     chi2: np.ndarray
     chi2_pvalue: np.ndarray
+    jacobian: np.ndarray | None = field(default=None, repr=False, compare=False)
 
     @property
     def admissible(self) -> np.ndarray:
@@ -788,6 +791,7 @@ def solve_batch(
         redundancy=redundancy,
         chi2=chi2,
         chi2_pvalue=pvalue,
+        jacobian=J,
     )
 
 

@@ -8,6 +8,12 @@ formulas: Psi_R(a) = -Psi_L(-a).  The cumulative product is a parallel prefix sc
 
 The body Jacobian uses T_n^{-1} dT_n = sum_j Ad(T_n^{-1} T_{j+1}) dexp(Psi_j) dPsi_j
 (eq. 20-21), i.e. a cumulative sum in the base frame pulled back by Ad(T_n^{-1}).
+
+The base-frame position Jacobian dp_n/dc = R_n J_v
+(:meth:`MagnusGrid.frames_and_position_jacobian`) is the same sum written per vector
+component, sum_{j<n} R_j b_v,j + (p_j - p_n) x R_j b_w,j with b = dexp(Psi_j) dPsi_j:
+elementwise numpy on (m, K, B) component arrays instead of stacks of 6 x 6 products (numpy's
+matmul on thousands of 3 x 3 costs ~90 ns each), for the batched estimation pipeline.
 """
 
 from __future__ import annotations
@@ -18,7 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .basis import ModalBasis
-from .lie import Ad, ad6, bracket6, dexp_se3, exp_se3, inv_se3
+from .lie import Ad, _coefficients, ad6, bracket6, dexp_se3, exp_se3, inv_se3
 
 _SQ3 = np.sqrt(3.0)
 _SQ15 = np.sqrt(15.0)
@@ -85,6 +91,62 @@ def magnus_step(a: np.ndarray, h: np.ndarray, order: int, da: np.ndarray | None 
             return -psi_l, None
         return -psi_l, -(e1 + e3 / 12.0 + db / 240.0)
     raise ValueError(f"magnus_order: must be 4 or 6, got {order!r}")
+
+
+def _cross(a: tuple, b: tuple) -> tuple:
+    """a x b for vectors given as their three component arrays (broadcasting)."""
+    ax, ay, az = a
+    bx, by, bz = b
+    return (ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx)
+
+
+def _dot(a: tuple, b: tuple) -> np.ndarray:
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+
+
+def _rotate(R: np.ndarray, x: tuple) -> tuple:
+    """R x for R (3, 3, ...) and x three arrays broadcasting with R[i, j]."""
+    return tuple(R[i, 0] * x[0] + R[i, 1] * x[1] + R[i, 2] * x[2] for i in range(3))
+
+
+def dexp_apply(psi: np.ndarray, dw: tuple, dv: tuple) -> tuple[tuple, tuple]:
+    """dexp(Psi) [dw; dv] (eq. 22) without forming the 6 x 6 matrices.
+
+    psi (6, ...) with the twist components first; dw, dv: the angular and linear rows of
+    dPsi, three arrays each broadcasting with psi[0] (as (m, ...)).
+    dexp(Psi) = [[J, 0], [Q, J]] at x = -Psi (``lie.left_jacobian_se3``) with, for
+    x = [w; v], t2 = |w|^2 and the identities w^ v^ w^ = -(w.v) w^ and w^2 = w w^T - t2 I:
+    J X = (1 - C t2) X + B w x X + C (w.X) w and
+    Q X = (1/2 - D t2) v x X + C (w.X) v + (C (v.X) - 2 E (w.v)(w.X)) w
+    + 2 (w.v)(E t2 - C) X + (w.v)(2 D - C) w x X, per column X.
+    Returns (b_w, b_v), three arrays each.
+    """
+    w = (-psi[0], -psi[1], -psi[2])
+    v = (-psi[3], -psi[4], -psi[5])
+    t2 = _dot(w, w)
+    B, C, D, E = _coefficients(t2, "BCDE")
+    wv = _dot(w, v)
+    k0 = 1.0 - C * t2
+
+    def jac(x: tuple) -> tuple:
+        wx = _cross(w, x)
+        cw = C * _dot(w, x)
+        return tuple(k0 * x[i] + B * wx[i] + cw * w[i] for i in range(3))
+
+    bw = jac(dw)
+    jv = jac(dv)
+    wX, vX = _dot(w, dw), _dot(v, dw)
+    wxX, vxX = _cross(w, dw), _cross(v, dw)
+    a_vx = 0.5 - D * t2
+    a_v = C * wX
+    a_w = C * vX - 2.0 * E * wv * wX
+    a_x = 2.0 * wv * (E * t2 - C)
+    a_wx = wv * (2.0 * D - C)
+    bv = tuple(
+        a_vx * vxX[i] + a_v * v[i] + a_w * w[i] + a_x * dw[i] + a_wx * wxX[i] + jv[i]
+        for i in range(3)
+    )
+    return bw, bv
 
 
 def cumulative_product(E: np.ndarray) -> np.ndarray:
@@ -181,3 +243,72 @@ class MagnusGrid:
         Sall = np.concatenate([zero, S], axis=-3)
         J = Ad(inv_se3(T)) @ Sall[..., self.index, :, :]
         return T, J
+
+    def _dpsi_order4(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """dPsi/dc of the fourth-order step, which is affine in c (eta = [Phi c; e3] and
+        dEta/dc = [Phi; 0]): dPsi_w = D0 + sum_i c_i Lam_i, dPsi_v = Dv constant.
+        Returns D0 (3, m, K, 1), Lam (3 m K, m) and Dv (3, m, K, 1), laid out as the
+        component arrays of :meth:`frames_and_position_jacobian`."""
+        cached = getattr(self, "_dpsi4", None)
+        if cached is None:
+            f1, f2 = self.phi[:, 0], self.phi[:, 1]  # (K, 3, m)
+            k = (_SQ3 / 12.0) * self.h**2  # (K,)
+            D0 = np.transpose(0.5 * self.h[:, None, None] * (f1 + f2), (1, 2, 0))[..., None]
+            # (u1 x phi2 - u2 x phi1)[:, j] = sum_i c_i (phi1_i x phi2_j - phi2_i x phi1_j)
+            a, b = f1[:, :, :, None], f2[:, :, None, :]
+            cr = np.cross(a, b, axis=1) - np.cross(f2[:, :, :, None], f1[:, :, None, :], axis=1)
+            lam = k[:, None, None, None] * cr  # (K, 3, m_i, m_j)
+            m = self.phi.shape[-1]
+            lam = np.ascontiguousarray(np.transpose(lam, (1, 3, 0, 2))).reshape(-1, m)
+            d = f2 - f1  # e3 x d = (-d_y, d_x, 0)
+            Dv = k[None, :, None] * np.stack([-d[:, 1], d[:, 0], np.zeros_like(d[:, 0])])
+            Dv = np.transpose(Dv, (0, 2, 1))[..., None]  # (3, m, K, 1)
+            cached = self._dpsi4 = (np.ascontiguousarray(D0), lam, np.ascontiguousarray(Dv))
+        return cached
+
+    def frames_and_position_jacobian(self, c: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """T at the query points (..., k, 4, 4) and the base-frame position Jacobian
+        dp/dc = R J_v (..., k, 3, m), m per (1/m): the same numbers as
+        ``R @ frames(c, jacobian=True)[1][..., 3:, :]`` (to rounding), batched elementwise.
+
+        Internally every quantity is a component array with the steps K and the batch B
+        last, (m, K, B) or (K, B), so that each numpy call runs one long contiguous loop."""
+        c = np.asarray(c, dtype=float)
+        lead, m = c.shape[:-1], c.shape[-1]
+        c2 = c.reshape(-1, m)
+        B = c2.shape[0]
+        a = self.twists(c2)  # (B, K, g, 6)
+        K = a.shape[1]
+        if self.order == 4:
+            D0, lam, Dv = self._dpsi_order4()
+            psi, _ = magnus_step(a, self.h, 4)
+            dw = (lam @ c2.T).reshape(3, m, K, B) + D0
+            dv = Dv
+        else:
+            da = np.broadcast_to(self.dtwists(), (*a.shape, m))
+            psi, dpsi = magnus_step(a, self.h, self.order, da)
+            dpsi = np.ascontiguousarray(np.transpose(dpsi, (2, 3, 1, 0)))  # (6, m, K, B)
+            dw, dv = dpsi[:3], dpsi[3:]
+        P = cumulative_product(exp_se3(psi))  # (B, K, 4, 4), P[j] = T(knots[j + 1])
+        eye = np.broadcast_to(np.eye(4), (B, 1, 4, 4))
+        T = np.concatenate([eye, P], axis=-3)[:, self.index]
+        psi_t = np.ascontiguousarray(np.transpose(psi, (2, 1, 0)))  # (6, K, B)
+        bw, bv = dexp_apply(psi_t, tuple(dw), tuple(dv))
+        Pt = np.ascontiguousarray(np.transpose(P[..., :3, :], (2, 3, 1, 0)))  # (3, 4, K, B)
+        R, p = Pt[:, :3], (Pt[0, 3], Pt[1, 3], Pt[2, 3])
+        y = _rotate(R, bw)  # R_j b_w,j: the base-frame rotation rate
+        z = _rotate(R, bv)
+        pxy = _cross(p, y)
+        S = np.zeros((6, m, K + 1, B))
+        for i in range(3):
+            S[i, :, 1:] = y[i]
+            np.add(z[i], pxy[i], out=S[3 + i, :, 1:])
+        for j in range(1, K):  # the cumulative sum over steps (np.cumsum on axis 2 is slower)
+            S[:, :, j + 1] += S[:, :, j]
+        S = S[:, :, self.index]  # (6, m, k, B)
+        pn = np.ascontiguousarray(np.transpose(T[..., :3, 3], (2, 1, 0)))  # (3, k, B)
+        pxs = _cross((pn[0], pn[1], pn[2]), (S[0], S[1], S[2]))
+        G = np.empty((B, len(self.index), 3, m))
+        for i in range(3):
+            G[:, :, i, :] = np.transpose(S[3 + i] - pxs[i], (2, 1, 0))
+        return T.reshape(*lead, *T.shape[1:]), G.reshape(*lead, *G.shape[1:])

@@ -388,6 +388,13 @@ class SensingModel:
         """T(s) (..., k, 4, 4) and J_xi_c(s) (..., k, 6, m) in one pass."""
         return self.grid(np.atleast_1d(s)).frames(self._check_c(c), jacobian=True)
 
+    def frames_and_position_jacobian(
+        self, c: np.ndarray, s: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """T(s) (..., k, 4, 4) and dp(s)/dc (..., k, 3, m) in the base frame (m per 1/m):
+        ``R J_v`` of :meth:`frames_and_jacobian`, computed without the 6 x 6 products."""
+        return self.grid(np.atleast_1d(s)).frames_and_position_jacobian(self._check_c(c))
+
     def body_jacobian(self, c: np.ndarray, s) -> np.ndarray:
         """J_xi_c(s) (eq. 20), [omega; v] in T(s).
 

@@ -162,8 +162,9 @@ class SampleEstimator:
             return est
         if c0 is not None and np.ndim(c0) == 2:
             c0 = np.asarray(c0)[idx]
+        Jm = None  # (B, n, m) d measure / dc at the solutions, from the solver
         if idx.size <= SINGLE_SOLVES:  # a few live samples: single solves are 6x faster
-            self._solve_each(Y, idx, c0, est)
+            Jm = self._solve_each(Y, idx, c0, est)
         else:
             res = self.model.solve_batch(Y[idx], c0=c0, alpha=self.alpha)
             est.status[idx] = [s.name for s in res.status]
@@ -172,25 +173,30 @@ class SampleEstimator:
                 est.residual[idx] = np.sqrt(np.einsum("bi,bi->b", res.residual, res.residual))
             est.pvalue[idx] = res.chi2_pvalue
             est.C[idx] = res.c
+            Jm = res.jacobian
         fin = np.isfinite(est.C[idx]).all(axis=1)
         j = idx[fin]
         if j.size:
             C = est.C[j]
             if self.covariance:
-                T, J = self.frames_model.frames_and_jacobian(C, self.s)
+                T, G = self.frames_model.frames_and_position_jacobian(C, self.s)
             else:
                 T = self.frames_model.frames(C, self.s)
             est.P[j] = T[..., :3, 3]
-            R = T[..., :3, :3]
-            est.Q[j] = quaternions(R)
+            est.Q[j] = quaternions(T[..., :3, :3])
             if self.covariance:
-                est.std[j] = self._position_std(C, R, J)
+                Jf = None if Jm is None else Jm[fin]
+                if Jf is None or not np.isfinite(Jf).all():
+                    Jf = self.model.measurement_jacobian(C)
+                est.std[j] = self._position_std(Jf, G)
         return est
 
-    def _solve_each(self, Y: np.ndarray, idx: np.ndarray, c0, est: Estimates) -> None:
+    def _solve_each(self, Y: np.ndarray, idx: np.ndarray, c0, est: Estimates) -> np.ndarray:
         """``SensingModel.solve`` per sample (its fast Gauss-Newton route), each warm-started
-        from the previous converged one (the first from ``c0``)."""
+        from the previous converged one (the first from ``c0``); returns the measurement
+        Jacobians (len(idx), n, m) at the solutions where they are needed (else NaN)."""
         c = None if c0 is None else np.asarray(c0, dtype=float)
+        Jm = np.full((idx.size, self.n, self.model.m), np.nan)
         for k, i in enumerate(idx):
             start = c if c is None or c.ndim == 1 else c[k]
             r = self.model.solve(Y[i], c0=start, alpha=self.alpha)
@@ -199,22 +205,29 @@ class SampleEstimator:
             est.residual[i] = float(np.sqrt(np.dot(r.residual, r.residual)))
             est.pvalue[i] = r.chi2_pvalue
             est.C[i] = r.c
+            if self.covariance and np.isfinite(r.c).all():
+                Jm[k] = r.jacobian
             if r.converged and (c is None or c.ndim == 1):
                 c = r.c
+        return Jm
 
-    def _position_std(self, C: np.ndarray, R: np.ndarray, J: np.ndarray) -> np.ndarray:
-        """(B, k, 3) m: the diagonal of the disk position covariance in the base frame."""
-        Jm = self.model.measurement_jacobian(C)  # (B, n, m)
+    def _position_std(self, Jm: np.ndarray, G: np.ndarray) -> np.ndarray:
+        """(B, k, 3) m: the diagonal of the disk position covariance in the base frame,
+        g^T (J^T S^-1 J)^-1 g for each row g of G (B, k, 3, m) = dp/dc (the base-frame
+        position Jacobian), Jm (B, n, m) the measurement Jacobian: one stacked solve with
+        3 k right-hand sides per sample."""
+        B, k, _, m = G.shape
+        Gf = G.reshape(B, 3 * k, m)
         JT = np.swapaxes(Jm, -1, -2)
         with np.errstate(all="ignore"):
             try:  # the weighted least-squares covariance (J^T S^-1 J)^-1: J^+ S J^+T if square
-                Sc = np.linalg.inv(JT @ self._sigma_inv @ Jm)  # (B, m, m)
+                Z = np.linalg.solve(JT @ self._sigma_inv @ Jm, np.swapaxes(Gf, -1, -2))
+                var = np.einsum("bim,bmi->bi", Gf, Z)
             except np.linalg.LinAlgError:  # a singular J somewhere: per sample, via pinv
                 Jp = np.linalg.pinv(Jm)
                 Sc = Jp @ self.sigma @ np.swapaxes(Jp, -1, -2)
-        G = R @ J[..., 3:, :]  # (B, k, 3, m): dp = R v
-        var = np.einsum("bkim,bmn,bkin->bki", G, Sc, G)
-        return np.sqrt(np.maximum(var, 0.0))
+                var = np.einsum("bim,bmn,bin->bi", Gf, Sc, Gf)
+        return np.sqrt(np.maximum(var, 0.0)).reshape(B, k, 3)
 
 
 def estimate_recording(
