@@ -221,7 +221,9 @@ class BorderedGaussNewton:
         CH[:, -1] = 1.0
         V = (CH @ self.Kht).reshape(B, *self.shape)  # (B, N, m + 1): [M^T w', b.w']
         n = np.sqrt((V @ CH[:, :, None])[..., 0])  # (B, N) |w'| per node
-        return n @ self.agg.T, np.matmul(self.agg / n[:, None, :], V[..., :-1])
+        # the product with all of V, then the border column dropped: V[..., :-1] is strided
+        # and sends matmul to its slow non-BLAS loop (3x slower, same numbers; measured)
+        return n @ self.agg.T, np.matmul(self.agg / n[:, None, :], V)[..., :-1]
 
     def margin(self, ch: np.ndarray) -> float:
         """cusp margin (eq. 14) at one c^ (m+1,)."""
