@@ -14,6 +14,7 @@ from __future__ import annotations
 import csv
 import io
 import math
+import struct
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -266,6 +267,100 @@ def read_bag(
         reader.close()
 
 
+def _check_names(enc: str, k: int, key: tuple, names: list, index: dict) -> None:
+    """JointState names ``key`` must be the robot's channels, each once."""
+    unknown = [x for x in key if x not in index]
+    missing = [x for x in names if x not in key]
+    if unknown or missing or len(set(key)) != len(key):
+        raise ValueError(
+            f"--topic {enc}: message {k}: JointState names {list(key)} do not match the "
+            f"robot's channels {names} (unknown {unknown}, missing {missing})"
+        )
+
+
+_U32 = struct.Struct("<I")
+_STAMP = struct.Struct("<iI")
+
+
+class JointStateCdr:
+    """``sensor_msgs/msg/JointState`` in little-endian CDR (ROS 2) read without the generic
+    deserialiser (~100 us a message): the positions by offset.  A message whose header frame
+    id and names (bytes 12 up to the position count) repeat the last layout reuses it; a new
+    layout is walked once and checked against rosbags' own reading of that message, and any
+    disagreement or unexpected byte turns the fast path off (``read`` then returns None and
+    the caller deserialises as before)."""
+
+    def __init__(self, deserialize) -> None:
+        self.deserialize = deserialize  # raw -> message (rosbags), for the layout check
+        self.on = True
+        self.prefix = b""
+        self.end = 0  # offset of the position count for the current layout
+        self.names: tuple[str, ...] = ()
+
+    @staticmethod
+    def layout(raw: bytes) -> tuple[int, tuple[str, ...]] | None:
+        """(offset of the position count, names) of one message, or None if it is not
+        plain little-endian CDR as expected."""
+        try:
+            if raw[0] != 0 or raw[1] != 1:  # encapsulation CDR_LE
+                return None
+            (n,) = _U32.unpack_from(raw, 12)  # frame_id length (with its NUL)
+            pos = 16 + n
+            pos += -(pos - 4) % 4
+            (count,) = _U32.unpack_from(raw, pos)
+            pos += 4
+            names = []
+            for _ in range(count):
+                pos += -(pos - 4) % 4
+                (n,) = _U32.unpack_from(raw, pos)
+                if n < 1 or pos + 4 + n > len(raw) or raw[pos + 3 + n] != 0:
+                    return None
+                names.append(raw[pos + 4 : pos + 3 + n].decode())
+                pos += 4 + n
+            pos += -(pos - 4) % 4
+            if pos + 4 > len(raw):
+                return None
+            return pos, tuple(names)
+        except (IndexError, struct.error, UnicodeDecodeError):
+            return None
+
+    def read(self, raw: bytes) -> tuple[float, tuple[str, ...], np.ndarray] | None:
+        """(stamp s or 0.0 where the header has none, names, positions) or None."""
+        if not self.on:
+            return None
+        fresh = not (raw[12 : self.end] == self.prefix and raw[1] == 1 and self.end)
+        if fresh:
+            lay = self.layout(raw)
+            if lay is None:
+                self.on = False
+                return None
+            end, names = lay
+        else:
+            end, names = self.end, self.names
+        (n,) = _U32.unpack_from(raw, end)
+        start = end + 4
+        if n:
+            start += -(start - 4) % 8
+        if start + 8 * n > len(raw):
+            self.on = False
+            return None
+        pos = np.frombuffer(raw, "<f8", n, start)
+        sec, ns = _STAMP.unpack_from(raw, 4)
+        t = sec + ns * 1e-9 if (sec or ns) else 0.0
+        if fresh:
+            msg = self.deserialize(raw)
+            ok = (
+                tuple(msg.name) == names
+                and np.array_equal(np.asarray(msg.position, dtype=float), pos)
+                and _stamp(msg, 0) == t
+            )
+            if not ok:
+                self.on = False
+                return None
+            self.prefix, self.end, self.names = raw[12:end], end, names
+        return t, names, pos
+
+
 def _read_open_bag(reader, p, names, topic, tracker_topic, tolerance) -> Recording:
     topics = _topics(reader)
     enc = _pick_topic(topics, topic, ENCODER_TYPES, "encoder", "--topic", str(p))
@@ -281,23 +376,34 @@ def _read_open_bag(reader, p, names, topic, tracker_topic, tolerance) -> Recordi
     n = len(names)
     index = {nm: i for i, nm in enumerate(names)}
     k = 0
+    fast = None
+    if kind == JOINT_STATE and getattr(reader, "is2", False):
+        fast = JointStateCdr(lambda raw: reader.deserialize(raw, JOINT_STATE))
     for conn, stamp, raw in reader.messages(connections=conns):
+        got = fast.read(raw) if fast is not None and conn.topic == enc else None
+        if got is not None:
+            t_msg, key, pos = got
+            T.append(t_msg if t_msg else stamp * 1e-9)
+            perm = perm_cache.get(key)
+            if perm is None:
+                _check_names(enc, k, key, names, index)
+                perm = perm_cache[key] = np.array([key.index(x) for x in names])
+            if pos.shape != (len(key),):
+                raise ValueError(
+                    f"--topic {enc}: message {k}: {pos.size} positions for {len(key)} names"
+                )
+            S.append(k)
+            Y.append(pos[perm])
+            k += 1
+            continue
         msg = reader.deserialize(raw, conn.msgtype)
         if conn.topic == enc:
             if kind == JOINT_STATE:
                 key = tuple(msg.name)
                 perm = perm_cache.get(key)
                 if perm is None:
-                    unknown = [x for x in key if x not in index]
-                    missing = [x for x in names if x not in key]
-                    if unknown or missing or len(set(key)) != len(key):
-                        raise ValueError(
-                            f"--topic {enc}: message {k}: JointState names {list(key)} do "
-                            f"not match the robot's channels {names} (unknown {unknown}, "
-                            f"missing {missing})"
-                        )
-                    perm = np.array([key.index(x) for x in names])
-                    perm_cache[key] = perm
+                    _check_names(enc, k, key, names, index)
+                    perm = perm_cache[key] = np.array([key.index(x) for x in names])
                 pos = np.asarray(msg.position, dtype=float)
                 if pos.shape != (len(key),):
                     raise ValueError(
