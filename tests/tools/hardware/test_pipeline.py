@@ -63,3 +63,62 @@ def test_stuck_channel_fails_the_chi_square_test(redundant, redundant_playback):
     # every one flagged: the chi-square test, or the residual far above any noise
     assert not bad.converged.any()
     assert set(bad.status) <= {"INCONSISTENT", "RESIDUAL"} and "INCONSISTENT" in set(bad.status)
+
+
+def _reference(est: SampleEstimator, Y: np.ndarray, chunk: int, stride: int) -> dict:
+    """The pipeline written straightforwardly, one sample at a time: each chunk's every
+    ``stride``-th sample solved from straight as an anchor, each sample from its anchor's
+    solution (``solve_batch`` of one row), then its own ``frames_and_jacobian`` on the frame
+    grid, quaternions by scipy and the std from ``position_covariance`` (weights S^-1)."""
+    from scipy.spatial.transform import Rotation
+
+    model, fm, s = est.model, est.frames_model, est.s
+    sd2 = np.diag(est.sigma)
+    out: dict = {k: [] for k in ("status", "converged", "residual", "P", "Q", "std")}
+    for i0 in range(0, len(Y), chunk):
+        Yc = Y[i0 : i0 + chunk]
+        anchors = [
+            model.solve_batch(Yc[a : a + 1], alpha=est.alpha) for a in range(0, len(Yc), stride)
+        ]
+        for i, y in enumerate(Yc):
+            a = anchors[i // stride]
+            c0 = a.c[0] if a.converged[0] else np.zeros(model.m)
+            r = model.solve_batch(y[None], c0=c0, alpha=est.alpha)
+            assert r.converged[0]  # no retry from straight on these samples
+            c = r.c[0]
+            T = fm.frames(c, s)
+            q = Rotation.from_matrix(T[:, :3, :3]).as_quat(scalar_first=True)
+            q *= np.where(q[:, :1] < 0, -1.0, 1.0)
+            cov = fm.position_covariance(c, s, est.sigma, weights=1.0 / sd2)
+            out["status"].append(r.status[0].name)
+            out["converged"].append(bool(r.converged[0]))
+            out["residual"].append(np.linalg.norm(r.residual[0]))
+            out["P"].append(T[:, :3, 3])
+            out["Q"].append(q)
+            out["std"].append(np.sqrt(np.diagonal(cov, axis1=-2, axis2=-1)))
+    return {k: np.array(v) for k, v in out.items()}
+
+
+def test_batched_pipeline_equals_a_per_sample_reference(spec, playback):
+    """The batched frames, position Jacobians and std give the per-sample values to 1e-9."""
+    Y = playback.Y[:300]
+    est = SampleEstimator(spec)
+    e = estimate_recording(est, Y, chunk=64, stride=8)
+    ref = _reference(est, Y, chunk=64, stride=8)
+    assert len(e) == len(Y) == len(ref["P"]) and e.converged.all()
+    # which of the two stopping tests ended a converged solve (FTOL: residual, XTOL: step)
+    # turns on rounding at 1e-16 that differs between a batch of 64 and a batch of 1 in the
+    # solver itself (untouched here); every other status must agree exactly
+    np.testing.assert_array_equal(e.converged, ref["converged"])
+    family = {"FTOL": "converged", "XTOL": "converged"}
+    assert [family.get(x, x) for x in e.status] == [family.get(x, x) for x in ref["status"]]
+    assert np.mean(e.status == ref["status"]) > 0.9
+    np.testing.assert_allclose(e.residual, ref["residual"], rtol=1e-9, atol=1e-12)  # m
+    np.testing.assert_allclose(e.P, ref["P"], rtol=1e-9, atol=1e-12)
+    np.testing.assert_allclose(e.Q, ref["Q"], rtol=1e-9, atol=1e-12)
+    np.testing.assert_allclose(e.std, ref["std"], rtol=1e-9, atol=1e-18)
+    assert np.all(e.std[:, -1] > e.std[:, 0])  # the end disk is the least certain
+    # a few samples at once (the live path: single solves) give the same numbers
+    few = est.estimate(Y[10:13], c0=e.C[9])
+    np.testing.assert_allclose(few.std, e.std[10:13], rtol=1e-9, atol=1e-18)
+    np.testing.assert_allclose(few.P, e.P[10:13], rtol=1e-9, atol=1e-12)

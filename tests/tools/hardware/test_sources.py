@@ -7,7 +7,13 @@ import numpy as np
 import pytest
 
 from tools.hardware.bag import write_bag
-from tools.hardware.sources import match_tracker, read_bag, read_csv, read_source
+from tools.hardware.sources import (
+    JointStateCdr,
+    match_tracker,
+    read_bag,
+    read_csv,
+    read_source,
+)
 
 TRACKER = "/stringsense/tracker"
 
@@ -24,6 +30,58 @@ def test_ros2_mcap_bag_round_trip(bag, playback):
     # the matched sample belongs to the configuration the tracker saw
     i = np.flatnonzero(have)
     np.testing.assert_allclose(rec.truth[i, :3], playback.true[i, :3], atol=1e-3)
+
+
+def test_joint_state_fast_path_equals_the_deserialiser(bag, playback, monkeypatch):
+    fast = read_bag(bag, playback.names, tracker_topic=TRACKER)
+    calls = []
+    real = JointStateCdr.read
+
+    def counted(self, raw):
+        got = real(self, raw)
+        calls.append(got is not None)
+        return got
+
+    monkeypatch.setattr(JointStateCdr, "read", counted)
+    read_bag(bag, playback.names)
+    assert len(calls) == len(playback.Y) and all(calls)  # every message took the fast path
+    monkeypatch.setattr(JointStateCdr, "read", lambda self, raw: None)  # rosbags for all
+    slow = read_bag(bag, playback.names, tracker_topic=TRACKER)
+    for f in ("t", "seq", "Y", "truth"):
+        np.testing.assert_array_equal(getattr(fast, f), getattr(slow, f))
+
+
+def test_joint_state_fast_path_checks_each_layout():
+    from rosbags.typesys import Stores, get_typestore
+
+    ts = get_typestore(Stores.ROS2_HUMBLE)
+    JS = ts.types["sensor_msgs/msg/JointState"]
+    H, Time = ts.types["std_msgs/msg/Header"], ts.types["builtin_interfaces/msg/Time"]
+
+    def raw(names, pos, frame="base"):
+        msg = JS(
+            header=H(stamp=Time(sec=3, nanosec=5), frame_id=frame),
+            name=list(names),
+            position=np.array(pos, dtype=float),
+            velocity=np.zeros(0),
+            effort=np.zeros(0),
+        )
+        return bytes(ts.serialize_cdr(msg, "sensor_msgs/msg/JointState"))
+
+    def deser(r):
+        return ts.deserialize_cdr(r, "sensor_msgs/msg/JointState")
+
+    cdr = JointStateCdr(deser)
+    t, names, pos = cdr.read(raw(["a", "bb"], [1.5, -2.0]))
+    assert (t, names, list(pos)) == (3 + 5e-9, ("a", "bb"), [1.5, -2.0])
+    t, names, pos = cdr.read(raw(["bb", "a"], [7.0, 8.0], frame="other"))  # a new layout
+    assert names == ("bb", "a") and list(pos) == [7.0, 8.0]
+    big = bytearray(raw(["a"], [1.0]))
+    big[1] = 0  # big-endian CDR: not for the fast path, which then stays off
+    assert cdr.read(bytes(big)) is None and not cdr.on
+    assert cdr.read(raw(["a"], [1.0])) is None
+    liar = JointStateCdr(lambda r: deser(raw(["a", "bb"], [0.0, 0.0])))  # disagrees
+    assert liar.read(raw(["a", "bb"], [1.5, -2.0])) is None and not liar.on
 
 
 def test_plain_mcap_file_is_a_source(bag, playback):
