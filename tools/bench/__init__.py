@@ -25,6 +25,7 @@ SUITES: dict[str, str | Suite] = {
     "design": "tools.bench.design",
     "envs": "tools.bench.envs",
     "calibration": "tools.bench.calibration",
+    "hardware": "tools.bench.hardware",
 }
 
 

@@ -85,7 +85,7 @@ def bench_hardware(repeats: int = 3, quick: bool = False) -> dict:
         ),
     ]
     for name, r in rt.items():
-        for routing, v in r["routing"].items():
+        for routing, v in r["length_model"].items():
             goals.append(
                 Goal(
                     f"round trip {name} {routing}: calibrated / exact",
@@ -133,7 +133,7 @@ def bench_hardware_text(doc: dict) -> str:
         ]
     )
     for name, r in doc["roundtrip"].items():
-        for routing, v in r["routing"].items():
+        for routing, v in r["length_model"].items():
             mm = v["end_disk_mm"]
             rows.append(
                 [
