@@ -206,6 +206,9 @@ class BorderedGaussNewton:
     agg: np.ndarray
     shape: tuple[int, int]
     Mzh: np.ndarray
+    # agg factored as C (n, p) @ the lines' quadrature weights w (p, Q) laid block-diagonally
+    # (node j of line i is node i Q + j): evaluate_many then sums each line's Q nodes only
+    blocks: tuple[np.ndarray, np.ndarray] | None = None
 
     def evaluate(self, ch: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """One c^ (m+1,) -> channel sums before the offset (n,) and their Jacobian (n, m)."""
@@ -221,6 +224,13 @@ class BorderedGaussNewton:
         CH[:, -1] = 1.0
         V = (CH @ self.Kht).reshape(B, *self.shape)  # (B, N, m + 1): [M^T w', b.w']
         n = np.sqrt((V @ CH[:, :, None])[..., 0])  # (B, N) |w'| per node
+        if self.blocks is not None:  # per line: p products of Q nodes, not n of N (8x less)
+            Cm, w = self.blocks
+            p, Q = w.shape
+            nl = n.reshape(B, p, Q)
+            g = (w / nl)[:, :, None, :]  # (B, p, 1, Q) weighted 1 / |w'|
+            Jl = (g @ V.reshape(B, p, Q, self.shape[1]))[:, :, 0, :-1]  # (B, p, m)
+            return np.einsum("bpq,pq->bp", nl, w) @ Cm.T, Cm @ Jl
         # the product with all of V, then the border column dropped: V[..., :-1] is strided
         # and sends matmul to its slow non-BLAS loop (3x slower, same numbers; measured)
         return n @ self.agg.T, np.matmul(self.agg / n[:, None, :], V)[..., :-1]

@@ -119,7 +119,11 @@ class SensingModel:
         self.gauss_newton = None
         if self.length_model == "continuous":
             self.gauss_newton = BorderedGaussNewton(
-                Kht=self._Kht, agg=self._C @ self._agg, shape=self._vshape, Mzh=self._Mzh
+                Kht=self._Kht,
+                agg=self._C @ self._agg,
+                shape=self._vshape,
+                Mzh=self._Mzh,
+                blocks=(self._C, self._w),
             )
         if self.noise is not None:
             estimation.noise_covariance(self.n_channels, self.noise)  # refuse a bad one now

@@ -139,8 +139,11 @@ class SampleEstimator:
         out[finite & far] = OUT_OF_RANGE
         return out
 
-    def estimate(self, Y: np.ndarray, c0: np.ndarray | None = None) -> Estimates:
-        """Estimates for readings Y (B, n) m; c0: warm start (m,) or (B, m), default straight."""
+    def estimate(
+        self, Y: np.ndarray, c0: np.ndarray | None = None, *, poses: bool = True
+    ) -> Estimates:
+        """Estimates for readings Y (B, n) m; c0: warm start (m,) or (B, m), default straight;
+        ``poses=False``: the solves only (P, Q, std stay NaN), as for warm-start anchors."""
         Y = np.asarray(Y, dtype=float)
         if Y.ndim != 2 or Y.shape[1] != self.n:
             raise ValueError(f"readings: expected shape (B, {self.n}), got {Y.shape}")
@@ -176,7 +179,7 @@ class SampleEstimator:
             Jm = res.jacobian
         fin = np.isfinite(est.C[idx]).all(axis=1)
         j = idx[fin]
-        if j.size:
+        if j.size and poses:
             C = est.C[j]
             if self.covariance:
                 T, G = self.frames_model.frames_and_position_jacobian(C, self.s)
@@ -245,7 +248,7 @@ def estimate_recording(
             Yc = Y[i : i + chunk]
             c0 = None
             if stride > 1 and len(Yc) > stride:
-                a = est.estimate(Yc[::stride])
+                a = est.estimate(Yc[::stride], poses=False)
                 ca = np.where(a.converged[:, None], a.C, 0.0)
                 c0 = np.repeat(ca, stride, axis=0)[: len(Yc)]
             e = est.estimate(Yc, c0=c0)
