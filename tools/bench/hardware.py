@@ -19,7 +19,7 @@ FAULTS = {"drop": 0.05, "duplicate": 0.01, "reorder": 0.01}
 
 def bench_hardware(repeats: int = 3, quick: bool = False) -> dict:
     seconds = 10.0 if quick else 60.0
-    off = offline_speed(seconds=seconds, repeats=max(1, min(repeats, 3)))
+    off = offline_speed(seconds=seconds, repeats=max(1, min(repeats, 5)))
     live = {rate: live_run(rate, 5.0 if quick else 20.0) for rate in (150.0, 1000.0)}
     faults = live_run(
         150.0, 5.0 if quick else 20.0, robot="redundant", faults=FAULTS, stuck="string2@2.0"
@@ -35,14 +35,19 @@ def bench_hardware(repeats: int = 3, quick: bool = False) -> dict:
     }
     goals = [
         Goal(
-            "offline estimate, samples/s end to end",
-            off["end_to_end_per_s"],
+            "offline estimate, samples/s end to end (median)",
+            off["end_to_end_per_s_median"],
             1e4,
             ">=",
             "1/s",
             "absolute",
         ),
-        Goal("offline estimate / one solve per sample", off["ratio_to_one_by_one"], 1.0, ">="),
+        Goal(
+            "offline estimate / one solve per sample (median of paired ratios)",
+            off["ratio_median"],
+            1.0,
+            ">=",
+        ),
     ]
     for rate, r in live.items():
         goals.append(
@@ -109,9 +114,9 @@ def bench_hardware_text(doc: dict) -> str:
     rows = [
         [
             "offline, 60 s bag at 150 Hz",
-            f"{off['end_to_end_per_s']:,.0f} samples/s",
-            f"{off['ratio_to_one_by_one']:.1f}x one solve per sample "
-            f"({off['one_by_one_per_s']:,.0f}/s)",
+            f"{off['end_to_end_per_s_median']:,.0f} samples/s (median)",
+            f"{off['ratio_median']:.1f}x one solve per sample "
+            f"({off['one_by_one_per_s_median']:,.0f}/s)",
         ]
     ]
     for rate, r in doc["live"].items():

@@ -209,7 +209,9 @@ def offline_speed(
     repeats: int = 3,
 ) -> dict:
     """``estimate`` end to end on a ``seconds`` s bag at ``rate`` Hz, against the
-    one-solve-per-sample loop in the same process (best of ``repeats`` each)."""
+    one-solve-per-sample loop in the same process, the two alternating in each of
+    ``repeats`` repeats: best of the repeats each, and the medians of the rates and of the
+    per-repeat ratios."""
     from threadpoolctl import threadpool_limits
 
     tmp = None
@@ -220,8 +222,10 @@ def offline_speed(
         n_conf = max(1, round(seconds / hold))
         pb = play(spec, random_steps(spec, n_conf, seed=7), hold=hold, encoder_rate=rate)
         bag = write_bag(work / "speed", pb)
-        runs = []
-        for i in range(repeats):
+        est = SampleEstimator(spec)
+        Y = read_bag(bag, est.names).Y
+        runs, base = [], []
+        for i in range(repeats):  # paired: each repeat times both, so load drifts cancel
             out = work / f"est{i}.parquet"
             t0 = time.perf_counter()
             doc = _cli(
@@ -236,26 +240,27 @@ def offline_speed(
                 ]
             )
             runs.append((time.perf_counter() - t0, doc))
-        wall, doc = min(runs, key=lambda r: r[0])
-        est = SampleEstimator(spec)
-        Y = read_bag(bag, est.names).Y
-        with threadpool_limits(1):
-            base = []
-            for _ in range(repeats):
+            with threadpool_limits(1):
                 t0 = time.perf_counter()
                 one_by_one(est, Y)
                 base.append(time.perf_counter() - t0)
+        wall, doc = min(runs, key=lambda r: r[0])
+        walls = np.array([r[0] for r in runs])
         t0 = time.perf_counter()
         estimate_recording(est, Y)
         est_only = time.perf_counter() - t0
         n = len(pb)
         return {
             "samples": n,
+            "repeats": repeats,
             "end_to_end_per_s": n / wall,
+            "end_to_end_per_s_median": float(np.median(n / walls)),
             "timing": doc["timing"],
             "estimate_only_per_s": n / est_only,
             "one_by_one_per_s": n / min(base),
+            "one_by_one_per_s_median": float(np.median(n / np.array(base))),
             "ratio_to_one_by_one": min(base) / wall,
+            "ratio_median": float(np.median(np.array(base) / walls)),
             "converged": doc["converged"],
         }
     finally:
