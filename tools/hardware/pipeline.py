@@ -181,7 +181,10 @@ class SampleEstimator:
         j = idx[fin]
         if j.size and poses:
             C = est.C[j]
-            if self.covariance:
+            if self.covariance and j.size <= SINGLE_SOLVES:  # live: fewer calls (~60 us)
+                T, Jb = self.frames_model.frames_and_jacobian(C, self.s)
+                G = T[..., :3, :3] @ Jb[..., 3:, :]  # dp/dc = R J_v
+            elif self.covariance:  # batched: elementwise over (m, K, B) (2.4x at B = 512)
                 T, G = self.frames_model.frames_and_position_jacobian(C, self.s)
             else:
                 T = self.frames_model.frames(C, self.s)
