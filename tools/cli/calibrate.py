@@ -17,7 +17,7 @@ from pathlib import Path
 
 from models.fileio import atomic_write, check_target
 from models.perturbation import Mismatch
-from models.presets import PRESETS, preset
+from models.presets import PRESETS, resolve_robot
 from models.spec import RobotSpec
 from models.units import parse_quantity
 from sensing.calibration import CalibrationFailed, CalibrationRefused, CalibrationStatus
@@ -32,6 +32,7 @@ from tools.calibration.report import (
     write_calibration,
 )
 from tools.calibration.simulate import CannotSimulate, simulate
+from tools.cli.options import add_length_model, check_renamed
 from tools.output import emit, format_table
 
 
@@ -54,13 +55,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         "(only exclusions: from the default; write --params=-ENTRY)",
     )
     p.add_argument("--position-only", action="store_true", help="the tracker gives no rotation")
-    p.add_argument(
-        "--length-model",
-        choices=("discrete", "continuous"),
-        default="discrete",
-        help="the string length model of the fit (discrete: hole to hole)",
-    )
-    p.add_argument("--routing", default=None, help=argparse.SUPPRESS)  # renamed: refused
+    add_length_model(p, "discrete")
     p.add_argument("--tracker-sigma", default="0.1 mm", help="tracker position std")
     p.add_argument("--tracker-angle-sigma", default="0.1 deg", help="tracker rotation std")
     p.add_argument(
@@ -129,12 +124,8 @@ def _read_any(args, names: list[str]):
 
 
 def _robot(arg: str, field: str = "robot") -> RobotSpec:
-    if arg in PRESETS:
-        return preset(arg)
-    p = Path(arg)
-    if not p.is_file():
-        raise ValueError(f"{field}: {arg!r} is neither a preset {sorted(PRESETS)} nor a file")
-    return RobotSpec.load(p)
+    """A preset or a robot file, by the project's one resolver; errors name ``field``."""
+    return resolve_robot(arg, field=field)
 
 
 def _std(flag: str, value: str, dimension: str) -> float:
@@ -231,11 +222,7 @@ def _run_simulate(args) -> int:
 
 
 def run(args: argparse.Namespace) -> int:
-    if args.routing is not None:
-        raise ValueError(
-            "--routing: renamed --length-model (the strings' length model, discrete or "
-            f"continuous): use --length-model {args.routing}"
-        )
+    check_renamed(args)
     if args.simulate is not None:
         return _run_simulate(args)
     only_sim = [

@@ -24,6 +24,7 @@ import numpy as np
 from models.fileio import check_target
 from models.presets import resolve_robot
 from models.spec import RobotSpec
+from tools.cli.options import add_length_model, check_renamed
 from tools.hardware.output import check_out, columns, summary, summary_text, write_table
 from tools.hardware.pipeline import SampleEstimator, estimate_recording
 from tools.hardware.sources import DEFAULT_TOLERANCE, read_source
@@ -62,13 +63,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         default=DEFAULT_TOLERANCE,
         help="s: a tracker pose matches the nearest sample within this (0.01)",
     )
-    p.add_argument(
-        "--length-model",
-        choices=("continuous", "discrete"),
-        default="continuous",
-        help="the strings' length model: the paper's continuous path or hole to hole",
-    )
-    p.add_argument("--routing", default=None, help=argparse.SUPPRESS)  # renamed: refused
+    add_length_model(p, "continuous")
     p.add_argument(
         "--no-covariance",
         action="store_true",
@@ -107,7 +102,7 @@ def _check(args) -> None:
 def _recorder(args, spec, est):
     if args.save is None and args.serve is None:
         return None
-    from .rerun_log import HardwareRecorder
+    from tools.hardware.rerun_log import HardwareRecorder
 
     rec = HardwareRecorder(spec, est.frames_model, save=args.save, serve=args.serve)
     if rec.url:
@@ -116,11 +111,7 @@ def _recorder(args, spec, est):
 
 
 def run(args: argparse.Namespace) -> int:
-    if args.routing is not None:
-        raise ValueError(
-            "--routing: renamed --length-model (the strings' length model, continuous or "
-            f"discrete): use --length-model {args.routing}"
-        )
+    check_renamed(args)
     _check(args)
     spec = load_robot(args.robot)
     live = args.source.startswith("udp://")
@@ -185,7 +176,7 @@ def _emit(args, doc: dict) -> None:
 
 
 def _run_live(args, spec, est) -> int:
-    from .live import run_live
+    from tools.hardware.live import run_live
 
     for flag, v in (("--topic", args.topic), ("--tracker-topic", args.tracker_topic)):
         if v is not None:
