@@ -46,14 +46,27 @@ def _command_names() -> set[str]:
     return set(COMMANDS)
 
 
+def _free_udp_port() -> int:
+    import socket
+
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
+        try:
+            s.bind(("127.0.0.1", 5005))
+            return 5005
+        except OSError:
+            s.bind(("127.0.0.1", 0))
+            return s.getsockname()[1]
+
+
 def test_every_readme_command_runs_as_written(tmp_path):
     robot, run, pert = blocks("toml")
     (tmp_path / "my_segment.toml").write_text(robot)
     (tmp_path / "my_run.toml").write_text(run)
     (tmp_path / "pert.toml").write_text(pert)
     background = []
+    port = _free_udp_port()  # the README's 5005, unless taken (tests may run side by side)
     for cmd in commands():
-        argv = shlex.split(cmd, comments=True)
+        argv = [a.replace(":5005", f":{port}") for a in shlex.split(cmd, comments=True)]
         bg = argv[-1] == "&"
         argv = [EXE, *argv[1:-1]] if bg else [EXE, *argv[1:]]
         if bg:
