@@ -16,7 +16,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from models.fileio import atomic_write
+from models.fileio import atomic_write, check_folder
 from tools.design import (
     apply_design,
     build_problem,
@@ -188,6 +188,7 @@ def check_args(args: argparse.Namespace) -> None:
                 if not q.is_dir():
                     raise ValueError(f"--out: {q} is a file; give a folder")
                 break
+        check_folder(out, "--out")  # and its nearest existing folder must take new files
 
 
 def run(args: argparse.Namespace) -> int:

@@ -73,6 +73,9 @@ def check_bag_arguments(args) -> None:
         raise ValueError(f"--bag: writes a bag and estimates nothing; it does not take {ignored}")
     if args.bag.exists():
         raise ValueError(f"--bag: {args.bag} exists; a bag is written to a new folder")
+    from models.fileio import check_folder
+
+    check_folder(args.bag, "--bag")  # creatable, before any configuration is played
 
 
 def run_bag(args, variants, seed_of) -> dict:
