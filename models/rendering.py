@@ -50,25 +50,21 @@ def floor_height(spec: RobotSpec) -> float:
 def add_scene(s: mujoco.MjSpec, spec: RobotSpec) -> mujoco.MjSpec:
     """Add :data:`STYLE`'s sky, floor and lights to an MjSpec of ``spec``'s robot."""
     L = spec.length
-    sky = s.add_texture(
-        name="sky",
-        type=mujoco.mjtTexture.mjTEXTURE_SKYBOX,
-        builtin=mujoco.mjtBuiltin.mjBUILTIN_GRADIENT,
-        rgb1=list(STYLE["sky"][0]),
-        rgb2=list(STYLE["sky"][1]),
-        width=256,
-        height=256,
+    tex, pattern = mujoco.mjtTexture, mujoco.mjtBuiltin
+    textures = (  # name, kind, pattern, STYLE colours, size (px)
+        ("sky", tex.mjTEXTURE_SKYBOX, pattern.mjBUILTIN_GRADIENT, "sky", 256),
+        ("grid", tex.mjTEXTURE_2D, pattern.mjBUILTIN_CHECKER, "floor", 512),
     )
-    del sky
-    s.add_texture(
-        name="grid",
-        type=mujoco.mjtTexture.mjTEXTURE_2D,
-        builtin=mujoco.mjtBuiltin.mjBUILTIN_CHECKER,
-        rgb1=list(STYLE["floor"][0]),
-        rgb2=list(STYLE["floor"][1]),
-        width=512,
-        height=512,
-    )
+    for name, kind, builtin, colours, size in textures:
+        s.add_texture(
+            name=name,
+            type=kind,
+            builtin=builtin,
+            rgb1=list(STYLE[colours][0]),
+            rgb2=list(STYLE[colours][1]),
+            width=size,
+            height=size,
+        )
     mat = s.add_material(name="grid", texrepeat=[STYLE["floor_repeat"]] * 2, reflectance=0.0)
     mat.textures[mujoco.mjtTextureRole.mjTEXROLE_RGB] = "grid"
     h = STYLE["headlight"]
