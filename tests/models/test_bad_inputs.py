@@ -116,14 +116,6 @@ LOADS = [
 ]
 
 
-@pytest.mark.parametrize("kwargs, match", LOADS)
-def test_apply_load(planar, kwargs, match):
-    n = len(planar.loads)
-    with pytest.raises(ValueError, match=match):
-        planar.apply_load(**kwargs)
-    assert len(planar.loads) == n
-
-
 WEIGHTS = [
     (dict(mass=-1.0, disk=3), "mass"),
     (dict(mass=np.nan, disk=3), "mass"),
@@ -134,11 +126,14 @@ WEIGHTS = [
 ]
 
 
-@pytest.mark.parametrize("kwargs, match", WEIGHTS)
-def test_hang_weight(planar, kwargs, match):
+@pytest.mark.parametrize(
+    "method, kwargs, match",
+    [("apply_load", k, m) for k, m in LOADS] + [("hang_weight", k, m) for k, m in WEIGHTS],
+)
+def test_refused_load_adds_nothing(planar, method, kwargs, match):
     n = len(planar.loads)
     with pytest.raises(ValueError, match=match):
-        planar.hang_weight(**kwargs)
+        getattr(planar, method)(**kwargs)
     assert len(planar.loads) == n
 
 
