@@ -32,6 +32,14 @@ def refused(argv: list[str], capsys, *words: str) -> str:
     return err
 
 
+def bad_values(
+    flag: str, values: list[str], *words: str, prefix: tuple[str, ...] | list[str] = ()
+) -> list[tuple[list[str], list[str]]]:
+    """Refusal cases for a table, one a value: ``([*prefix, flag, value], words)``, the words
+    the message must name defaulting to the flag."""
+    return [([*prefix, flag, v], list(words or (flag,))) for v in values]
+
+
 def files_under(p: Path) -> list[Path]:
     return sorted(q for q in p.rglob("*") if q.is_file())
 

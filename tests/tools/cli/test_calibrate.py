@@ -16,7 +16,7 @@ import pytest
 
 from models import RobotSpec, preset
 from tests.tools.calibration.acceptance import ACCEPTANCE
-from tests.tools.cli_helpers import files_under, help_text, refused, run_cli
+from tests.tools.cli_helpers import bad_values, files_under, help_text, refused, run_cli
 from tools.calibration.data import CalibrationData, data_csv, read_data
 from tools.cli import main
 from tools.output import sha256_file
@@ -80,33 +80,27 @@ def test_cli_simulate_writes_the_documented_columns(tmp_path, spec, capsys):
 
 
 # ----------------------------------------------------------------------------- bad arguments
+FIT = ["planar", "{data}", "--out", "{tmp}/x.toml"]  # a fit that runs but for the option added
 CAL_ARGS = [
     ([], ["calibrate: give"]),
     (["planar", "{data}"], ["--out"]),
     (["planar", "{data}", "--out", "{tmp}/x.json"], ["--out", ".toml"]),
     (["nosuch", "{data}", "--out", "{tmp}/x.toml"], ["robot", "nosuch"]),
     (["planar", "{tmp}/missing.csv", "--out", "{tmp}/x.toml"], ["does not exist"]),
-    (["planar", "{data}", "--out", "{tmp}/x.toml", "--params", "nosuch"], ["params", "nosuch"]),
-    (["planar", "{data}", "--out", "{tmp}/x.toml", "--params", ","], ["params"]),
-    (["planar", "{data}", "--out", "{tmp}/x.toml", "--length-model", "x"], ["--length-model"]),
+    ([*FIT, "--params", "nosuch"], ["params", "nosuch"]),
+    ([*FIT, "--params", ","], ["params"]),
+    ([*FIT, "--length-model", "x"], ["--length-model"]),
     (
-        ["planar", "{data}", "--out", "{tmp}/x.toml", "--routing", "continuous"],
+        [*FIT, "--routing", "continuous"],
         ["--routing: renamed --length-model", "--length-model continuous"],
     ),
-    (["planar", "{data}", "--out", "{tmp}/x.toml", "--tracker-sigma", "-1 mm"], ["tracker"]),
-    (["planar", "{data}", "--out", "{tmp}/x.toml", "--tracker-sigma", "0"], ["tracker"]),
-    (["planar", "{data}", "--out", "{tmp}/x.toml", "--tracker-sigma", "abc"], ["tracker"]),
-    (["planar", "{data}", "--out", "{tmp}/x.toml", "--tracker-sigma", "1 deg"], ["tracker"]),
-    (["planar", "{data}", "--out", "{tmp}/x.toml", "--tracker-sigma", "nan mm"], ["tracker"]),
-    (["planar", "{data}", "--out", "{tmp}/x.toml", "--tracker-angle-sigma", "-1 deg"], ["angle"]),
-    (["planar", "{data}", "--out", "{tmp}/x.toml", "--tracker-angle-sigma", "1 mm"], ["angle"]),
-    (["planar", "{data}", "--out", "{tmp}/x.toml", "--channel-sigma", "0 m"], ["channel"]),
-    (["planar", "{data}", "--out", "{tmp}/x.toml", "--channel-sigma", "inf m"], ["channel"]),
-    (["planar", "{data}", "--out", "{tmp}/x.toml", "--channel-sigma", "1 N"], ["channel"]),
-    (["planar", "{data}", "--out", "{tmp}/x.toml", "--params", "string1.anchor"], ["anchor"]),
-    (["planar", "{data}", "--out", "{tmp}/x.toml", "--perturb", "default"], ["--perturb"]),
-    (["planar", "{data}", "--out", "{tmp}/x.toml", "--configs", "5"], ["--configs", "--simulate"]),
-    (["planar", "{data}", "--out", "{tmp}/x.toml", "--seed", "1"], ["--seed", "--simulate"]),
+    *bad_values("--tracker-sigma", ["-1 mm", "0", "abc", "1 deg", "nan mm"], "tracker", prefix=FIT),
+    *bad_values("--tracker-angle-sigma", ["-1 deg", "1 mm"], "angle", prefix=FIT),
+    *bad_values("--channel-sigma", ["0 m", "inf m", "1 N"], "channel", prefix=FIT),
+    ([*FIT, "--params", "string1.anchor"], ["anchor"]),
+    ([*FIT, "--perturb", "default"], ["--perturb"]),
+    ([*FIT, "--configs", "5"], ["--configs", "--simulate"]),
+    ([*FIT, "--seed", "1"], ["--seed", "--simulate"]),
 ]
 
 

@@ -5,18 +5,16 @@ from __future__ import annotations
 import pytest
 
 import envs
-from tests.tools.cli_helpers import files_under, help_text, refused
+from tests.tools.cli_helpers import bad_values, files_under, help_text, refused
 
 # ----------------------------------------------------------------------------- control CLI
 CONTROL_CASES = [
     (["--episodes", "0"], ["--episodes", ">= 1"]),
-    (["--episodes", "-1"], ["--episodes"]),
-    (["--episodes", "x"], ["--episodes"]),
+    *bad_values("--episodes", ["-1", "x"]),
     (["--seed", "-1"], ["--seed", ">= 0"]),
     (["--seed", "1.5"], ["--seed"]),
     (["--disturbance", "-1"], ["disturbance", ">= 0 N"]),
-    (["--disturbance", "nan"], ["disturbance"]),
-    (["--disturbance", "inf"], ["disturbance"]),
+    *bad_values("--disturbance", ["nan", "inf"], "disturbance"),
     (["--noise", "-1"], ["noise", ">= 0"]),
     (["--noise", "abc"], ["--noise"]),
     (["--noise", "1 N"], ["--noise", "length"]),
@@ -25,8 +23,7 @@ CONTROL_CASES = [
     (["--env", "x"], ["--env", "registered"]),
     (["--env", "stringsense/ShapeTrack-v0"], ["--env", "--policy"]),
     (["--policy", "x"], ["--policy"]),
-    (["--save", "{tmp}"], ["--save", ".rrd"]),  # a folder
-    (["--save", "{tmp}/run.txt"], ["--save", ".rrd"]),
+    *bad_values("--save", ["{tmp}", "{tmp}/run.txt"], "--save", ".rrd"),  # a folder, a .txt
     (["--save", "{tmp}/afile/x.rrd"], ["--save", "is not a directory"]),
     (["--save", "{tmp}/dir.rrd"], ["--save", "is a directory"]),
     (["--save", "/proc/x.rrd"], ["--save", "cannot write", "takes no new file"]),

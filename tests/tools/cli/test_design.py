@@ -14,7 +14,7 @@ import pytest
 
 from models import RobotSpec, preset
 from models.spec import BasisSpec
-from tests.tools.cli_helpers import files_under, refused
+from tests.tools.cli_helpers import bad_values, files_under, refused
 from tools.cli import main
 
 
@@ -88,31 +88,38 @@ def test_no_candidates_is_refused(tmp_path, capsys):
 # ----------------------------------------------------------------------------- bad inputs
 SMALL = ["--samples", "4", "--no-progress"]  # bellows, 4 configurations: ~0.3 s a sweep
 
+#: options that only --validate reads, each with a value
+VALIDATE_ONLY = [
+    ("--limit", "3"),
+    ("--validate-configs", "3"),
+    ("--validate-scenario", "bellows-sweep"),
+]
+#: list options whose values may not repeat, each with a value
+REPEATABLE = [
+    ("--target-disk", "3"),
+    ("--anchor-disks", "2"),
+    ("--radii", "0.01"),
+    ("--twist-rates", "1"),
+]
+
 DESIGN_CASES = [
     (["--target-disk", "0"], ["--target-disk", "1..6"]),
     (["--target-disk", "99"], ["--target-disk", "off the segment"]),
-    (["--target-disk", "-1"], ["--target-disk"]),
-    (["--target-disk", "x"], ["--target-disk"]),
+    *bad_values("--target-disk", ["-1", "x"]),
     (["--samples", "0"], ["--samples", ">= 1"]),
-    (["--samples", "-3"], ["--samples"]),
-    (["--samples", "2.5"], ["--samples"]),
+    *bad_values("--samples", ["-3", "2.5"]),
     (["--epsilon", "nan"], ["epsilon", "> 0"]),
-    (["--epsilon", "-1"], ["epsilon"]),
-    (["--epsilon", "inf"], ["epsilon"]),
-    (["--epsilon", "0"], ["epsilon"]),
+    *bad_values("--epsilon", ["-1", "inf", "0"], "epsilon"),
     (["--score", "x"], ["--score", "noise"]),
     (["--top", "0"], ["--top", ">= 1"]),
     (["--top", "-1"], ["--top"]),
     (["--basis", "x"], ["--basis", "paper"]),
-    (["--apply", "-1"], ["--apply", "[0, 624]"]),
-    (["--apply", "99999"], ["--apply", "[0, 624]"]),
+    *bad_values("--apply", ["-1", "99999"], "--apply", "[0, 624]"),
     (["--apply", "1.5"], ["--apply"]),
     (["--anchor-disks", "0"], ["--anchor-disks", "1..5"]),
-    (["--anchor-disks", "99"], ["--anchor-disks"]),
-    (["--anchor-disks", "-1"], ["--anchor-disks"]),
+    *bad_values("--anchor-disks", ["99", "-1"]),
     (["--radii", "-0.01"], ["--radii", "> 0 m"]),
-    (["--radii", "0"], ["--radii"]),
-    (["--radii", "nan"], ["--radii"]),
+    *bad_values("--radii", ["0", "nan"]),
     (["--radii", "inf"], ["radii", "finite"]),
     (["--radii", "10"], ["admissible configurations"]),
     (["--twist-rates", "nan"], ["twist_rate", "finite"]),
@@ -125,9 +132,8 @@ DESIGN_CASES = [
     (["--loads", "nosuch", "--score", "aliasing"], ["--loads", "nosuch"]),
     (["--alias-top", "-1"], ["--alias-top", ">= 0"]),
     (["--seed", "-1"], ["--seed", ">= 0"]),
-    (["--limit", "3"], ["--limit", "--validate"]),  # would be silently ignored
-    (["--validate-configs", "3"], ["--validate-configs", "--validate"]),
-    (["--validate-scenario", "bellows-sweep"], ["--validate-scenario", "--validate"]),
+    # each would be silently ignored without --validate
+    *[([flag, v], [flag, "--validate"]) for flag, v in VALIDATE_ONLY],
     (["--validate", "--limit", "0"], ["--limit", ">= 1"]),
     (["--validate", "--limit", "-1"], ["--limit"]),
     (["--validate", "--validate-configs", "0"], ["--validate-configs", ">= 1"]),
@@ -137,14 +143,10 @@ DESIGN_CASES = [
     (["--workers", "-1"], ["--workers"]),
     (["--workers", "2", "--scheduler", "x:1"], ["--workers", "--scheduler", "not both"]),
     (["--scheduler", "x:1", "--connect-timeout", "-1"], ["--connect-timeout", "> 0"]),
-    (["--scheduler", "x:1", "--connect-timeout", "nan"], ["--connect-timeout"]),
-    (["--scheduler", "x:1", "--connect-timeout", "0"], ["--connect-timeout"]),
+    *bad_values("--connect-timeout", ["nan", "0"], prefix=["--scheduler", "x:1"]),
     (["--scheduler", "tcp://127.0.0.1:9", "--connect-timeout", "0.3"], ["--scheduler", "reach"]),
     (["--nosuch"], ["unrecognized"]),
-    (["--target-disk", "3", "3"], ["--target-disk", "repeat"]),
-    (["--anchor-disks", "2", "2"], ["--anchor-disks", "repeat"]),
-    (["--radii", "0.01", "0.01"], ["--radii", "repeat"]),
-    (["--twist-rates", "1", "1"], ["--twist-rates", "repeat"]),
+    *[([flag, v, v], [flag, "repeat"]) for flag, v in REPEATABLE],
     (["--anchor-disks", "2"], ["singular"]),  # one anchor for every string: all singular
 ]
 
