@@ -18,7 +18,7 @@ from ..lie import hat3
 from ..metrics import angle_error, position_error
 from ..model import SensingModel
 from ..paths import ConstantPitch, String
-from .space import DesignSpace, chunks
+from .space import DesignSpace, score_in_chunks
 
 __all__ = [
     "AliasBank",
@@ -247,14 +247,6 @@ def _fk_model(basis: ModalBasis) -> SensingModel:
     return _FK_CACHE[key]
 
 
-@dataclass
-class _AliasTask:
-    bank: AliasBank
-
-    def __call__(self, line_idx: np.ndarray) -> dict[str, np.ndarray]:
-        return score_aliasing_chunk(self.bank, line_idx)
-
-
 def score_aliasing(
     space: DesignSpace,
     bank: AliasBank,
@@ -263,10 +255,4 @@ def score_aliasing(
     map_fn: Callable[[Callable, list], list] | None = None,
 ) -> dict[str, np.ndarray]:
     """The aliasing score of ``designs`` (default all), chunked like :func:`score_noise`."""
-    d = np.arange(space.n_designs) if designs is None else np.asarray(designs)
-    if d.size == 0:
-        raise ValueError("designs: no candidate designs to score")
-    parts = [space.line_index(d[c]) for c in chunks(d.size, chunk_size)]
-    task = _AliasTask(bank)
-    res = [task(p) for p in parts] if map_fn is None else map_fn(task, parts)
-    return {k: np.concatenate([r[k] for r in res]) for k in res[0]}
+    return score_in_chunks(space, designs, chunk_size, score_aliasing_chunk, bank, map_fn)

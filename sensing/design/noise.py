@@ -23,7 +23,7 @@ from ..conditioning import (
     task_jacobian,
 )
 from ..estimation import jacobian_rank
-from .space import DesignSpace, chunks
+from .space import DesignSpace, score_in_chunks
 
 __all__ = [
     "NoiseBank",
@@ -167,13 +167,7 @@ def score_noise(
     """
     epsilon = check_epsilon(epsilon)
     bank = noise_bank(space, configs, s, char_length)
-    d = np.arange(space.n_designs) if designs is None else np.asarray(designs)
-    if d.size == 0:
-        raise ValueError("designs: no candidate designs to score")
-    parts = [space.line_index(d[c]) for c in chunks(d.size, chunk_size)]
-    task = _NoiseTask(bank)
-    res = [task(p) for p in parts] if map_fn is None else map_fn(task, parts)
-    cat = {k: np.concatenate([r[k] for r in res]) for k in res[0]}
+    cat = score_in_chunks(space, designs, chunk_size, score_noise_chunk, bank, map_fn)
     return NoiseScores(
         np.atleast_1d(np.asarray(s, dtype=float)),
         epsilon,
@@ -182,16 +176,6 @@ def score_noise(
         cat["aleph_g_Jlxi"],
         int(np.atleast_2d(configs).shape[0]),
     )
-
-
-@dataclass
-class _NoiseTask:
-    """A picklable callable for map_fn: scores one chunk of line indices."""
-
-    bank: NoiseBank
-
-    def __call__(self, line_idx: np.ndarray) -> dict[str, np.ndarray]:
-        return score_noise_chunk(self.bank, line_idx)
 
 
 def score_noise_loop(

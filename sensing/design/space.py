@@ -11,8 +11,9 @@ from __future__ import annotations
 
 import itertools
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -271,3 +272,34 @@ def chunks(n: int, size: int) -> list[np.ndarray]:
     if n < 0:
         raise ValueError(f"n: the number of designs must be >= 0, got {n}")
     return [np.arange(a, min(a + size, n)) for a in range(0, n, size)]
+
+
+@dataclass
+class _ChunkTask:
+    """A picklable callable for map_fn: scores one chunk of line indices against a bank."""
+
+    score_chunk: Callable[[Any, np.ndarray], dict[str, np.ndarray]]
+    bank: Any
+
+    def __call__(self, line_idx: np.ndarray) -> dict[str, np.ndarray]:
+        return self.score_chunk(self.bank, line_idx)
+
+
+def score_in_chunks(
+    space: DesignSpace,
+    designs: np.ndarray | None,
+    chunk_size: int,
+    score_chunk: Callable[[Any, np.ndarray], dict[str, np.ndarray]],
+    bank: Any,
+    map_fn: Callable[[Callable, list], list] | None = None,
+) -> dict[str, np.ndarray]:
+    """``score_chunk(bank, line_idx)`` over ``designs`` (default all) in chunks of
+    ``chunk_size``, mapped by map_fn(fn, items) -> results (default serial); the chunks'
+    results concatenated, key by key, in design order."""
+    d = np.arange(space.n_designs) if designs is None else np.asarray(designs)
+    if d.size == 0:
+        raise ValueError("designs: no candidate designs to score")
+    parts = [space.line_index(d[c]) for c in chunks(d.size, chunk_size)]
+    task = _ChunkTask(score_chunk, bank)
+    res = [task(p) for p in parts] if map_fn is None else map_fn(task, parts)
+    return {k: np.concatenate([r[k] for r in res]) for k in res[0]}
