@@ -44,7 +44,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 def _samples(args) -> tuple[list[str], np.ndarray, np.ndarray]:
     """(channel names, times (N,) s, readings (N, n) m) of the SOURCE."""
-    from tools.hardware.simulate import play, random_steps
+    from tools.hardware.simulate import play_args, random_steps
 
     src = args.source
     if src == "random" or (not is_bag(src) and not src.lower().endswith(".csv")):
@@ -66,14 +66,8 @@ def _samples(args) -> tuple[list[str], np.ndarray, np.ndarray]:
             if args.limit < 1:
                 raise ValueError(f"--limit: must be >= 1, got {args.limit}")
             steps = steps[: args.limit]
-        pb = play(
-            spec,
-            steps,
-            hold=args.hold,
-            encoder_rate=args.rate,
-            seed=args.seed,
-            noise=not args.no_noise,
-            progress=not args.json,
+        pb = play_args(
+            spec, steps, args, encoder_rate=args.rate, seed=args.seed, progress=not args.json
         )
         return pb.names, pb.t, pb.Y
     if args.robot is None:

@@ -78,7 +78,7 @@ def check_bag_arguments(args) -> None:
 def run_bag(args, variants, seed_of) -> dict:
     """Play every variant and write its bag; returns the document the command prints."""
     from .bag import write_bag
-    from .simulate import play
+    from .simulate import play_args
 
     docs = []
     for stem, sc, routing in variants:
@@ -91,16 +91,15 @@ def run_bag(args, variants, seed_of) -> dict:
             )
         steps = list(sc.steps)[: args.limit] if args.limit else list(sc.steps)
         seed = seed_of(sc, args)
-        pb = play(
+        pb = play_args(
             spec,
             steps,
-            hold=args.hold,
+            args,
             encoder_rate=args.encoder_rate,
             tracker_rate=args.tracker_rate,
             tracker_sigma=args.tracker_sigma,
             tracker_angle_sigma=args.tracker_angle_sigma,
             seed=0 if seed is None else seed,
-            noise=not args.no_noise,
             progress=not args.quiet and not args.json,
         )
         path = args.bag if len(variants) == 1 else args.bag / stem

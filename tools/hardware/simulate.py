@@ -174,6 +174,12 @@ def play(
     )
 
 
+def play_args(spec: RobotSpec, steps: Sequence[Step], args, **options) -> Playback:
+    """:func:`play` for a command that simulates: its parsed ``--hold`` and ``--no-noise``
+    (``args.hold``, ``args.no_noise``), and every other keyword of play as given."""
+    return play(spec, steps, hold=args.hold, noise=not args.no_noise, **options)
+
+
 def redundant_spec(spec: RobotSpec, like: str = "string1", name: str = "string5") -> RobotSpec:
     """``spec`` with one more string: ``like``'s routing turned by 180 deg (helical phase + pi,
     or the constant pitch mirrored), so the estimator has a redundant channel and every
