@@ -45,6 +45,15 @@ NITINOL = dict(youngs_modulus=75e9, poisson=0.33, density=6450.0)
 DEG = math.pi / 180
 
 
+def _numbered_lines(role: str, paths, anchors, **fields) -> list[LineSpec]:
+    """Lines ``{role}1``, ``{role}2``, ...: one per path and anchor disk (in step), all of
+    ``role`` and with the other LineSpec ``fields`` given."""
+    return [
+        LineSpec(name=f"{role}{i + 1}", path=path, anchor_disk=d, role=role, **fields)
+        for i, (path, d) in enumerate(zip(paths, anchors, strict=True))
+    ]
+
+
 def planar(anchors=(2, 7, 10), radii=(0.06, -0.06, 0.075)) -> RobotSpec:
     """Section IV: L = 0.3 m, 4 mm Nitinol rod, bending in the x-z plane only.
 
@@ -106,17 +115,8 @@ def bellows(routing: str = "end disk") -> RobotSpec:
     n = 6
     Ls = L / n
     k_bend = 63.0 / 1950.0 / DEG  # N m/rad per bellow
-    lines = [
-        LineSpec(
-            name=f"string{i + 1}",
-            path=PathSpec.polar(BELLOWS_STRING_RADIUS, a * DEG),
-            anchor_disk=d,
-            role="string",
-            mount="end",
-            preload=3.3,
-        )
-        for i, (a, d) in enumerate(zip(STRING_ANGLES, BELLOWS_ROUTINGS[routing], strict=True))
-    ]
+    paths = [PathSpec.polar(BELLOWS_STRING_RADIUS, a * DEG) for a in STRING_ANGLES]
+    lines = _numbered_lines("string", paths, BELLOWS_ROUTINGS[routing], mount="end", preload=3.3)
     cols = BELLOWS_TENDON_ANGLES
     lines += [
         LineSpec(
@@ -193,26 +193,10 @@ def soft_helical(routing: str = "end disk", n_skip: float = 1.0) -> RobotSpec:
     R = HELICAL_ROUTING_RADIUS
     w = helical_twist_rate(n_skip)
     disks = tuple(L * k / n for k in range(1, n + 1))
-    lines = [
-        LineSpec(
-            name=f"tendon{i + 1}",
-            path=PathSpec.polar(R, a * DEG),
-            anchor_disk=d,
-            role="tendon",
-            preload=25.0,
-        )
-        for i, (a, d) in enumerate(zip(HELICAL_TENDON_ANGLES, HELICAL_TENDON_ANCHORS, strict=True))
-    ]
-    lines += [
-        LineSpec(
-            name=f"string{i + 1}",
-            path=PathSpec("helical", radius=R, twist_rate=w, phase=a * DEG),
-            anchor_disk=d,
-            role="string",
-            preload=3.3,
-        )
-        for i, (a, d) in enumerate(zip(STRING_ANGLES, HELICAL_ROUTINGS[routing], strict=True))
-    ]
+    tendons = [PathSpec.polar(R, a * DEG) for a in HELICAL_TENDON_ANGLES]
+    lines = _numbered_lines("tendon", tendons, HELICAL_TENDON_ANCHORS, preload=25.0)
+    strings = [PathSpec("helical", radius=R, twist_rate=w, phase=a * DEG) for a in STRING_ANGLES]
+    lines += _numbered_lines("string", strings, HELICAL_ROUTINGS[routing], preload=3.3)
     return RobotSpec(
         name="soft_helical",
         description=f"Section VI soft segment with helical strings, {routing} routing",
