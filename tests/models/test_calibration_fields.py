@@ -11,9 +11,10 @@ import pytest
 
 from models.presets import preset
 from models.robot import VirtualRobot
-from models.spec import CalibrationSpec, FittedParameter, RobotSpec
+from models.spec import FittedParameter, RobotSpec
 from sensing import SensingModel
 from sensing.geometry import GeometryLayout
+from tests.models.provenance import provenance
 
 
 def calibrated(name: str, bias: float = 2e-4, scale: float = 3e-3) -> RobotSpec:
@@ -34,15 +35,8 @@ def calibrated(name: str, bias: float = 2e-4, scale: float = 3e-3) -> RobotSpec:
     return spec.replace(lines=lines, actuation=dataclasses.replace(act, capstans=caps))
 
 
-PROVENANCE = CalibrationSpec(
-    data="cal.bag",
-    data_sha256="ab" * 32,
-    configs=20,
-    length_model="discrete",
-    chi2_reduced=1.1,
-    date="2026-12-18",
-    code_version="0.1.0",
-    parameters=(FittedParameter("string1.bias", "m", 1e-4, 3e-6),),
+PROVENANCE = provenance(
+    "ab" * 32, 1.1, "2026-12-18", FittedParameter("string1.bias", "m", 1e-4, 3e-6)
 )
 
 

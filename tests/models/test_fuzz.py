@@ -19,20 +19,17 @@ import tomli_w
 import models.spec as spec_mod
 from models.presets import preset
 from models.spec import RobotSpec
+from tests.models.provenance import provenance
 
 NAN, INF = math.nan, math.inf
 PRESETS = {"soft_helical": preset("soft_helical"), "bellows": preset("bellows")}
 # a calibrated robot file hosts the calibration provenance (issue 18)
 PRESETS["calibrated"] = PRESETS["soft_helical"].replace(
-    calibration=spec_mod.CalibrationSpec(
-        data="cal.bag",
-        data_sha256="0" * 64,
-        configs=20,
-        length_model="discrete",
-        chi2_reduced=1.02,
-        date="2026-12-18T09:00:00Z",
-        code_version="0.1.0",
-        parameters=(spec_mod.FittedParameter("string1.radius", "m", 3e-4, 2e-5),),
+    calibration=provenance(
+        "0" * 64,
+        1.02,
+        "2026-12-18T09:00:00Z",
+        spec_mod.FittedParameter("string1.radius", "m", 3e-4, 2e-5),
     )
 )
 
