@@ -10,6 +10,7 @@ import sys
 from pathlib import Path
 
 from models.fileio import check_folder, check_target
+from tools.cli.options import add_json
 from tools.output import emit
 from tools.rl.baselines import RUNS, require_extra, train
 from tools.rl.report import write_report
@@ -34,7 +35,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         help="write the table and figure into this markdown file (its baselines markers) "
         "and the figure beside it, e.g. docs/envs.md",
     )
-    p.add_argument("--json", action="store_true", help="print one JSON document instead")
+    add_json(p)
 
 
 def _names(text: str) -> list[str]:

@@ -7,6 +7,7 @@ from __future__ import annotations
 import argparse
 
 from tools.bench import SUITES, report, run_suite
+from tools.cli.options import add_json
 from tools.output import emit
 
 
@@ -15,7 +16,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--repeats", type=int, default=7, help="timed repeats; the median is reported")
     p.add_argument("--quick", action="store_true", help="smaller problem sizes (for tests)")
     p.add_argument("--no-fail", action="store_true", help="exit 0 even when a goal is missed")
-    p.add_argument("--json", action="store_true", help="print one JSON document instead")
+    add_json(p)
 
 
 def run(args: argparse.Namespace) -> int:

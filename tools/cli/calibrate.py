@@ -32,7 +32,7 @@ from tools.calibration.report import (
     write_calibration,
 )
 from tools.calibration.simulate import CannotSimulate, simulate
-from tools.cli.options import add_length_model, check_renamed
+from tools.cli.options import add_json, add_length_model, check_renamed
 from tools.output import emit, format_table
 
 
@@ -88,7 +88,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         action="store_true",
         help="bag: one configuration per tracker pose (default: average each held one)",
     )
-    p.add_argument("--json", action="store_true", help="print one JSON document instead")
+    add_json(p)
 
 
 def _read_any(args, names: list[str]):

@@ -13,6 +13,8 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from tools.cli.options import add_json
+
 from . import scenario as scenario_cmd
 
 DEFAULT_EVERY = 8  # --quick
@@ -26,7 +28,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--out", type=Path, default=Path("out") / "demo", help="run folder")
     p.add_argument("--no-save", action="store_true", help="no rerun recordings")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
-    p.add_argument("--json", action="store_true", help="print one JSON document instead")
+    add_json(p)
 
 
 def scenario_args(args: argparse.Namespace) -> argparse.Namespace:

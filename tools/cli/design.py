@@ -17,6 +17,7 @@ import argparse
 from pathlib import Path
 
 from models.fileio import atomic_write
+from tools.cli.options import add_json
 from tools.design import (
     apply_design,
     build_problem,
@@ -140,7 +141,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         "--connect-timeout", type=float, default=10.0, help="seconds to reach --scheduler"
     )
     p.add_argument("--no-progress", action="store_true", help="no progress bars")
-    p.add_argument("--json", action="store_true", help="print one JSON document instead")
+    add_json(p)
 
 
 def check_args(args: argparse.Namespace) -> None:

@@ -24,7 +24,7 @@ import numpy as np
 from models.fileio import check_target
 from models.presets import resolve_robot
 from models.spec import RobotSpec
-from tools.cli.options import add_length_model, check_renamed
+from tools.cli.options import add_json, add_length_model, check_renamed
 from tools.hardware.output import check_out, columns, summary, summary_text, write_table
 from tools.hardware.pipeline import SampleEstimator, estimate_recording
 from tools.hardware.sources import DEFAULT_TOLERANCE, read_source
@@ -77,7 +77,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         default=None,
         help="live: stop after this many s without a datagram (after the first)",
     )
-    p.add_argument("--json", action="store_true", help="print one JSON document instead")
+    add_json(p)
 
 
 def _check(args) -> None:

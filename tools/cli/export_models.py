@@ -10,6 +10,7 @@ from models.export import MODELS_DIR, export, export_robot, stale, stale_robot
 from models.fileio import check_folder
 from models.presets import PRESETS
 from models.spec import RobotSpec
+from tools.cli.options import add_json
 from tools.output import emit
 
 
@@ -31,7 +32,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         "README.md}",
     )
     p.add_argument("--check", action="store_true", help="only report stale files; exit 1 if any")
-    p.add_argument("--json", action="store_true", help="print one JSON document instead")
+    add_json(p)
 
 
 def _writing(write):

@@ -1,11 +1,16 @@
 """Options more than one command takes, defined once: the strings' length model (with the old
-``--routing`` flag refused by a message that names the new one)."""
+``--routing`` flag refused by a message that names the new one) and ``--json``."""
 
 from __future__ import annotations
 
 import argparse
 
 LENGTH_MODELS = ("continuous", "discrete")
+
+
+def add_json(p: argparse.ArgumentParser) -> None:
+    """``--json``: print one JSON document instead of the tables."""
+    p.add_argument("--json", action="store_true", help="print one JSON document instead")
 
 
 def add_length_model(p: argparse.ArgumentParser, default: str) -> None:

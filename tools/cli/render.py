@@ -13,6 +13,7 @@ from pathlib import Path
 
 from models.fileio import check_target
 from models.presets import PRESETS, resolve_robot
+from tools.cli.options import add_json
 from tools.output import emit
 
 
@@ -24,7 +25,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--azimuth", type=float, default=120.0, help="camera azimuth, deg")
     p.add_argument("--elevation", type=float, default=-20.0, help="camera elevation, deg")
     p.add_argument("--no-settle", action="store_true", help="draw the initial straight shape")
-    p.add_argument("--json", action="store_true", help="print one JSON document instead")
+    add_json(p)
 
 
 def run(args: argparse.Namespace) -> int:

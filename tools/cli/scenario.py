@@ -21,6 +21,7 @@ from pathlib import Path
 from models.fileio import check_folder, check_target
 from models.presets import PRESETS, preset
 from models.units import format_quantity, quantity_type
+from tools.cli.options import add_json
 from tools.hardware.scenario_bag import add_bag_arguments, bag_text, check_bag_arguments, run_bag
 from tools.output import RunDir, code_version, emit, format_table, machine, sha256_file, sha256_text
 from tools.scenarios import SCENARIOS, get_scenario
@@ -73,7 +74,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     )
     p.add_argument("--plot", action="store_true", help="also write error histograms (PNG)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
-    p.add_argument("--json", action="store_true", help="print one JSON document instead")
+    add_json(p)
     p.add_argument(
         "--mismatch",
         default=None,

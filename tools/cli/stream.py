@@ -17,6 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from tools.cli.estimate import load_robot
+from tools.cli.options import add_json
 from tools.hardware.sender import Faults, send
 from tools.hardware.sources import is_bag, read_source
 from tools.hardware.udp import parse_udp
@@ -39,7 +40,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     )
     p.add_argument("--seed", type=int, default=0, help="fault and noise seed (0)")
     p.add_argument("--no-noise", action="store_true", help="exact readings (no encoder noise)")
-    p.add_argument("--json", action="store_true", help="print one JSON document instead")
+    add_json(p)
 
 
 def _samples(args) -> tuple[list[str], np.ndarray, np.ndarray]:
