@@ -17,6 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from tools.cli.estimate import load_robot
+from tools.cli.options import add_json
 from tools.hardware.sender import Faults, send
 from tools.hardware.sources import is_bag, read_source
 from tools.hardware.udp import parse_udp
@@ -39,12 +40,12 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     )
     p.add_argument("--seed", type=int, default=0, help="fault and noise seed (0)")
     p.add_argument("--no-noise", action="store_true", help="exact readings (no encoder noise)")
-    p.add_argument("--json", action="store_true", help="print one JSON document instead")
+    add_json(p)
 
 
 def _samples(args) -> tuple[list[str], np.ndarray, np.ndarray]:
     """(channel names, times (N,) s, readings (N, n) m) of the SOURCE."""
-    from tools.hardware.simulate import play, random_steps
+    from tools.hardware.simulate import play_args, random_steps
 
     src = args.source
     if src == "random" or (not is_bag(src) and not src.lower().endswith(".csv")):
@@ -66,14 +67,8 @@ def _samples(args) -> tuple[list[str], np.ndarray, np.ndarray]:
             if args.limit < 1:
                 raise ValueError(f"--limit: must be >= 1, got {args.limit}")
             steps = steps[: args.limit]
-        pb = play(
-            spec,
-            steps,
-            hold=args.hold,
-            encoder_rate=args.rate,
-            seed=args.seed,
-            noise=not args.no_noise,
-            progress=not args.json,
+        pb = play_args(
+            spec, steps, args, encoder_rate=args.rate, seed=args.seed, progress=not args.json
         )
         return pb.names, pb.t, pb.Y
     if args.robot is None:
