@@ -70,8 +70,17 @@ class Terminated(BaseException):
     (temporary run folders and recordings are removed) before the process exits."""
 
 
+_SIGNALLED: list[int] = []  # the signals this process was sent (an interrupt may surface late)
+
+
 def _on_sigterm(signum, frame):
+    _SIGNALLED.append(signum)
     raise Terminated()
+
+
+def _on_sigint(signum, frame):
+    _SIGNALLED.append(signum)
+    raise KeyboardInterrupt
 
 
 def _version() -> str:
@@ -160,9 +169,10 @@ def main(argv: list[str] | None = None) -> int:
     """Run one subcommand: its exit code; 2 for a bad input or a failed run (the message
     names the argument), 130 after Ctrl-C and 143 after SIGTERM (one line saying so; partial
     outputs removed, previous results kept), also while the command's modules load."""
-    old = None
+    old = old_int = None
     if threading.current_thread() is threading.main_thread():
         old = signal.signal(signal.SIGTERM, _on_sigterm)
+        old_int = signal.signal(signal.SIGINT, _on_sigint)
     words = sys.argv[1:] if argv is None else list(argv)
     first = next((w for w in words if not w.startswith("-")), None)
     name = f"stringsense {first}" if first in COMMANDS else "stringsense"
@@ -183,12 +193,21 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print(f"{name}: interrupted (Ctrl-C); {kept()}", file=sys.stderr)
         return 128 + signal.SIGINT
+    except ImportError:
+        # Ctrl-C while a compiled module initialises (mujoco's) surfaces as ImportError
+        # ("initialization failed"): it is still the interrupt the user sent
+        if signal.SIGINT not in _SIGNALLED:
+            raise
+        print(f"{name}: interrupted (Ctrl-C); {kept()}", file=sys.stderr)
+        return 128 + signal.SIGINT
     except Terminated:
         print(f"{name}: terminated (SIGTERM); {kept()}", file=sys.stderr)
         return 128 + signal.SIGTERM
     finally:
         if old is not None:
             signal.signal(signal.SIGTERM, old)
+        if old_int is not None:
+            signal.signal(signal.SIGINT, old_int)
 
 
 if __name__ == "__main__":  # pragma: no cover
