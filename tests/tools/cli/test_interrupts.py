@@ -78,9 +78,9 @@ CASES = [
     ),
     (
         "calibrate --simulate",
-        ["calibrate", "--simulate", "soft_helical", "--configs", "400", "--out", "out/x.csv"],
+        ["calibrate", "--simulate", "soft_helical", "--configs", "5000", "--out", "out/x.csv"],
         None,
-        5.0,
+        3.0,
         signal.SIGINT,
     ),
 ]
