@@ -144,6 +144,11 @@ def plot_curves(results: dict[str, list[dict]], path: Path) -> Path:
     a1.set(xlabel="env steps", ylabel="success within 2 mm (%)", ylim=(-3, 103))
     a2.axhline(2.0, color="0.5", ls=":", lw=1)
     a2.set(xlabel="env steps", ylabel="median final tip error (mm)", yscale="log")
+    from matplotlib.ticker import FuncFormatter, LogLocator
+
+    a2.yaxis.set_major_locator(LogLocator(subs=(1.0, 2.0, 5.0)))
+    a2.yaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
+    a2.yaxis.set_minor_formatter(FuncFormatter(lambda v, _: ""))
     for a in (a1, a2):
         a.grid(alpha=0.3)
     a1.legend(fontsize=8, loc="upper left")
