@@ -14,7 +14,7 @@ from models.presets import resolve_robot
 from models.units import format_quantity
 
 from .physics import DYNAMICS, MODELS, RobotPhysics, make_robot, model_choice
-from .tasks import OBSERVATIONS, RobotTask, ShapeTrack, TipReach
+from .tasks import ACTIONS, OBSERVATIONS, RobotTask, ShapeTrack, TipReach
 
 TASKS: dict[str, type[RobotTask]] = {"TipReach": TipReach, "ShapeTrack": ShapeTrack}
 
@@ -42,6 +42,8 @@ class EnvOptions:
     dynamics: str = "dynamic"
     model: str = "reduced"
     info_estimate: bool | None = None
+    action: str = "absolute"
+    delta_step: float = 0.1
 
     def check(self, spec: RobotSpec) -> int:
         """Validate; return the MuJoCo steps per control step."""
@@ -49,6 +51,8 @@ class EnvOptions:
             raise ValueError(
                 f"observation: must be one of {list(OBSERVATIONS)}, got {self.observation!r}"
             )
+        if self.action not in ACTIONS:
+            raise ValueError(f"action: must be one of {list(ACTIONS)}, got {self.action!r}")
         if self.dynamics not in DYNAMICS:
             raise ValueError(f"dynamics: must be one of {list(DYNAMICS)}, got {self.dynamics!r}")
         if self.model not in MODELS:
@@ -121,6 +125,8 @@ def build(task: str, seed: int | None = None, **options) -> tuple[RobotPhysics, 
         disturbance=float(opt.disturbance),
         seed=seed,
         info_estimate=opt.info_estimate,
+        action=opt.action,
+        delta_step=opt.delta_step,
     )
     return physics, t, n_sub
 

@@ -138,7 +138,10 @@ class TipReachEnv(StringSenseEnv):
     Normalised actuator commands, ``Box(-1, 1, (k,), float32)``.  Tension mode: tension_i =
     (a_i + 1) / 2 * max_tension (N, 400 N for soft_helical); capstan mode (bellows): angle_i =
     a_i * max_angle_i (rad).  Actions outside [-1, 1] are clipped and counted
-    (``info["clipped_steps"]``); NaN or inf raise ``ValueError``.  For soft_helical:
+    (``info["clipped_steps"]``); NaN or inf raise ``ValueError``.  With ``action="delta"``
+    the action is a rate: the normalised command moves by ``delta_step * a`` per control step
+    (0.1: the full range in 20 steps, 0.4 s at 50 Hz) and saturates at [-1, 1]; a zero action
+    holds it.  For soft_helical:
 
     | Num | Name | Unit | Min | Max |
     |-----|------|------|-----|-----|
@@ -151,7 +154,8 @@ class TipReachEnv(StringSenseEnv):
 
     A flat ``Box`` of float64, the blocks below in order (soft_helical; other presets change
     the block sizes).  Positions are in the segment's base frame T(0), metres.  ``command`` is
-    the last (clipped) action.
+    the normalised command applied last (the clipped action, or the integrated one with
+    ``action="delta"``).
 
     ### observation="sensors"
 
@@ -212,7 +216,8 @@ class TipReachEnv(StringSenseEnv):
 
     ``gymnasium.make("stringsense/TipReach-v0", preset="soft_helical", observation="sensors",
     control_hz=50, noise=None, disturbance=2.0, dynamics="dynamic", model="reduced",
-    info_estimate=None, render_mode=None, width=320, height=320)``
+    info_estimate=None, action="absolute", delta_step=0.1, render_mode=None, width=320,
+    height=320)``
 
     | Parameter | Default | Meaning |
     |-----------|---------|---------|
@@ -224,6 +229,8 @@ class TipReachEnv(StringSenseEnv):
     | dynamics | "dynamic" | "dynamic" (MuJoCo steps) or "quasistatic" (each action settles) |
     | model | "reduced" | "reduced" (2 elements/subsegment, 5 ms, implicitfast) or "full" |
     | info_estimate | None | run the estimator for info even with sensors/privileged obs |
+    | action | "absolute" | "absolute" (a is the command) or "delta" (a moves the command) |
+    | delta_step | 0.1 | "delta": the largest command change per step (normalised units) |
     """
 
     task_name = "TipReach"

@@ -25,6 +25,7 @@ from models import RobotSpec, SettleError
 from .physics import RobotPhysics, check_finite_action
 
 OBSERVATIONS = ("sensors", "estimate", "privileged")
+ACTIONS = ("absolute", "delta")
 
 
 @dataclass(frozen=True)
@@ -88,7 +89,10 @@ class RobotTask(control.Task):
     last action); the task appends its target.  disturbance: the largest random tip force
     (N); the moment is up to disturbance * char_length (N m); both constant per episode.
     info_estimate: run the estimator every step for ``info`` even when the observation does
-    not need it (default: only when it does).
+    not need it (default: only when it does).  action: "absolute" (the action is the
+    normalised command) or "delta" (the action moves the last command by up to
+    ``delta_step`` per control step, in normalised units: an integrator, so a policy that
+    outputs 0 holds its command and a constant tip load is rejected without an offset).
     """
 
     success_radius = 0.002  # m
@@ -101,7 +105,21 @@ class RobotTask(control.Task):
         disturbance: float = 0.0,
         seed: int | None = None,
         info_estimate: bool | None = None,
+        action: str = "absolute",
+        delta_step: float = 0.1,
     ):
+        if action not in ACTIONS:
+            raise ValueError(f"action: must be one of {list(ACTIONS)}, got {action!r}")
+        if not (
+            isinstance(delta_step, int | float)
+            and not isinstance(delta_step, bool)
+            and math.isfinite(delta_step)
+            and 0 < delta_step <= 2
+        ):
+            raise ValueError(
+                f"delta_step: must be a number in (0, 2] (normalised command per step), "
+                f"got {delta_step!r}"
+            )
         if observation not in OBSERVATIONS:
             raise ValueError(
                 f"observation: must be one of {list(OBSERVATIONS)}, got {observation!r}"
@@ -113,6 +131,8 @@ class RobotTask(control.Task):
         super().__init__()
         self.spec = spec
         self.observation_mode = observation
+        self.action_mode = action
+        self.delta_step = float(delta_step)
         self.disturbance = float(disturbance)
         self.rng = np.random.default_rng(seed)
         self.actions = ActionMap(spec, tendon_names)
@@ -210,6 +230,9 @@ class RobotTask(control.Task):
         clipped = np.clip(a, -1.0, 1.0)
         self.clipped_this_step = bool(np.any(clipped != a))
         self.clipped_steps += self.clipped_this_step
+        if self.action_mode == "delta":
+            # the command integrates the action; it saturates at the box (not a clip count)
+            clipped = np.clip(self.last_action + self.delta_step * clipped, -1.0, 1.0)
         self.last_action = clipped
         self.actions.apply(physics, clipped)
 

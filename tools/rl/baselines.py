@@ -48,6 +48,9 @@ class Run:
     steps: int
     vecnormalize: bool = True
     relative: bool = False  # append the target minus the observed tip, mm (RelativeTarget)
+    action: str = "absolute"  # the env's action option: "absolute" or "delta" (a rate)
+    #: SB3 keyword overrides, as pairs (frozen): e.g. (("target_entropy", -12.0),)
+    algo_kwargs: tuple = ()
 
 
 TIPREACH, GOAL, SHAPE = (
@@ -72,6 +75,20 @@ RUNS: dict[str, Run] = {
     "ppo-sensors": Run("PPO", TIPREACH, "sensors", 50_000),
     "ppo-estimate": Run("PPO", TIPREACH, "estimate", 50_000),
     "sac-privileged-raw": Run("SAC", TIPREACH, "privileged", 10_000, vecnormalize=False),
+    "sac-privileged-delta": Run("SAC", TIPREACH, "privileged", 100_000, action="delta"),
+    "sac-privileged-delta-rel": Run(
+        "SAC", TIPREACH, "privileged", 100_000, relative=True, action="delta"
+    ),
+    # a lower entropy target than SB3's -dim(A) = -4: the policy's exploration noise in
+    # training (~20 N of tension, several mm at the tip) is what the 2 mm radius must beat
+    "sac-privileged-rel-lowent": Run(
+        "SAC",
+        TIPREACH,
+        "privileged",
+        100_000,
+        relative=True,
+        algo_kwargs=(("target_entropy", -12.0),),
+    ),
 }
 
 BEGIN, END = "<!-- baselines:begin -->", "<!-- baselines:end -->"
@@ -122,7 +139,7 @@ def make_env(run: Run, **options):
 
     import envs  # noqa: F401  (registers the ids)
 
-    env = gym.make(run.env_id, observation=run.observation, **options)
+    env = gym.make(run.env_id, observation=run.observation, action=run.action, **options)
     return relative_target(env) if run.relative else env
 
 
@@ -219,6 +236,7 @@ def train(
         venv = VecNormalize(venv, norm_obs=True, norm_reward=False, clip_obs=10.0)
     dict_obs = run.env_id == GOAL
     policy = "MultiInputPolicy" if dict_obs else "MlpPolicy"
+    algo_kwargs = {**dict(run.algo_kwargs), **algo_kwargs}
     if run.algo == "PPO":
         model = PPO(policy, venv, seed=seed, verbose=0, device="cpu", **algo_kwargs)
     else:
