@@ -145,6 +145,40 @@ def _coefficients(theta2: np.ndarray, names: str = "ABCDE") -> tuple[np.ndarray,
     return tuple(out)
 
 
+#: the series of all five coefficients to this many terms where every angle is below 1 rad
+#: (truncation below t^24 / 25!, under 1e-25 relative)
+_STACK_TERMS = 12
+_STACK_SERIES = np.array(
+    [[_SERIES[name](k) for name in "ABCDE"] for k in range(_STACK_TERMS)]
+)  # (terms, 5)
+_STACK_POWERS = np.arange(_STACK_TERMS)
+
+
+def coefficients_stack(theta2: np.ndarray) -> np.ndarray:
+    """A, B, C, D, E of :func:`_coefficients` for angles squared theta2 (K,) -> (5, K).
+
+    Where every angle is below 1 rad (a Magnus step's rotation, usually) all five are the
+    one power series, three numpy calls for the lot instead of about forty: the single-sample
+    kinematics are bound by the number of calls, not by arithmetic.  Otherwise the closed
+    forms of :func:`_coefficients`."""
+    theta2 = np.asarray(theta2, dtype=float)
+    if theta2.size and theta2.max() < 1.0:
+        return (np.power.outer(-theta2, _STACK_POWERS) @ _STACK_SERIES).T
+    return np.array(_coefficients(theta2, "ABCDE"))
+
+
+_HAT_AT = np.array([1, 2, 3, 5, 6, 7])  # flat indices of a 3 x 3 skew matrix's entries
+_HAT_FROM = np.array([2, 1, 2, 0, 1, 0])
+_HAT_SIGN = np.array([-1.0, 1.0, 1.0, -1.0, -1.0, 1.0])
+
+
+def hat3_rows(w: np.ndarray) -> np.ndarray:
+    """:func:`hat3` for a stack (K, 3) -> (K, 3, 3) in two numpy calls (fancy indexing)."""
+    out = np.zeros((w.shape[0], 9))
+    out[:, _HAT_AT] = w[:, _HAT_FROM] * _HAT_SIGN
+    return out.reshape(-1, 3, 3)
+
+
 def exp_so3(w: np.ndarray) -> np.ndarray:
     """Rodrigues: ``(..., 3) -> (..., 3, 3)``."""
     w = np.asarray(w, dtype=float)

@@ -14,6 +14,11 @@ The base-frame position Jacobian dp_n/dc = R_n J_v
 component, sum_{j<n} R_j b_v,j + (p_j - p_n) x R_j b_w,j with b = dexp(Psi_j) dPsi_j:
 elementwise numpy on (m, K, B) component arrays instead of stacks of 6 x 6 products (numpy's
 matmul on thousands of 3 x 3 costs ~90 ns each), for the batched estimation pipeline.
+
+One configuration (a live sample, an env step) takes the opposite route: with B = 1 the
+cost is the number of numpy calls, not arithmetic, so :meth:`MagnusGrid.frames_one` and
+:meth:`MagnusGrid.frames_and_position_jacobian_one` (fourth order) write the same formulas as
+stacks of K 3 x 3 matrices with every c-independent factor precomputed, about 3x fewer calls.
 """
 
 from __future__ import annotations
@@ -24,10 +29,23 @@ from dataclasses import dataclass
 import numpy as np
 
 from .basis import ModalBasis
-from .lie import Ad, _coefficients, ad6, bracket6, dexp_se3, exp_se3, inv_se3
+from .lie import (
+    Ad,
+    _coefficients,
+    ad6,
+    bracket6,
+    coefficients_stack,
+    dexp_se3,
+    exp_se3,
+    hat3_rows,
+    inv_se3,
+)
 
 _SQ3 = np.sqrt(3.0)
 _SQ15 = np.sqrt(15.0)
+
+#: up to this many configurations, the position Jacobian is computed one at a time
+ONE_BY_ONE = 4
 
 GAUSS_NODES = {
     4: np.array([0.5 - _SQ3 / 6, 0.5 + _SQ3 / 6]),
@@ -208,6 +226,94 @@ class MagnusGrid:
         nodes = knots[:-1, None] + self.h[:, None] * g[None, :]  # (K, g)
         self.phi = self.basis.phi(nodes)  # (K, g, 3, m)
 
+    # ------------------------------------------------------------------ one configuration
+    def _one_constants(self) -> tuple[np.ndarray, ...]:
+        """c-independent factors of the fourth-order step for one configuration.
+
+        With k = sqrt(3) h^2 / 12 and u = Phi c at the two Gauss nodes, Psi_w = h/2 (u1 + u2)
+        + k u1 x u2 is quadratic in c and Psi_v = h e3 + k (u1 - u2) x e3 affine, so with
+        Lam c = k (u1^ Phi2 - u2^ Phi1) (``_dpsi_order4``'s Lam): dPsi_w = D0 + Lam c,
+        Psi_w = (D0 + Lam c / 2) c, dPsi_v = Dv and Psi_v = h e3 + Dv c.
+        Returns D0 (K, 3, m), Lam (K 3 m, m), Dv (K, 3, m), h e3 (K, 3)."""
+        cached = getattr(self, "_one", None)
+        if cached is None:
+            D0c, lam, Dvc = self._dpsi_order4()  # (3, m, K, 1), (3 m K, m), (3, m, K, 1)
+            m = self.phi.shape[-1]
+            K = self.h.size
+            D0 = np.ascontiguousarray(np.transpose(D0c[..., 0], (2, 0, 1)))
+            Dv = np.ascontiguousarray(np.transpose(Dvc[..., 0], (2, 0, 1)))
+            lam = np.ascontiguousarray(np.transpose(lam.reshape(3, m, K, m), (2, 0, 1, 3))).reshape(
+                K * 3 * m, m
+            )
+            he3 = np.zeros((K, 3))
+            he3[:, 2] = self.h
+            cached = self._one = (D0, lam, Dv, he3)
+        return cached
+
+    def _steps_one(self, c: np.ndarray):
+        """Psi_w, Psi_v (K, 3) and dPsi_w, dPsi_v (K, 3, m) for one c (m,)."""
+        D0, lam, Dv, he3 = self._one_constants()
+        K, _, m = D0.shape
+        dw = D0 + np.dot(lam, c).reshape(K, 3, m)
+        w = np.dot(0.5 * (D0 + dw), c)
+        return w, he3 + np.dot(Dv, c), dw, Dv
+
+    @staticmethod
+    def _exp_one(w: np.ndarray, v: np.ndarray):
+        """exp of K twists (as exp_se3) -> E (K, 4, 4), the coefficients (5, K, 1, 1), w^ and
+        w^2 (K, 3, 3)."""
+        co = coefficients_stack(np.einsum("ki,ki->k", w, w))[:, :, None, None]
+        A, B, C = co[0], co[1], co[2]
+        W = hat3_rows(w)
+        W2 = W @ W
+        E = np.zeros((w.shape[0], 4, 4))
+        E[:, 3, 3] = 1.0
+        E[:, :3, :3] = A * W + B * W2
+        for i in range(3):
+            E[:, i, i] += 1.0
+        E[:, :3, 3] = v + ((B * W + C * W2) @ v[:, :, None])[:, :, 0]
+        return E, co, W, W2
+
+    def _at_queries(self, P: np.ndarray) -> np.ndarray:
+        return np.concatenate([np.eye(4)[None], P])[self.index]
+
+    def frames_one(self, c: np.ndarray) -> np.ndarray:
+        """T at the query points (k, 4, 4) for one c (m,), fourth order (as :meth:`frames`)."""
+        w, v, _, _ = self._steps_one(c)
+        return self._at_queries(cumulative_product(self._exp_one(w, v)[0]))
+
+    def frames_and_position_jacobian_one(self, c: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """T (k, 4, 4) and dp/dc (k, 3, m) for one c (m,), fourth order: the numbers of
+        :meth:`frames_and_position_jacobian` to rounding.  Per step b = dexp(Psi) dPsi with
+        dexp(Psi) = [[Jr, 0], [Qr, Jr]], the left Jacobian at -Psi (``lie.left_jacobian_se3``):
+        Jr = I - B W + C W^2, Qr = -V/2 + C (WV + VW - WVW) - D (W^2 V + V W^2 - 3 WVW)
+        + E (WVW^2 + W^2 VW), W = Psi_w^, V = Psi_v^."""
+        w, v, dw, dv = self._steps_one(c)
+        E, co, W, W2 = self._exp_one(w, v)
+        P = cumulative_product(E)  # P[j] = T(knots[j + 1])
+        B, C, D, Ee = co[1], co[2], co[3], co[4]
+        Jr = C * W2 - B * W
+        for i in range(3):
+            Jr[:, i, i] += 1.0
+        V = hat3_rows(v)
+        WV, VW = W @ V, V @ W
+        WVW = WV @ W
+        Qr = (
+            -0.5 * V
+            + C * (WV + VW - WVW)
+            - D * (W @ WV + VW @ W - 3.0 * WVW)
+            + Ee * (WVW @ W + W @ WVW)
+        )
+        R, p = P[:, :3, :3], P[:, :3, 3]
+        y = R @ (Jr @ dw)  # the base-frame rotation rate of step j
+        z = R @ (Qr @ dw + Jr @ dv) + hat3_rows(p) @ y
+        K, m = w.shape[0], c.shape[-1]
+        S = np.zeros((K + 1, 6, m))
+        np.cumsum(np.concatenate([y, z], axis=1), axis=0, out=S[1:])
+        T = self._at_queries(P)
+        S = S[self.index]
+        return T, S[:, 3:] - hat3_rows(T[:, :3, 3]) @ S[:, :3]
+
     def twists(self, c: np.ndarray) -> np.ndarray:
         """eta at every Gauss node: c (..., m) -> (..., K, g, 6)."""
         u = np.einsum("kgim,...m->...kgi", self.phi, c)
@@ -225,6 +331,8 @@ class MagnusGrid:
     def frames(self, c: np.ndarray, jacobian: bool = False):
         """T at the query points (..., k, 4, 4); with ``jacobian`` also J_xi_c (..., k, 6, m)."""
         c = np.asarray(c, dtype=float)
+        if c.ndim == 1 and not jacobian and self.order == 4:
+            return self.frames_one(c), None
         a = self.twists(c)
         da = None
         if jacobian:
@@ -277,6 +385,12 @@ class MagnusGrid:
         lead, m = c.shape[:-1], c.shape[-1]
         c2 = c.reshape(-1, m)
         B = c2.shape[0]
+        if B <= ONE_BY_ONE and self.order == 4:  # a few: one configuration at a time (~3x)
+            if c.ndim == 1:
+                return self.frames_and_position_jacobian_one(c)
+            Ts, Gs = zip(*(self.frames_and_position_jacobian_one(x) for x in c2), strict=True)
+            T, G = np.stack(Ts), np.stack(Gs)
+            return T.reshape(*lead, *T.shape[1:]), G.reshape(*lead, *G.shape[1:])
         a = self.twists(c2)  # (B, K, g, 6)
         K = a.shape[1]
         if self.order == 4:

@@ -70,3 +70,33 @@ def test_dexp_is_the_derivative_of_exp(scale, rng):
     fd = (lie.exp_se3(xi + h * d) - lie.exp_se3(xi - h * d)) / (2 * h)
     an = lie.exp_se3(xi) @ lie.hat6(lie.dexp_se3(xi) @ d)
     assert np.allclose(fd, an, atol=1e-8)
+
+
+def test_coefficients_stack_equals_the_closed_forms_and_series():
+    """Against the closed forms in extended precision (their cancellation, eps / t^4 for D
+    and E, is what the series avoid), and against ``_coefficients`` above 1 rad."""
+    from sensing.lie import _coefficients, coefficients_stack, hat3, hat3_rows
+
+    t = np.array([0.3, 0.6, 0.99], dtype=np.longdouble)  # the reference's own error < 1e-14
+    s, c = np.sin(t), np.cos(t)
+    ref = np.array(
+        [
+            s / t,
+            (1 - c) / t**2,
+            (t - s) / t**3,
+            (t**2 + 2 * c - 2) / (2 * t**4),
+            (2 * t - 3 * s + t * c) / (2 * t**5),
+        ]
+    )
+    got = coefficients_stack(np.asarray(t**2, dtype=float))
+    np.testing.assert_allclose(got, ref.astype(float), rtol=1e-13, atol=0)
+    # below 0.1 rad _coefficients uses series for D and E too; its B and C closed forms at
+    # 0.05 rad carry eps / t^2 ~ 1e-13
+    small = np.array([1e-3, 0.01, 0.05]) ** 2
+    np.testing.assert_allclose(coefficients_stack(small), _coefficients(small), rtol=1e-12)
+    zero = coefficients_stack(np.array([0.0]))[:, 0]
+    np.testing.assert_allclose(zero, [1, 1 / 2, 1 / 6, 1 / 24, 1 / 120], rtol=1e-15)
+    big = np.array([0.2, 1.5, 3.0]) ** 2  # one angle above 1 rad: the closed forms
+    np.testing.assert_array_equal(coefficients_stack(big), np.array(_coefficients(big)))
+    w = np.random.default_rng(3).normal(size=(7, 3))
+    np.testing.assert_array_equal(hat3_rows(w), hat3(w))

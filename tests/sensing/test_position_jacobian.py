@@ -88,3 +88,28 @@ def test_solve_batch_returns_the_measurement_jacobian(configs):
     assert res.converged.all() and res.jacobian.shape == (len(configs), 9, 8)
     ref = m.measurement_jacobian(res.c)
     np.testing.assert_allclose(res.jacobian, ref, rtol=0, atol=1e-12 * np.abs(ref).max())
+
+
+@pytest.mark.parametrize("scale", [0.0, 1e-6, 1.0, 30.0])
+def test_one_configuration_route_equals_the_batched_one(configs, scale):
+    """frames_one / frames_and_position_jacobian_one (a single configuration, few numpy
+    calls) give the batched route's numbers, from straight to steps of more than 1 rad
+    (where the coefficients leave their series for the closed forms)."""
+    m = _model(4)
+    s = np.array([0.0, 0.05, 0.1465, 0.2, L])
+    C = configs[:5] * scale
+    grid = m.grid(s)
+    Tb, Gb = grid.frames_and_position_jacobian(np.concatenate([C, C]))  # B = 10: batched
+    Tf = grid.frames(np.concatenate([C, C]))[0]
+    tol = 1e-12 * max(np.abs(Gb).max(), 1e-3)
+    for i, c in enumerate(C):
+        T1, G1 = grid.frames_and_position_jacobian_one(c)
+        np.testing.assert_allclose(T1, Tb[i], rtol=0, atol=1e-13)
+        np.testing.assert_allclose(G1, Gb[i], rtol=0, atol=tol)
+        np.testing.assert_allclose(grid.frames_one(c), Tf[i], rtol=0, atol=1e-13)
+        np.testing.assert_allclose(m.frames(c, s), Tf[i], rtol=0, atol=1e-13)  # dispatched
+    _, G3 = m.frames_and_position_jacobian(C[:3], s)  # B <= ONE_BY_ONE: one at a time
+    np.testing.assert_allclose(G3, Gb[:3], rtol=0, atol=tol)
+    if scale >= 30.0:  # the closed-form branch was taken somewhere
+        psi = grid._steps_one(C[0])[0]
+        assert np.einsum("ki,ki->k", psi, psi).max() >= 1.0

@@ -12,6 +12,7 @@ axis: sqrt(diag(G Sigma_c G^T)) with G = R J_v (eq. 20) and Sigma_c = (J^T Sigma
 from __future__ import annotations
 
 import dataclasses
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -56,35 +57,43 @@ class Estimates:
         )
 
 
+def _qqt_map() -> tuple[np.ndarray, np.ndarray]:
+    """4 q q^T (4 x 4, w-x-y-z) of a rotation matrix is affine in its nine entries: the
+    (9, 16) matrix and the constant of that map."""
+    L = np.zeros((3, 3, 4, 4))
+    z0 = np.zeros((4, 4))
+    z0[0, 0] = z0[1, 1] = z0[2, 2] = z0[3, 3] = 1.0
+    for i in range(3):  # 1 + tr on the diagonal's first entry, 1 + 2 m_ii - tr on the rest
+        L[i, i, 0, 0] = 1.0
+        for j in range(3):
+            L[j, j, i + 1, i + 1] = 2.0 * (i == j) - 1.0
+    for a, (i, j) in enumerate(((2, 1), (0, 2), (1, 0))):  # 4 w x, 4 w y, 4 w z
+        L[i, j, 0, a + 1] = L[i, j, a + 1, 0] = 1.0
+        L[j, i, 0, a + 1] = L[j, i, a + 1, 0] = -1.0
+    for a, b, (i, j) in ((1, 2, (0, 1)), (1, 3, (0, 2)), (2, 3, (1, 2))):  # 4 x y, ...
+        L[i, j, a, b] = L[j, i, a, b] = L[i, j, b, a] = L[j, i, b, a] = 1.0
+    return L.reshape(9, 16), z0.reshape(16)
+
+
+_QQT, _QQT0 = _qqt_map()
+
+
 def quaternions(R: np.ndarray) -> np.ndarray:
-    """Rotation matrices (..., 3, 3) -> unit quaternions (..., 4) w-x-y-z with w >= 0
-    (Shepperd's four branches, vectorised: scipy's Rotation costs 0.2 ms per disk set)."""
-    m00, m11, m22 = R[..., 0, 0], R[..., 1, 1], R[..., 2, 2]
-    tr = m00 + m11 + m22
-    d = np.stack([tr, m00, m11, m22], axis=-1)
-    k = np.argmax(d, axis=-1)
-    big = np.take_along_axis(d, k[..., None], -1)[..., 0]
-    r = np.sqrt(np.maximum(1.0 + 2.0 * big - tr, 1e-300))
-    f = 0.5 / r
-    a, b, c = R[..., 2, 1] - R[..., 1, 2], R[..., 0, 2] - R[..., 2, 0], R[..., 1, 0] - R[..., 0, 1]
-    xy, xz, yz = (
-        R[..., 0, 1] + R[..., 1, 0],
-        R[..., 0, 2] + R[..., 2, 0],
-        R[..., 1, 2] + R[..., 2, 1],
-    )
-    h = 0.5 * r
-    cand = np.stack(
-        [
-            np.stack([h, a * f, b * f, c * f], -1),
-            np.stack([a * f, h, xy * f, xz * f], -1),
-            np.stack([b * f, xy * f, h, yz * f], -1),
-            np.stack([c * f, xz * f, yz * f, h], -1),
-        ],
-        axis=-2,
-    )
-    q = np.take_along_axis(cand, k[..., None, None], -2)[..., 0, :]
-    q = q * np.where(q[..., :1] < 0, -1.0, 1.0)
-    return q / np.linalg.norm(q, axis=-1, keepdims=True)
+    """Rotation matrices (..., 3, 3) -> unit quaternions (..., 4) w-x-y-z with w >= 0.
+
+    Shepperd's method: 4 q q^T is affine in R's entries (one product with a fixed
+    (9, 16) matrix); the row of its largest diagonal entry, over twice that entry's square
+    root, is q.  A handful of numpy calls for any stack (scipy's Rotation costs 0.2 ms per
+    disk set, the branch-per-case form about 100 us for one)."""
+    lead = R.shape[:-2]
+    Z = (R.reshape(-1, 9) @ _QQT + _QQT0).reshape(-1, 4, 4)
+    n = Z.shape[0]
+    k = np.argmax(Z.reshape(n, 16)[:, ::5], axis=1)  # the diagonal
+    row = Z[np.arange(n), k]  # (n, 4) = 4 q_k q
+    q = row / np.sqrt(np.maximum(row[np.arange(n), k], 1e-300))[:, None]
+    q *= np.where(q[:, :1] < 0, -1.0, 1.0)
+    q /= np.sqrt(np.einsum("ni,ni->n", q, q))[:, None]
+    return q.reshape(*lead, 4)
 
 
 def estimator_model(spec: RobotSpec, length_model: str = "continuous") -> SensingModel:
@@ -124,6 +133,9 @@ class SampleEstimator:
         self.home = m.measure(np.zeros(m.m))  # raw straight readings (calibration included)
         self.span = float(spec.length)  # a channel cannot move further than L from home
         self.names = [ch.name for ch in spec.channel_layout().channels]
+        # the disks' Magnus grid, looked up once: a live sample takes its one-sample route
+        self._grid = self.frames_model.grid(self.s)
+        self._one = self._grid.order == 4
 
     @property
     def n(self) -> int:
@@ -148,6 +160,8 @@ class SampleEstimator:
         if Y.ndim != 2 or Y.shape[1] != self.n:
             raise ValueError(f"readings: expected shape (B, {self.n}), got {Y.shape}")
         B, m, k = Y.shape[0], self.model.m, len(self.s)
+        if B <= SINGLE_SOLVES and poses and self._one:
+            return self._estimate_few(Y, c0)
         status = self.flags(Y)
         ok = status == ""
         est = Estimates(
@@ -181,10 +195,7 @@ class SampleEstimator:
         j = idx[fin]
         if j.size and poses:
             C = est.C[j]
-            if self.covariance and j.size <= SINGLE_SOLVES:  # live: fewer calls (~60 us)
-                T, Jb = self.frames_model.frames_and_jacobian(C, self.s)
-                G = T[..., :3, :3] @ Jb[..., 3:, :]  # dp/dc = R J_v
-            elif self.covariance:  # batched: elementwise over (m, K, B) (2.4x at B = 512)
+            if self.covariance:  # dp/dc = R J_v; a live sample's takes the one-sample route
                 T, G = self.frames_model.frames_and_position_jacobian(C, self.s)
             else:
                 T = self.frames_model.frames(C, self.s)
@@ -195,6 +206,79 @@ class SampleEstimator:
                 if Jf is None or not np.isfinite(Jf).all():
                     Jf = self.model.measurement_jacobian(C)
                 est.std[j] = self._position_std(Jf, G)
+        return est
+
+    def warm_starts(self, Y: np.ndarray, stride: int) -> np.ndarray:
+        """Starts (B, m) for the readings Y (B, n): every ``stride``-th reading (an anchor) is
+        solved from straight, and each reading starts at c_a + J_a^+ (y - y_a), its anchor's
+        solution moved by the Gauss-Newton step that the anchor's Jacobian predicts (the
+        first iteration from c_a, without evaluating it).  Straight where an anchor was
+        flagged or did not converge."""
+        m = self.model.m
+        A = Y[::stride]
+        C = np.zeros((len(A), m))
+        Jp = np.zeros((len(A), m, self.n))
+        ok = np.flatnonzero(self.flags(A) == "")
+        if ok.size:
+            res = self.model.solve_batch(A[ok], alpha=self.alpha)
+            good = res.converged & np.isfinite(res.jacobian).all(axis=(1, 2))
+            C[ok[good]] = res.c[good]
+            Jp[ok[good]] = np.linalg.pinv(res.jacobian[good])
+        rep = np.repeat(np.arange(len(A)), stride)[: len(Y)]
+        with np.errstate(invalid="ignore"):
+            c0 = C[rep] + np.einsum("bmn,bn->bm", Jp[rep], Y - A[rep])
+        bad = ~np.isfinite(c0).all(axis=1)
+        c0[bad] = C[rep[bad]]
+        return c0
+
+    def _estimate_few(self, Y: np.ndarray, c0) -> Estimates:
+        """A live batch of a few samples, one at a time, each warm-started from the previous
+        converged one (the first from ``c0``): the batched route's numbers (tested) with
+        about a third of its numpy calls (``SensingModel.solve``'s Gauss-Newton route, the
+        grid's one-sample kinematics), which is what bounds a single sample's latency."""
+        B, m, k = Y.shape[0], self.model.m, len(self.s)
+        nan = np.nan
+        est = Estimates(
+            status=np.full(B, "", dtype=object),
+            converged=np.zeros(B, dtype=bool),
+            residual=np.full(B, nan),
+            pvalue=np.full(B, nan),
+            C=np.full((B, m), nan),
+            P=np.full((B, k, 3), nan),
+            Q=np.full((B, k, 4), nan),
+            std=np.full((B, k, 3), nan),
+        )
+        c = None if c0 is None else np.asarray(c0, dtype=float)
+        grid = self._grid
+        for i in range(B):
+            y = Y[i]
+            if not np.isfinite(y).all():
+                est.status[i] = NON_FINITE_READING
+                continue
+            if np.abs(y - self.home).max() > self.span:
+                est.status[i] = OUT_OF_RANGE
+                continue
+            start = c if c is None or c.ndim == 1 else c[i]
+            r = self.model.solve(y, c0=start, alpha=self.alpha)
+            est.status[i] = r.status.name
+            est.converged[i] = r.converged
+            est.residual[i] = math.sqrt(np.dot(r.residual, r.residual))
+            est.pvalue[i] = r.chi2_pvalue
+            est.C[i] = r.c
+            if r.converged and (c is None or c.ndim == 1):
+                c = r.c
+            if not np.isfinite(r.c).all():
+                continue
+            if self.covariance:
+                T, G = grid.frames_and_position_jacobian_one(r.c)
+                Jm = r.jacobian
+                if Jm is None or not np.isfinite(Jm).all():
+                    Jm = self.model.measurement_jacobian(r.c)
+                est.std[i] = self._position_std(Jm[None], G[None])[0]
+            else:
+                T = grid.frames_one(r.c)
+            est.P[i] = T[:, :3, 3]
+            est.Q[i] = quaternions(T[:, :3, :3])
         return est
 
     def _solve_each(self, Y: np.ndarray, idx: np.ndarray, c0, est: Estimates) -> np.ndarray:
@@ -241,19 +325,16 @@ def estimate_recording(
 ) -> Estimates:
     """Every sample of a recording, in chunks of ``chunk`` samples, with one BLAS thread
     (threaded BLAS on 8 x 8 problems only contends: measured 25x slower on a loaded 2-core
-    machine).  Warm starts: every ``stride``-th sample of a chunk is solved from straight
-    first, and each sample starts from its anchor's solution (consecutive samples of a robot
-    sampled at 150 Hz are close, so most need one or two iterations); a sample whose warm
-    start did not converge is solved again from straight."""
+    machine).  Warm starts (:meth:`SampleEstimator.warm_starts`): every ``stride``-th sample
+    of a chunk is solved from straight first, and each sample starts from its anchor's
+    solution moved by one linearised step (consecutive samples of a robot sampled at 150 Hz
+    are close, so most then need one iteration); a sample whose warm start did not converge
+    is solved again from straight."""
     parts = []
     with threadpool_limits(1):
         for i in range(0, len(Y), chunk):
             Yc = Y[i : i + chunk]
-            c0 = None
-            if stride > 1 and len(Yc) > stride:
-                a = est.estimate(Yc[::stride], poses=False)
-                ca = np.where(a.converged[:, None], a.C, 0.0)
-                c0 = np.repeat(ca, stride, axis=0)[: len(Yc)]
+            c0 = est.warm_starts(Yc, stride) if stride > 1 and len(Yc) > stride else None
             e = est.estimate(Yc, c0=c0)
             if c0 is not None:
                 flagged = np.isin(e.status.astype(str), FLAGS)

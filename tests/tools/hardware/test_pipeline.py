@@ -122,3 +122,64 @@ def test_batched_pipeline_equals_a_per_sample_reference(spec, playback):
     few = est.estimate(Y[10:13], c0=e.C[9])
     np.testing.assert_allclose(few.std, e.std[10:13], rtol=1e-9, atol=1e-18)
     np.testing.assert_allclose(few.P, e.P[10:13], rtol=1e-9, atol=1e-12)
+
+
+def test_quaternions_agree_with_scipy_including_half_turns():
+    from scipy.spatial.transform import Rotation
+
+    from tools.hardware.pipeline import quaternions
+
+    R = Rotation.random(500, random_state=4).as_matrix()
+    R[0] = np.eye(3)
+    R[1:4] = Rotation.from_rotvec(np.pi * np.eye(3)).as_matrix()  # w = 0: every branch
+    R[4] = Rotation.from_rotvec([0.0, np.pi - 1e-9, 0.0]).as_matrix()
+    q = quaternions(R)
+    ref = Rotation.from_matrix(R).as_quat(scalar_first=True)
+    d = np.minimum(np.abs(q - ref).max(axis=1), np.abs(q + ref).max(axis=1))  # q ~ -q
+    assert d.max() < 1e-12
+    assert np.all(q[:, 0] >= 0) and np.allclose(np.linalg.norm(q, axis=1), 1.0)
+    assert quaternions(R.reshape(5, 100, 3, 3)).shape == (5, 100, 4)
+
+
+def test_a_live_batch_equals_the_batched_route_with_flags(spec, playback):
+    """estimate() of 1 to 4 samples (the live route, one at a time) against the batched
+    route on the same readings, a NaN and an out-of-range one among them."""
+    est = SampleEstimator(spec)
+    Y = playback.Y[::40][:12].copy()
+    Y[3, 2] = np.nan
+    Y[5, 1] += 1.0
+    big = est.estimate(Y)  # 12 samples: batched
+    for size in (1, 3, 4):
+        parts = [est.estimate(Y[i : i + size]) for i in range(0, len(Y), size)]
+        few = type(big).concat(parts)
+        assert list(few.status) == list(big.status)
+        np.testing.assert_array_equal(few.converged, big.converged)
+        for f in ("C", "P", "Q", "std", "residual"):
+            a, b = getattr(few, f), getattr(big, f)
+            assert np.array_equal(np.isnan(a), np.isnan(b)), f
+            ok = ~np.isnan(a)
+            np.testing.assert_allclose(a[ok], b[ok], rtol=1e-9, atol=1e-12, err_msg=f)
+
+
+def test_warm_starts_predict_and_save_an_iteration(spec, playback):
+    """The anchors' linearised step lands each start closer than the anchor itself, and the
+    solves from it reach the same solutions in fewer iterations."""
+    est = SampleEstimator(spec)
+    Y = playback.Y[:256]
+    c0 = est.warm_starts(Y, 32)
+    m = est.model
+    ref = m.solve_batch(Y)
+    anchors = np.repeat(m.solve_batch(Y[::32]).c, 32, axis=0)[: len(Y)]
+    err_pred = np.linalg.norm(c0 - ref.c, axis=1)
+    err_anchor = np.linalg.norm(anchors - ref.c, axis=1)
+    moved = err_anchor > 1e-6
+    assert moved.sum() > 50 and np.all(err_pred[moved] < 0.5 * err_anchor[moved])
+    a = m.solve_batch(Y, c0=anchors)
+    b = m.solve_batch(Y, c0=c0)
+    assert b.converged.all()
+    np.testing.assert_allclose(b.c, ref.c, atol=1e-9)
+    assert b.iterations.mean() < a.iterations.mean() - 0.5
+    # a flagged anchor gives straight starts, never NaN
+    Yb = Y.copy()
+    Yb[0, 0] = np.nan
+    assert np.isfinite(est.warm_starts(Yb, 32)).all()
