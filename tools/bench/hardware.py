@@ -27,7 +27,9 @@ def bench_hardware(repeats: int = 3, quick: bool = False) -> dict:
     rt = {
         name: roundtrip(
             name,
-            n_cal=20 if name == "soft_helical" else 40,
+            # bellows: 120 configurations; its fit leaves out what the data cannot determine
+            # (the refusal's advice, followed as a user would: acceptance._calibrate_as_advised)
+            n_cal=20 if name == "soft_helical" else 120,
             n_test=5 if quick else 30,
             params=None if name == "soft_helical" else "default,-tendon*",
         )
@@ -145,7 +147,8 @@ def bench_hardware_text(doc: dict) -> str:
                     f"round trip {name} ({routing})",
                     f"calibrated {mm['calibrated']['mean']:.3f} mm, exact "
                     f"{mm['exact']['mean']:.3f}, nominal {mm['nominal']['mean']:.3f}",
-                    f"{v['calibrated_over_exact']:.2f}x exact",
+                    f"{v['calibrated_over_exact']:.2f}x exact"
+                    + (f" (left out {', '.join(r['left_out'])})" if r.get("left_out") else ""),
                 ]
             )
     return format_table(["what", "measured", "against"], rows)

@@ -61,6 +61,29 @@ def _cli(argv: list[str]) -> dict:
     return json.loads(buf.getvalue())
 
 
+def _calibrate_as_advised(name: str, work: Path, params: str | None) -> tuple[dict, list[str]]:
+    """``calibrate`` from ``work/calbag`` as a user would run it: where it refuses parameters
+    the data cannot determine, run it again without them, as its message advises (at most
+    twice).  Returns its --json document and the parameters left out."""
+    from tools.cli import main
+
+    base = "default" if params is None else params
+    left: list[str] = []
+    for _ in range(3):
+        sel = ",".join([base, *(f"-{n}" for n in left)])
+        argv = ["calibrate", name, str(work / "calbag"), "--out", str(work / "CAL.toml")]
+        buf = io.StringIO()
+        with contextlib.redirect_stdout(buf):
+            code = main([*argv, f"--params={sel}", "--json"])
+        doc = json.loads(buf.getvalue()) if buf.getvalue().strip() else {}
+        if code == 0:
+            return doc, left
+        if code != 2 or not doc.get("undetermined"):
+            raise RuntimeError(f"{' '.join(argv)} --params={sel}: exit {code} {doc}")
+        left += [n for n in doc["undetermined"] if n not in left]
+    raise RuntimeError(f"calibrate {name}: still refused after leaving out {left}")
+
+
 def scenario_file(path: Path, robot_file: str, steps, name: str) -> Path:
     """A scenario TOML of ``steps`` on ``robot_file`` (relative to the scenario)."""
     out = []
@@ -142,10 +165,7 @@ def roundtrip(
         )
         bags_s = time.perf_counter() - t0
         t0 = time.perf_counter()
-        extra = [] if params is None else [f"--params={params}"]
-        fit = _cli(
-            ["calibrate", name, str(work / "calbag"), "--out", str(work / "CAL.toml"), *extra]
-        )
+        fit, left_out = _calibrate_as_advised(name, work, params)
         fit_s = time.perf_counter() - t0
         cal = RobotSpec.load(work / "CAL.toml")
         fitted = {p.name: p for p in cal.calibration.parameters}
@@ -156,6 +176,7 @@ def roundtrip(
             "test_configurations": n_test,
             "bags_s": bags_s,
             "fit_s": fit_s,
+            "left_out": left_out,
             "max_abs_z": float(max(abs(v) for v in z.values())),
             "chi2_reduced": cal.calibration.chi2_reduced,
             "length_model": {},

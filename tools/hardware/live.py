@@ -70,6 +70,8 @@ def run_live(
     last_rx = t0
     why = ""
     limits = threadpool_limits(1)  # one BLAS thread: threaded BLAS on 8 x 8 only contends
+    if recorder is not None:
+        recorder.deferred = True
     while True:
         now = time.perf_counter()
         if stop is not None and stop():
@@ -86,6 +88,8 @@ def run_live(
             break
         got = source.poll(0.02)
         if not got:
+            if recorder is not None and recorder.pending:
+                recorder.send_piece()
             continue
         last_rx = time.perf_counter()
         Y = np.stack([p.values for _, p in got])
@@ -103,6 +107,10 @@ def run_live(
         n_done += len(got)
         if recorder is not None:
             recorder.log(T[-1], e)
+            # a due rerun flush goes out in pieces, each only while no datagram waits, so a
+            # sample never queues behind a whole flush (3-5 ms)
+            while recorder.pending and not source.waiting():
+                recorder.send_piece()
         if on_batch is not None:
             on_batch(n_done)
     limits.restore_original_limits()

@@ -108,6 +108,11 @@ class HardwareRecorder:
         self._buf: list = []
         self._buffered = 0
         self._t_first = np.inf
+        #: live use: a due flush is not sent from log() but in pieces, one send_columns per
+        #: :meth:`send_piece`, which the live loop calls while no datagram is waiting
+        self.deferred = False
+        self._due = False
+        self._jobs: list = []
 
     def log(self, t: np.ndarray, est: Estimates, tracker_t=None, tracker=None) -> None:
         """Buffer one batch of samples (times t (B,) s) and the tracker poses among them; the
@@ -120,24 +125,61 @@ class HardwareRecorder:
         if len(t):
             self._t_first = min(self._t_first, float(t.min()))
             if float(t.max()) - self._t_first >= self.flush_s or self._buffered >= 50_000:
-                self.flush()
+                self._flush_or_defer()
         elif tracker_t is not None:
+            self._flush_or_defer()
+
+    def _flush_or_defer(self) -> None:
+        if not self.deferred:
             self.flush()
+            return
+        self._due = True
+        if self._buffered >= 50_000:  # the loop never found a quiet moment: send it now
+            while self.send_piece():
+                pass
+
+    @property
+    def pending(self) -> bool:
+        """A deferred flush has pieces left to send."""
+        return bool(self._jobs) or self._due
+
+    def send_piece(self) -> bool:
+        """Send one piece of a due flush (one ``send_columns``, ~0.3-1 ms); True while more
+        remain.  A flush sent whole costs 3-5 ms, which a datagram arriving meanwhile would
+        wait for: the live loop's p99 latency."""
+        if not self._jobs:
+            if not (self._due and self._buf):
+                self._due = False
+                return False
+            self._due = False
+            self._jobs = self._jobs_for(*self._take())
+        if self._jobs:
+            self._jobs.pop(0)()
+        return self.pending
 
     def flush(self) -> None:
-        """Send what is buffered."""
+        """Send what is buffered (and what a deferred flush has left)."""
+        while self._jobs:
+            self._jobs.pop(0)()
+        self._due = False
         if not self._buf:
             return
+        for job in self._jobs_for(*self._take()):
+            job()
+
+    def _take(self) -> tuple:
+        """The buffer as one batch (t, est, tracker_t, tracker), emptied."""
         parts, self._buf, self._buffered, self._t_first = self._buf, [], 0, np.inf
         t = np.concatenate([p[0] for p in parts])
         est = Estimates.concat([p[1] for p in parts])
         trk = [(p[2], p[3]) for p in parts if p[2] is not None and len(p[2])]
         tracker_t = np.concatenate([a for a, _ in trk]) if trk else None
         tracker = np.concatenate([b for _, b in trk]) if trk else None
-        self._send(t, est, tracker_t, tracker)
+        return t, est, tracker_t, tracker
 
-    def _send(self, t: np.ndarray, est: Estimates, tracker_t=None, tracker=None) -> None:
-        rec = self.rec
+    def _jobs_for(self, t: np.ndarray, est: Estimates, tracker_t=None, tracker=None) -> list:
+        """The sends of one batch, each a callable (one ``send_columns`` or two)."""
+        jobs = []
         if len(t):
             idx = [rr.TimeColumn("t", duration=t)]
             with np.errstate(invalid="ignore"):
@@ -147,35 +189,42 @@ class HardwareRecorder:
                     "series/chi2_pvalue": est.pvalue,
                 }
             for path, v in series.items():
-                rr.send_columns(
-                    path, indexes=idx, columns=rr.Scalars.columns(scalars=v), recording=rec
+                jobs.append(
+                    lambda path=path, v=v: rr.send_columns(
+                        path, indexes=idx, columns=rr.Scalars.columns(scalars=v), recording=self.rec
+                    )
                 )
-            self._log_3d(t, est)
+            jobs += self._jobs_3d(t, est)
         if tracker_t is not None and len(tracker_t):
-            tt, tp = np.asarray(tracker_t, dtype=float), np.asarray(tracker, dtype=float)
-            ok = np.isfinite(tp).all(axis=1)
-            if ok.any():
-                idx = [rr.TimeColumn("t", duration=tt[ok])]
-                rr.send_columns(
-                    "world/tracker",
-                    indexes=idx,
-                    columns=rr.Transform3D.columns(
-                        translation=tp[ok, :3], quaternion=tp[ok][:, [4, 5, 6, 3]]
-                    ),
-                    recording=rec,
-                )
-                rr.send_columns(
-                    "world/tracker/marker",
-                    indexes=idx,
-                    columns=rr.Points3D.columns(
-                        positions=np.zeros((int(ok.sum()), 3)),
-                        colors=np.tile(TRACKER_RGB, (int(ok.sum()), 1)),
-                        radii=np.full(int(ok.sum()), 0.003, dtype=np.float32),
-                    ),
-                    recording=rec,
-                )
+            jobs.append(lambda: self._send_tracker(tracker_t, tracker))
+        return jobs
 
-    def _log_3d(self, t: np.ndarray, est: Estimates) -> None:
+    def _send_tracker(self, tracker_t, tracker) -> None:
+        rec = self.rec
+        tt, tp = np.asarray(tracker_t, dtype=float), np.asarray(tracker, dtype=float)
+        ok = np.isfinite(tp).all(axis=1)
+        if ok.any():
+            idx = [rr.TimeColumn("t", duration=tt[ok])]
+            rr.send_columns(
+                "world/tracker",
+                indexes=idx,
+                columns=rr.Transform3D.columns(
+                    translation=tp[ok, :3], quaternion=tp[ok][:, [4, 5, 6, 3]]
+                ),
+                recording=rec,
+            )
+            rr.send_columns(
+                "world/tracker/marker",
+                indexes=idx,
+                columns=rr.Points3D.columns(
+                    positions=np.zeros((int(ok.sum()), 3)),
+                    colors=np.tile(TRACKER_RGB, (int(ok.sum()), 1)),
+                    radii=np.full(int(ok.sum()), 0.003, dtype=np.float32),
+                ),
+                recording=rec,
+            )
+
+    def _jobs_3d(self, t: np.ndarray, est: Estimates) -> list:
         keep = []
         gap = 1.0 / self.rate_3d if self.rate_3d > 0 else 0.0
         good = np.isfinite(est.C).all(axis=1) & np.isfinite(est.P).all(axis=(1, 2))
@@ -184,12 +233,19 @@ class HardwareRecorder:
                 keep.append(i)
                 self._last_3d = t[i]
         if not keep:
-            return
+            return []
         keep = np.array(keep)
         n, k = len(keep), est.P.shape[1]
         idx = [rr.TimeColumn("t", duration=t[keep])]
-        rec = self.rec
         P = est.P[keep]
+        return [
+            lambda: self._send_disks(idx, P, n, k),
+            lambda: self._send_backbone(idx, est.C[keep], n),
+            lambda: self._send_uncertainty(idx, P, est.std[keep], n, k),
+        ]
+
+    def _send_disks(self, idx, P, n: int, k: int) -> None:
+        rec = self.rec
         rr.send_columns(
             "world/estimate/disks",
             indexes=idx,
@@ -200,7 +256,10 @@ class HardwareRecorder:
             ).partition([k] * n),
             recording=rec,
         )
-        B = self.model.frames(est.C[keep], self._s)[..., :3, 3]  # (n, points, 3)
+
+    def _send_backbone(self, idx, C, n: int) -> None:
+        rec = self.rec
+        B = self.model.frames(C, self._s)[..., :3, 3]  # (n, points, 3)
         rr.send_columns(
             "world/estimate/backbone",
             indexes=idx,
@@ -211,7 +270,9 @@ class HardwareRecorder:
             ),
             recording=rec,
         )
-        std = est.std[keep]
+
+    def _send_uncertainty(self, idx, P, std, n: int, k: int) -> None:
+        rec = self.rec
         if np.isfinite(std).any():
             half = np.where(np.isfinite(std), 3.0 * std, 0.0).reshape(-1, 3)
             rr.send_columns(

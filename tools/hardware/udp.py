@@ -4,6 +4,7 @@ never raising on what the network delivers."""
 
 from __future__ import annotations
 
+import select
 import socket
 import time
 from dataclasses import dataclass, field
@@ -110,6 +111,10 @@ class UdpSource:
             self._seen = {x for x in self._seen if x >= lo}
         c.accepted += 1
         out.append((arrival, pkt))
+
+    def waiting(self) -> bool:
+        """A datagram is queued (select with a zero timeout)."""
+        return bool(select.select([self.sock], [], [], 0.0)[0])
 
     def poll(self, timeout: float) -> list[tuple[int, Packet]]:
         out: list[tuple[int, Packet]] = []

@@ -5,6 +5,8 @@ within 1.5x of the exact robot's end-disk error on the same samples, the nominal
 
 from __future__ import annotations
 
+import pytest
+
 from models.spec import RobotSpec
 from tools.hardware.acceptance import roundtrip
 
@@ -19,3 +21,37 @@ def test_calibrate_from_a_bag_then_estimate_with_the_robot_file_alone(tmp_path):
         assert r["samples"] >= 8, routing
         assert r["calibrated_over_exact"] <= 1.5, (routing, r)
         assert r["nominal_over_exact"] > 3.0, (routing, r)
+
+
+def test_calibrate_as_advised_leaves_out_what_a_refusal_names(tmp_path, monkeypatch):
+    """The bellows round trip follows calibrate's refusal as a user would: run it again
+    without the parameters it named; a second refusal adds to them; other failures raise."""
+    import json as _json
+
+    import tools.cli
+    from tools.hardware import acceptance
+
+    calls = []
+    answers = [
+        (2, {"error": "cannot determine", "undetermined": ["string1.ry"]}),
+        (2, {"error": "cannot determine", "undetermined": ["string2.rx", "string1.ry"]}),
+        (0, {"configurations": 7}),
+    ]
+
+    def fake_main(argv):
+        calls.append(next(a for a in argv if a.startswith("--params=")))
+        code, doc = answers[len(calls) - 1]
+        print(_json.dumps(doc))
+        return code
+
+    monkeypatch.setattr(tools.cli, "main", fake_main)
+    doc, left = acceptance._calibrate_as_advised("bellows", tmp_path, "default,-tendon*")
+    assert doc == {"configurations": 7} and left == ["string1.ry", "string2.rx"]
+    assert calls == [
+        "--params=default,-tendon*",
+        "--params=default,-tendon*,-string1.ry",
+        "--params=default,-tendon*,-string1.ry,-string2.rx",
+    ]
+    monkeypatch.setattr(tools.cli, "main", lambda argv: print("{}") or 1)
+    with pytest.raises(RuntimeError, match="exit 1"):
+        acceptance._calibrate_as_advised("bellows", tmp_path, None)
