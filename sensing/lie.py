@@ -179,6 +179,46 @@ def hat3_rows(w: np.ndarray) -> np.ndarray:
     return out.reshape(-1, 3, 3)
 
 
+def _qqt_map() -> tuple[np.ndarray, np.ndarray]:
+    """4 q q^T (4 x 4, w-x-y-z) of a rotation matrix is affine in its nine entries: the
+    (9, 16) matrix and the constant of that map."""
+    L = np.zeros((3, 3, 4, 4))
+    z0 = np.zeros((4, 4))
+    z0[0, 0] = z0[1, 1] = z0[2, 2] = z0[3, 3] = 1.0
+    for i in range(3):  # 1 + tr on the diagonal's first entry, 1 + 2 m_ii - tr on the rest
+        L[i, i, 0, 0] = 1.0
+        for j in range(3):
+            L[j, j, i + 1, i + 1] = 2.0 * (i == j) - 1.0
+    for a, (i, j) in enumerate(((2, 1), (0, 2), (1, 0))):  # 4 w x, 4 w y, 4 w z
+        L[i, j, 0, a + 1] = L[i, j, a + 1, 0] = 1.0
+        L[j, i, 0, a + 1] = L[j, i, a + 1, 0] = -1.0
+    for a, b, (i, j) in ((1, 2, (0, 1)), (1, 3, (0, 2)), (2, 3, (1, 2))):  # 4 x y, ...
+        L[i, j, a, b] = L[j, i, a, b] = L[i, j, b, a] = L[j, i, b, a] = 1.0
+    return L.reshape(9, 16), z0.reshape(16)
+
+
+_QQT, _QQT0 = _qqt_map()
+
+
+def quaternions(R: np.ndarray) -> np.ndarray:
+    """Rotation matrices (..., 3, 3) -> unit quaternions (..., 4) w-x-y-z with w >= 0.
+
+    Shepperd's method: 4 q q^T is affine in R's entries (one product with a fixed
+    (9, 16) matrix); the row of its largest diagonal entry, over twice that entry's square
+    root, is q.  Written here rather than scipy's ``Rotation.from_matrix`` (4x slower on a
+    disk set, 126 against 32 us for 10, measured) because the live estimator and the env
+    convert one disk set per sample or step."""
+    lead = R.shape[:-2]
+    Z = (R.reshape(-1, 9) @ _QQT + _QQT0).reshape(-1, 4, 4)
+    n = Z.shape[0]
+    k = np.argmax(Z.reshape(n, 16)[:, ::5], axis=1)  # the diagonal
+    row = Z[np.arange(n), k]  # (n, 4) = 4 q_k q
+    q = row / np.sqrt(np.maximum(row[np.arange(n), k], 1e-300))[:, None]
+    q *= np.where(q[:, :1] < 0, -1.0, 1.0)
+    q /= np.sqrt(np.einsum("ni,ni->n", q, q))[:, None]
+    return q.reshape(*lead, 4)
+
+
 def exp_so3(w: np.ndarray) -> np.ndarray:
     """Rodrigues: ``(..., 3) -> (..., 3, 3)``."""
     w = np.asarray(w, dtype=float)

@@ -146,6 +146,13 @@ def test_physics_readouts_in_base_frame():
     np.testing.assert_allclose(p.disk_positions(), T[:, :3, 3], atol=1e-12)
     q = p.disk_quaternions()
     np.testing.assert_allclose(np.linalg.norm(q, axis=1), 1.0)
+    assert np.all(q[:, 0] >= 0)
+    import mujoco  # the same rotations as MuJoCo's own conversion of the poses, up to sign
+
+    for qk, Tk in zip(q, T, strict=True):
+        ref = np.empty(4)
+        mujoco.mju_mat2Quat(ref, Tk[:3, :3].ravel())
+        assert min(np.abs(qk - ref).max(), np.abs(qk + ref).max()) < 1e-9
     assert p.channels().shape == (env.task.sensing.n_channels,)
     assert p.capstan_angles().shape == (2,) and p.tensions().shape == (0,)
 

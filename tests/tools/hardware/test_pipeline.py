@@ -127,7 +127,7 @@ def test_batched_pipeline_equals_a_per_sample_reference(spec, playback):
 def test_quaternions_agree_with_scipy_including_half_turns():
     from scipy.spatial.transform import Rotation
 
-    from tools.hardware.pipeline import quaternions
+    from sensing.lie import quaternions
 
     R = Rotation.random(500, random_state=4).as_matrix()
     R[0] = np.eye(3)
