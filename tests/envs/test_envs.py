@@ -360,3 +360,35 @@ def test_coefficient_variance_is_the_covariance_diagonal(monkeypatch):
     v = t.coefficient_variance(c)
     np.testing.assert_allclose(v, t.sigma**2 * np.sum(np.linalg.pinv(J) ** 2, axis=1))
     assert np.all(np.isfinite(v)) and v[-1] == 0.0
+
+
+def test_delta_actions_integrate_the_command():
+    """action="delta": a zero action holds the command, +1 moves it by delta_step a step,
+    it saturates at the box without counting as clipped, and a held command settles where
+    the same absolute command does."""
+    env = gym.make("stringsense/TipReach-v0", observation="privileged", action="delta",
+                   delta_step=0.25, disturbance=0.0)  # fmt: skip
+    u = env.unwrapped
+    k = u.task.actions.size
+    cmd = slice(70, 70 + k)  # the command block of the privileged observation
+    o, _ = env.reset(seed=3)
+    c0 = o[cmd].copy()
+    o, *_ = env.step(np.zeros(k))
+    np.testing.assert_allclose(o[cmd], c0, atol=1e-12)
+    step = np.array([1.0, -1.0, 0.5, 0.0])
+    o, *_ = env.step(step)
+    np.testing.assert_allclose(o[cmd], np.clip(c0 + 0.25 * step, -1, 1), atol=1e-12)
+    for _ in range(10):
+        o, _, _, _, info = env.step(np.ones(k))
+    np.testing.assert_array_equal(o[cmd], np.ones(k))
+    assert info["clipped_steps"] == 0
+    o, _, _, _, info = env.step(np.full(k, 3.0))  # outside the action box: clipped, counted
+    assert info["clipped_steps"] == 1
+    # holding the command: the tip goes where the absolute env takes the same command
+    for _ in range(150):
+        o, _, _, _, info = env.step(np.zeros(k))
+    ref = gym.make("stringsense/TipReach-v0", observation="privileged", disturbance=0.0)
+    ref.reset(seed=3)
+    for _ in range(150):
+        _, _, _, _, ri = ref.step(o[cmd])
+    assert np.linalg.norm(info["tip"] - ri["tip"]) < 1e-4
