@@ -51,6 +51,10 @@ class Run:
     action: str = "absolute"  # the env's action option: "absolute" or "delta" (a rate)
     #: SB3 keyword overrides, as pairs (frozen): e.g. (("target_entropy", -12.0),)
     algo_kwargs: tuple = ()
+    #: training episodes cut to this many steps (None: the env's own 250); evaluation always
+    #: runs the env's full episodes.  The target is reached in 25 to 50 steps, the rest of a
+    #: 250-step episode is holding it: shorter episodes show the learner more targets
+    train_episode_steps: int | None = None
 
 
 TIPREACH, GOAL, SHAPE = (
@@ -88,6 +92,9 @@ RUNS: dict[str, Run] = {
         100_000,
         relative=True,
         algo_kwargs=(("target_entropy", -12.0),),
+    ),
+    "sac-privileged-rel-short": Run(
+        "SAC", TIPREACH, "privileged", 100_000, relative=True, train_episode_steps=100
     ),
 }
 
@@ -132,15 +139,19 @@ def _timed_env_class():
     return TimedEnv
 
 
-def make_env(run: Run, **options):
+def make_env(run: Run, training: bool = False, **options):
     """The run's env (``gymnasium.make`` of its id and observation mode), wrapped in
-    :func:`relative_target` for the ``relative`` runs."""
+    :func:`relative_target` for the ``relative`` runs; ``training``: episodes cut to the
+    run's ``train_episode_steps``."""
     import gymnasium as gym
 
     import envs  # noqa: F401  (registers the ids)
 
     env = gym.make(run.env_id, observation=run.observation, action=run.action, **options)
-    return relative_target(env) if run.relative else env
+    env = relative_target(env) if run.relative else env
+    if training and run.train_episode_steps is not None:
+        env = gym.wrappers.TimeLimit(env, max_episode_steps=int(run.train_episode_steps))
+    return env
 
 
 def relative_target(env):
@@ -227,7 +238,7 @@ def train(
     timed: list = []
 
     def factory():
-        e = TimedEnv(make_env(run))
+        e = TimedEnv(make_env(run, training=True))
         timed.append(e)
         return Monitor(e, str(folder / "monitor.csv"), info_keywords=("is_success", "tip_error"))
 

@@ -122,3 +122,20 @@ def test_relative_target_observation_is_the_tip_error_in_mm():
     np.testing.assert_allclose(o[-3:], 1e3 * (info["target"] - info["estimated_tip"]), atol=1e-9)
     with pytest.raises(ValueError, match="relative: needs disk_positions"):
         make_env(Run("SAC", "stringsense/TipReach-v0", "sensors", 10, relative=True))
+
+
+def test_training_episodes_are_cut_where_the_run_says_and_evaluation_is_not():
+    from tools.rl.baselines import RUNS, make_env
+
+    run = RUNS["sac-privileged-rel-short"]
+    assert run.train_episode_steps == 100
+    for training, length in ((True, 100), (False, 250)):
+        env = make_env(run, training=training)
+        env.reset(seed=0)
+        a = env.action_space.sample() * 0.0
+        steps, done = 0, False
+        while not done and steps < 300:
+            *_, term, trunc, _ = env.step(a)
+            steps, done = steps + 1, term or trunc
+        assert steps == length, (training, steps)
+        env.close()
