@@ -30,6 +30,8 @@ from pathlib import Path
 
 import numpy as np
 
+from models.fileio import atomic_write
+
 #: held-out episode seeds: the learning curve's points and the final evaluation.  Training
 #: episodes run on the stream of one reset(seed=run seed), which never passes these.
 CURVE_SEEDS = tuple(range(10_000, 10_010))
@@ -289,8 +291,7 @@ def train(
                     f"median {s['final_error_mm_median']:.2f} mm  return {s['return_mean']:.1f}"
                     f"  ({s['train_seconds']:.0f} s)"
                 )
-                with open(folder / "curve.json", "w") as fh:
-                    json.dump(curve, fh, indent=1)
+                atomic_write(folder / "curve.json", json.dumps(curve, indent=1))
             return True
 
     cb = Curve()
@@ -316,8 +317,8 @@ def train(
         "curve": curve,
         "machine": machine(),
     }
-    with open(folder / "result.json", "w") as fh:
-        json.dump(result, fh, indent=1)
+    # whole or not at all: a run whose result.json exists is not trained again
+    atomic_write(folder / "result.json", json.dumps(result, indent=1))
     f = result["final"]
     log(
         f"{name} s{seed} done: success {f['success_rate']:.0%} median "

@@ -17,6 +17,8 @@ from pathlib import Path
 
 import numpy as np
 
+from models.fileio import atomic_write
+
 from .baselines import BEGIN, END, FINAL_SEEDS, RUNS, TIPREACH, machine, summary
 
 CONTROLLERS = ("privileged-rr", "estimate-rr")
@@ -83,6 +85,21 @@ def _obs_label(run: dict) -> str:
     return f"{run['observation']}{rel}, {scale}"
 
 
+def _algo_label(run: dict) -> str:
+    """The algorithm and what a run changes from the defaults (action mode, training
+    episode length, SB3 overrides)."""
+    notes = []
+    if run.get("action", "absolute") != "absolute":
+        notes.append(f"{run['action']} actions")
+    if run.get("train_episode_steps"):
+        notes.append(f"{run['train_episode_steps']}-step training episodes")
+    notes += [
+        f"{k} {v:g}" if isinstance(v, float) else f"{k} {v}"
+        for k, v in run.get("algo_kwargs") or ()
+    ]
+    return run["algo"] + (f" ({'; '.join(notes)})" if notes else "")
+
+
 def _env_label(env_id: str) -> str:
     return env_id.split("/")[-1]
 
@@ -102,7 +119,7 @@ def table(results: dict[str, list[dict]], ctrl: dict | None) -> str:
         if len(rs) > 1:
             s_text += f" ({', '.join(f'{100 * x:.0f}' for x in succ)})"
         rows.append(
-            f"| {run['algo']} | {_env_label(run['env_id'])} | {_obs_label(run)} | "
+            f"| {_algo_label(run)} | {_env_label(run['env_id'])} | {_obs_label(run)} | "
             f"{rs[0]['budget']:,} | {len(rs)} | {s_text} | "
             f"{np.mean([x['final_error_mm_median'] for x in f]):.2f} / "
             f"{np.mean([x['final_error_mm_p90'] for x in f]):.2f} | "
@@ -153,9 +170,12 @@ def plot_curves(results: dict[str, list[dict]], path: Path) -> Path:
         a.grid(alpha=0.3)
     a1.legend(fontsize=8, loc="upper left")
     fig.suptitle("deterministic policy on 10 held-out seeds during training", fontsize=10)
-    fig.savefig(path, dpi=110)
+    import io
+
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=110)
     plt.close(fig)
-    return path
+    return atomic_write(path, buf.getvalue())  # whole or not at all
 
 
 def section(results, ctrl, figure: str | None) -> str:
@@ -220,7 +240,7 @@ def write_report(out: Path, docs: Path | None) -> tuple[str, dict]:
             md = md[:a] + text + md[b:]
         else:
             md = md.rstrip("\n") + "\n\n" + text + "\n"
-        docs.write_text(md)
+        atomic_write(docs, md)
         doc["docs"] = str(docs)
         text += f"\n\nwrote the baselines table into {docs}"
     return text, doc
