@@ -6,6 +6,7 @@ datagram (after the first), or when ``stop()`` says so (the command's SIGINT / S
 
 from __future__ import annotations
 
+import gc
 import os
 import time
 from dataclasses import dataclass, field
@@ -50,6 +51,18 @@ class LiveResult:
         )
 
 
+FULL_GC_EVERY = 30.0  # s: at most this long between full collections on a busy stream
+
+
+def _collect_young(source: UdpSource) -> None:
+    """The young generations' collections, as the collector would have run them, but only
+    while no datagram waits (each costs 0.1-2 ms)."""
+    n0, n1, _ = gc.get_count()
+    t0, t1, _ = gc.get_threshold()
+    if n0 >= t0 and not source.waiting():
+        gc.collect(1 if n1 >= t1 else 0)
+
+
 def run_live(
     source: UdpSource,
     est: SampleEstimator,
@@ -70,50 +83,65 @@ def run_live(
     last_rx = t0
     why = ""
     limits = threadpool_limits(1)  # one BLAS thread: threaded BLAS on 8 x 8 only contends
+    # the garbage collector runs only between datagrams (a full collection over the kept
+    # estimates took 20 ms, the youngest ones up to 2 ms: samples queued behind them)
+    gc_was_on = gc.isenabled()
+    gc.disable()
     if recorder is not None:
         recorder.deferred = True
-    while True:
-        now = time.perf_counter()
-        if stop is not None and stop():
-            why = "signal"
-            break
-        if duration is not None and now - t0 >= duration:
-            why = "duration"
-            break
-        if samples is not None and n_done >= samples:
-            why = "samples"
-            break
-        if idle is not None and n_done and now - last_rx >= idle:
-            why = "idle"
-            break
-        got = source.poll(0.02)
-        if not got:
-            if recorder is not None and recorder.pending:
-                recorder.send_piece()
-            continue
-        last_rx = time.perf_counter()
-        Y = np.stack([p.values for _, p in got])
-        arrival = np.array([a for a, _ in got], dtype=np.int64)
-        e = est.estimate(Y, c0=c_last)
-        done = time.perf_counter_ns()
-        ok = np.flatnonzero(e.converged)
-        if ok.size:
-            c_last = e.C[ok[-1]].copy()
-        T.append(np.array([p.t for _, p in got]))
-        S.append(np.array([p.seq for _, p in got], dtype=np.int64))
-        E.append(e)
-        LAT.append((done - arrival) * 1e-9)
-        sizes.append(len(got))
-        n_done += len(got)
-        if recorder is not None:
-            recorder.log(T[-1], e)
-            # a due rerun flush goes out in pieces, each only while no datagram waits, so a
-            # sample never queues behind a whole flush (3-5 ms)
-            while recorder.pending and not source.waiting():
-                recorder.send_piece()
-        if on_batch is not None:
-            on_batch(n_done)
-    limits.restore_original_limits()
+    last_full = t0
+    try:
+        while True:
+            now = time.perf_counter()
+            if stop is not None and stop():
+                why = "signal"
+                break
+            if duration is not None and now - t0 >= duration:
+                why = "duration"
+                break
+            if samples is not None and n_done >= samples:
+                why = "samples"
+                break
+            if idle is not None and n_done and now - last_rx >= idle:
+                why = "idle"
+                break
+            got = source.poll(0.02)
+            if not got:  # 20 ms without a datagram: time for the slow chores
+                if recorder is not None and recorder.pending:
+                    recorder.send_piece()
+                elif gc.get_count()[0]:
+                    gc.collect()
+                continue
+            last_rx = time.perf_counter()
+            Y = np.stack([p.values for _, p in got])
+            arrival = np.array([a for a, _ in got], dtype=np.int64)
+            e = est.estimate(Y, c0=c_last)
+            done = time.perf_counter_ns()
+            ok = np.flatnonzero(e.converged)
+            if ok.size:
+                c_last = e.C[ok[-1]].copy()
+            T.append(np.array([p.t for _, p in got]))
+            S.append(np.array([p.seq for _, p in got], dtype=np.int64))
+            E.append(e)
+            LAT.append((done - arrival) * 1e-9)
+            sizes.append(len(got))
+            n_done += len(got)
+            if recorder is not None:
+                recorder.log(T[-1], e)
+                # a due rerun flush goes out in pieces, each only while no datagram waits, so a
+                # sample never queues behind a whole flush (3-5 ms)
+                while recorder.pending and not source.waiting():
+                    recorder.send_piece()
+            _collect_young(source)
+            if time.perf_counter() - last_full > FULL_GC_EVERY and not source.waiting():
+                gc.collect()  # a stream that never pauses still gets a full collection
+                last_full = time.perf_counter()
+            if on_batch is not None:
+                on_batch(n_done)
+    finally:
+        limits.restore_original_limits()
+        if gc_was_on:
+            gc.enable()
     wall = time.perf_counter() - t0
     cpu1 = os.times()
     cpu = (cpu1.user - cpu0.user) + (cpu1.system - cpu0.system)

@@ -124,3 +124,39 @@ def test_a_signal_leaves_a_complete_table(tmp_path, playback, sig, code):
     tab = read_table(out)
     assert list(tab["seq"]) == list(range(200)) and np.all(tab["latency"] > 0)
     assert bool(np.all(tab["converged"]))
+
+
+def test_the_collector_is_held_during_the_loop_and_restored_after(spec):
+    """The live loop runs the garbage collector only between datagrams; after the loop, and
+    after an error inside it, the collector is on again as it was."""
+    import gc
+
+    est = SampleEstimator(spec)
+
+    class Failing:
+        counts = None
+
+        def __init__(self):
+            self.polls = 0
+
+        def poll(self, timeout):
+            self.polls += 1
+            assert not gc.isenabled()  # held while the loop runs
+            if self.polls > 3:
+                raise OSError("the network went away")
+            return []
+
+        def waiting(self):
+            return False
+
+    assert gc.isenabled()
+    with pytest.raises(OSError, match="went away"):
+        run_live(Failing(), est, duration=5.0)
+    assert gc.isenabled()
+    gc.disable()
+    try:  # a caller that had it off keeps it off
+        with pytest.raises(OSError):
+            run_live(Failing(), est, duration=5.0)
+        assert not gc.isenabled()
+    finally:
+        gc.enable()
