@@ -109,8 +109,8 @@ def run_live(
             if not got:  # 20 ms without a datagram: time for the slow chores
                 if recorder is not None and recorder.pending:
                     recorder.send_piece()
-                elif gc.get_count()[0]:
-                    gc.collect()
+                else:
+                    _collect_young(source)
                 continue
             last_rx = time.perf_counter()
             Y = np.stack([p.values for _, p in got])
