@@ -285,6 +285,48 @@ class BorderedGaussNewton:
             J = dot(v.T, (ag / n).T)[:m].T
         return ch, r, lu, max_iter, SolveStatus.MAX_ITER
 
+    def run_lsq(self, y: np.ndarray, c: np.ndarray, xtol: float, ftol: float, max_iter: int):
+        """:meth:`run` for more channels than modes (n > m, unweighted least squares): the
+        Gauss-Newton step from the normal equations J^T J dc = J^T r (one m x m LAPACK
+        solve; J's condition here is ~1e2-1e3, so squaring it costs no digits that matter
+        at xtol).  Same returns, with J at the last iterate in place of the LU: the rank
+        is judged from J's singular values.  The redundant robots' live route: the batched
+        damped iteration costs ~0.3 ms per step for one sample, this a tenth of it."""
+        Kht, ag, shape, sqrt, dot = self.Kht, self.agg, self.shape, np.sqrt, np.dot
+        m = shape[1] - 1
+        ch = np.empty(m + 1)
+        ch[:m] = c
+        ch[m] = 1.0
+        dh = np.zeros(m + 1)
+        v = dot(ch, Kht).reshape(shape)
+        n = sqrt(dot(v, ch))
+        r = dot(ag, n) - y
+        J = dot(v.T, (ag / n).T)[:m].T
+        cost = dot(r, r)
+        ftol2, xtol2 = ftol * ftol, xtol * xtol
+        for it in range(1, max_iter + 1):
+            if cost <= ftol2:
+                return ch, r, J, it, SolveStatus.FTOL
+            JT = J.T
+            _, _, dc, info = _dgesv(dot(JT, J), dot(JT, r))  # dc is minus the step
+            dc2 = dot(dc, dc)
+            if info or not dc2 < np.inf:
+                return ch, r, J, it, None
+            dh[:m] = dc
+            c_new = ch - dh
+            v = dot(c_new, Kht).reshape(shape)
+            n = sqrt(dot(v, c_new))
+            r_new = dot(ag, n) - y
+            cost_new = dot(r_new, r_new)
+            small = dc2 <= xtol2 * 1e6 and dc2 <= xtol2 * dot(ch, ch)
+            if not (cost_new <= cost or small):
+                return ch, r, J, it, None
+            ch, r, cost = c_new, r_new, cost_new
+            J = dot(v.T, (ag / n).T)[:m].T
+            if small:
+                return ch, r, J, it, SolveStatus.XTOL
+        return ch, r, J, max_iter, SolveStatus.MAX_ITER
+
 
 # ---------------------------------------------------------------------- the one iteration
 def levenberg_marquardt(
@@ -646,6 +688,14 @@ def solve(
                     sigma, weights, alpha, max_residual,
                 )  # fmt: skip
             J = gn.evaluate(ch)[1]
+            return _result(
+                model, ch[:m], r, it0, status, J, ch, jacobian_rank(J) == m,
+                sigma, weights, alpha, max_residual,
+            )  # fmt: skip
+        c = ch[:m].copy()
+    elif gn is not None and sw is None:  # n > m: the normal-equations route
+        ch, r, J, it0, status = gn.run_lsq(y, c, xtol, ftol, max_iter)
+        if status is not None:
             return _result(
                 model, ch[:m], r, it0, status, J, ch, jacobian_rank(J) == m,
                 sigma, weights, alpha, max_residual,

@@ -113,3 +113,34 @@ def test_one_configuration_route_equals_the_batched_one(configs, scale):
     if scale >= 30.0:  # the closed-form branch was taken somewhere
         psi = grid._steps_one(C[0])[0]
         assert np.einsum("ki,ki->k", psi, psi).max() >= 1.0
+
+
+def test_redundant_solve_takes_the_normal_equations_route(configs, monkeypatch):
+    """n > m: solve's Gauss-Newton on the normal equations (run_lsq) lands where the
+    batched damped iteration does, converged, with noise and from straight; a reading
+    with one channel off by 2 mm fails the chi-square test on both routes."""
+    from sensing.estimation import BorderedGaussNewton
+
+    m = _model(4)
+    assert m.n_channels > m.m and m.gauss_newton is not None
+    calls = []
+    real = BorderedGaussNewton.run_lsq
+    monkeypatch.setattr(
+        BorderedGaussNewton, "run_lsq", lambda self, *a: calls.append(1) or real(self, *a)
+    )
+    rng = np.random.default_rng(5)
+    Y = m.measure(configs) + rng.normal(0, 1e-5, (len(configs), m.n_channels))
+    sigma = 1e-5
+    batch = m.solve_batch(Y, sigma=sigma)
+    for i, y in enumerate(Y):
+        for c0 in (None, configs[i] + 0.3):
+            r = m.solve(y, c0=c0, sigma=sigma)
+            assert r.converged, r.message
+            np.testing.assert_allclose(r.c, batch.c[i], atol=1e-8)
+            assert abs(r.chi2_pvalue - batch.chi2_pvalue[i]) < 1e-6
+    assert len(calls) == 2 * len(Y)
+    bad = Y[0].copy()
+    bad[3] += 2e-3
+    r = m.solve(bad, sigma=sigma)
+    rb = m.solve_batch(bad[None], sigma=sigma)
+    assert not r.converged and r.status == rb.status[0]
