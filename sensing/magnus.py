@@ -283,11 +283,12 @@ class MagnusGrid:
         return self._at_queries(cumulative_product(self._exp_one(w, v)[0]))
 
     def frames_and_position_jacobian_one(self, c: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """T (k, 4, 4) and dp/dc (k, 3, m) for one c (m,), fourth order: the batched route's
-        numbers (:meth:`frames_and_position_jacobian` for more than ``ONE_BY_ONE``) to
-        rounding.  Per step b = dexp(Psi) dPsi with dexp(Psi) = [[Jr, 0], [Qr, Jr]], the left
-        Jacobian at -Psi (``lie.left_jacobian_se3``): Jr = I - B W + C W^2, Qr = -V/2 + C (WV + VW - WVW) - D (W^2 V + V W^2 - 3 WVW)
-        + E (WVW^2 + W^2 VW), W = Psi_w^, V = Psi_v^."""
+        """T (k, 4, 4) and dp/dc (k, 3, m) for one c (m,), fourth order: the batched
+        route's numbers (``frames_and_position_jacobian`` above ``ONE_BY_ONE``) to rounding.
+
+        Per step b = dexp(Psi) dPsi, dexp(Psi) = [[Jr, 0], [Qr, Jr]] the left Jacobian at
+        -Psi (``lie.left_jacobian_se3``), with W = Psi_w^, V = Psi_v^: Jr = I - B W + C W^2,
+        Qr = -V/2 + C (WV + VW - WVW) - D (W^2 V + V W^2 - 3 WVW) + E (WVW^2 + W^2 VW)."""
         w, v, dw, dv = self._steps_one(c)
         E, co, W, W2 = self._exp_one(w, v)
         P = cumulative_product(E)  # P[j] = T(knots[j + 1])
