@@ -57,6 +57,8 @@ class Run:
     #: runs the env's full episodes.  The target is reached in 25 to 50 steps, the rest of a
     #: 250-step episode is holding it: shorter episodes show the learner more targets
     train_episode_steps: int | None = None
+    #: env options beyond the observation and action mode, as pairs (frozen)
+    env_options: tuple = ()
 
 
 TIPREACH, GOAL, SHAPE = (
@@ -97,6 +99,17 @@ RUNS: dict[str, Run] = {
     ),
     "sac-privileged-rel-short": Run(
         "SAC", TIPREACH, "privileged", 100_000, relative=True, train_episode_steps=100
+    ),
+    # the command as an integrator, in finer steps (the full range in 40 control steps)
+    "sac-privileged-delta-rel-short": Run(
+        "SAC",
+        TIPREACH,
+        "privileged",
+        100_000,
+        relative=True,
+        action="delta",
+        train_episode_steps=100,
+        env_options=(("delta_step", 0.05),),
     ),
 }
 
@@ -149,7 +162,8 @@ def make_env(run: Run, training: bool = False, **options):
 
     import envs  # noqa: F401  (registers the ids)
 
-    env = gym.make(run.env_id, observation=run.observation, action=run.action, **options)
+    opts = {**dict(run.env_options), **options}
+    env = gym.make(run.env_id, observation=run.observation, action=run.action, **opts)
     env = relative_target(env) if run.relative else env
     if training and run.train_episode_steps is not None:
         env = gym.wrappers.TimeLimit(env, max_episode_steps=int(run.train_episode_steps))

@@ -91,6 +91,7 @@ def _algo_label(run: dict) -> str:
     notes = []
     if run.get("action", "absolute") != "absolute":
         notes.append(f"{run['action']} actions")
+    notes += [f"{k} {v:g}" for k, v in run.get("env_options") or ()]
     if run.get("train_episode_steps"):
         notes.append(f"{run['train_episode_steps']}-step training episodes")
     notes += [
