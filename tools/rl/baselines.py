@@ -74,29 +74,6 @@ TIPREACH, GOAL, SHAPE = (
 RUNS: dict[str, Run] = {
     "sac-privileged": Run("SAC", TIPREACH, "privileged", 100_000),
     "sac-privileged-rel": Run("SAC", TIPREACH, "privileged", 30_000, relative=True),
-    "ppo-privileged": Run("PPO", TIPREACH, "privileged", 50_000),
-    "sac-sensors": Run("SAC", TIPREACH, "sensors", 10_000),
-    "sac-estimate": Run("SAC", TIPREACH, "estimate", 10_000),
-    "sac-her-goal": Run("SAC+HER", GOAL, "privileged", 10_000),
-    "sac-shapetrack": Run("SAC", SHAPE, "privileged", 5_000),
-    "ppo-privileged-raw": Run("PPO", TIPREACH, "privileged", 50_000, vecnormalize=False),
-    "ppo-sensors": Run("PPO", TIPREACH, "sensors", 50_000),
-    "ppo-estimate": Run("PPO", TIPREACH, "estimate", 50_000),
-    "sac-privileged-raw": Run("SAC", TIPREACH, "privileged", 10_000, vecnormalize=False),
-    "sac-privileged-delta": Run("SAC", TIPREACH, "privileged", 100_000, action="delta"),
-    "sac-privileged-delta-rel": Run(
-        "SAC", TIPREACH, "privileged", 100_000, relative=True, action="delta"
-    ),
-    # a lower entropy target than SB3's -dim(A) = -4: the policy's exploration noise in
-    # training (~20 N of tension, several mm at the tip) is what the 2 mm radius must beat
-    "sac-privileged-rel-lowent": Run(
-        "SAC",
-        TIPREACH,
-        "privileged",
-        100_000,
-        relative=True,
-        algo_kwargs=(("target_entropy", -12.0),),
-    ),
     "sac-privileged-rel-short": Run(
         "SAC", TIPREACH, "privileged", 100_000, relative=True, train_episode_steps=100
     ),
@@ -111,6 +88,15 @@ RUNS: dict[str, Run] = {
         train_episode_steps=100,
         env_options=(("delta_step", 0.05),),
     ),
+    "ppo-privileged": Run("PPO", TIPREACH, "privileged", 50_000),
+    "sac-sensors": Run("SAC", TIPREACH, "sensors", 10_000),
+    "sac-estimate": Run("SAC", TIPREACH, "estimate", 10_000),
+    "sac-her-goal": Run("SAC+HER", GOAL, "privileged", 10_000),
+    "sac-shapetrack": Run("SAC", SHAPE, "privileged", 5_000),
+    "ppo-privileged-raw": Run("PPO", TIPREACH, "privileged", 50_000, vecnormalize=False),
+    "ppo-sensors": Run("PPO", TIPREACH, "sensors", 50_000),
+    "ppo-estimate": Run("PPO", TIPREACH, "estimate", 50_000),
+    "sac-privileged-raw": Run("SAC", TIPREACH, "privileged", 10_000, vecnormalize=False),
 }
 
 BEGIN, END = "<!-- baselines:begin -->", "<!-- baselines:end -->"
