@@ -57,6 +57,8 @@ class Run:
     #: runs the env's full episodes.  The target is reached in 25 to 50 steps, the rest of a
     #: 250-step episode is holding it: shorter episodes show the learner more targets
     train_episode_steps: int | None = None
+    #: env options beyond the observation and action mode, as pairs (frozen)
+    env_options: tuple = ()
 
 
 TIPREACH, GOAL, SHAPE = (
@@ -72,6 +74,20 @@ TIPREACH, GOAL, SHAPE = (
 RUNS: dict[str, Run] = {
     "sac-privileged": Run("SAC", TIPREACH, "privileged", 100_000),
     "sac-privileged-rel": Run("SAC", TIPREACH, "privileged", 30_000, relative=True),
+    "sac-privileged-rel-short": Run(
+        "SAC", TIPREACH, "privileged", 100_000, relative=True, train_episode_steps=100
+    ),
+    # the command as an integrator, in finer steps (the full range in 40 control steps)
+    "sac-privileged-delta-rel-short": Run(
+        "SAC",
+        TIPREACH,
+        "privileged",
+        100_000,
+        relative=True,
+        action="delta",
+        train_episode_steps=100,
+        env_options=(("delta_step", 0.05),),
+    ),
     "ppo-privileged": Run("PPO", TIPREACH, "privileged", 50_000),
     "sac-sensors": Run("SAC", TIPREACH, "sensors", 10_000),
     "sac-estimate": Run("SAC", TIPREACH, "estimate", 10_000),
@@ -81,23 +97,6 @@ RUNS: dict[str, Run] = {
     "ppo-sensors": Run("PPO", TIPREACH, "sensors", 50_000),
     "ppo-estimate": Run("PPO", TIPREACH, "estimate", 50_000),
     "sac-privileged-raw": Run("SAC", TIPREACH, "privileged", 10_000, vecnormalize=False),
-    "sac-privileged-delta": Run("SAC", TIPREACH, "privileged", 100_000, action="delta"),
-    "sac-privileged-delta-rel": Run(
-        "SAC", TIPREACH, "privileged", 100_000, relative=True, action="delta"
-    ),
-    # a lower entropy target than SB3's -dim(A) = -4: the policy's exploration noise in
-    # training (~20 N of tension, several mm at the tip) is what the 2 mm radius must beat
-    "sac-privileged-rel-lowent": Run(
-        "SAC",
-        TIPREACH,
-        "privileged",
-        100_000,
-        relative=True,
-        algo_kwargs=(("target_entropy", -12.0),),
-    ),
-    "sac-privileged-rel-short": Run(
-        "SAC", TIPREACH, "privileged", 100_000, relative=True, train_episode_steps=100
-    ),
 }
 
 BEGIN, END = "<!-- baselines:begin -->", "<!-- baselines:end -->"
@@ -149,7 +148,8 @@ def make_env(run: Run, training: bool = False, **options):
 
     import envs  # noqa: F401  (registers the ids)
 
-    env = gym.make(run.env_id, observation=run.observation, action=run.action, **options)
+    opts = {**dict(run.env_options), **options}
+    env = gym.make(run.env_id, observation=run.observation, action=run.action, **opts)
     env = relative_target(env) if run.relative else env
     if training and run.train_episode_steps is not None:
         env = gym.wrappers.TimeLimit(env, max_episode_steps=int(run.train_episode_steps))
