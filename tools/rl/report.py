@@ -149,15 +149,24 @@ def plot_curves(results: dict[str, list[dict]], path: Path) -> Path:
     import matplotlib.pyplot as plt
 
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(11, 4.2), constrained_layout=True)
-    for name, rs in results.items():
+    colors = plt.get_cmap("tab20").colors  # one colour per run, all of its seeds alike
+    for i, (name, rs) in enumerate(results.items()):
+        style = "--" if rs[0]["run"]["algo"] == "PPO" else "-"
         for k, r in enumerate(rs):
             c = r["curve"]
             if not c:
                 continue
             x = [p["steps"] for p in c]
-            kw = {"label": name if k == 0 else None, "marker": "o", "ms": 3}
-            (line,) = a1.plot(x, [100 * p["success_rate"] for p in c], **kw)
-            a2.plot(x, [p["final_error_mm_median"] for p in c], color=line.get_color(), **kw)
+            kw = {
+                "label": name if k == 0 else None,
+                "marker": "o",
+                "ms": 3,
+                "color": colors[(2 * i) % 20 if i < 10 else (2 * i + 1) % 20],
+                "ls": style,
+                "lw": 1.2,
+            }
+            a1.plot(x, [100 * p["success_rate"] for p in c], **kw)
+            a2.plot(x, [p["final_error_mm_median"] for p in c], **kw)
     a1.axhline(90, color="0.5", ls=":", lw=1)
     a1.set(xlabel="env steps", ylabel="success within 2 mm (%)", ylim=(-3, 103))
     a2.axhline(2.0, color="0.5", ls=":", lw=1)
@@ -170,7 +179,11 @@ def plot_curves(results: dict[str, list[dict]], path: Path) -> Path:
     for a in (a1, a2):
         a.grid(alpha=0.3)
     a1.legend(fontsize=8, loc="upper left")
-    fig.suptitle("deterministic policy on 10 held-out seeds during training", fontsize=10)
+    fig.suptitle(
+        "deterministic policy on 10 held-out seeds during training (every training seed "
+        "drawn; PPO dashed)",
+        fontsize=10,
+    )
     import io
 
     buf = io.BytesIO()
