@@ -15,16 +15,19 @@ import numpy as np
 
 
 def hat3(w: np.ndarray) -> np.ndarray:
-    """so(3) hat: ``(..., 3) -> (..., 3, 3)`` skew matrix with ``hat3(a) @ b == cross(a, b)``."""
+    """so(3) hat: ``(..., 3) -> (..., 3, 3)`` skew matrix with ``hat3(a) @ b == cross(a, b)``.
+
+    Two numpy calls through fancy indexing whatever the stack (six strided assignments cost
+    more than the products they feed in the one-configuration kinematics)."""
     w = np.asarray(w, dtype=float)
-    out = np.zeros((*w.shape[:-1], 3, 3))
-    out[..., 0, 1] = -w[..., 2]
-    out[..., 0, 2] = w[..., 1]
-    out[..., 1, 0] = w[..., 2]
-    out[..., 1, 2] = -w[..., 0]
-    out[..., 2, 0] = -w[..., 1]
-    out[..., 2, 1] = w[..., 0]
-    return out
+    out = np.zeros((*w.shape[:-1], 9))
+    out[..., _HAT_AT] = w[..., _HAT_FROM] * _HAT_SIGN
+    return out.reshape(*w.shape[:-1], 3, 3)
+
+
+_HAT_AT = np.array([1, 2, 3, 5, 6, 7])  # flat indices of a 3 x 3 skew matrix's entries
+_HAT_FROM = np.array([2, 1, 2, 0, 1, 0])
+_HAT_SIGN = np.array([-1.0, 1.0, 1.0, -1.0, -1.0, 1.0])
 
 
 def vee3(W: np.ndarray) -> np.ndarray:
@@ -165,18 +168,6 @@ def coefficients_stack(theta2: np.ndarray) -> np.ndarray:
     if theta2.size and theta2.max() < 1.0:
         return (np.power.outer(-theta2, _STACK_POWERS) @ _STACK_SERIES).T
     return np.array(_coefficients(theta2, "ABCDE"))
-
-
-_HAT_AT = np.array([1, 2, 3, 5, 6, 7])  # flat indices of a 3 x 3 skew matrix's entries
-_HAT_FROM = np.array([2, 1, 2, 0, 1, 0])
-_HAT_SIGN = np.array([-1.0, 1.0, 1.0, -1.0, -1.0, 1.0])
-
-
-def hat3_rows(w: np.ndarray) -> np.ndarray:
-    """:func:`hat3` for a stack (K, 3) -> (K, 3, 3) in two numpy calls (fancy indexing)."""
-    out = np.zeros((w.shape[0], 9))
-    out[:, _HAT_AT] = w[:, _HAT_FROM] * _HAT_SIGN
-    return out.reshape(-1, 3, 3)
 
 
 def _qqt_map() -> tuple[np.ndarray, np.ndarray]:

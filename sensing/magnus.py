@@ -37,7 +37,7 @@ from .lie import (
     coefficients_stack,
     dexp_se3,
     exp_se3,
-    hat3_rows,
+    hat3,
     inv_se3,
 )
 
@@ -264,7 +264,7 @@ class MagnusGrid:
         w^2 (K, 3, 3)."""
         co = coefficients_stack(np.einsum("ki,ki->k", w, w))[:, :, None, None]
         A, B, C = co[0], co[1], co[2]
-        W = hat3_rows(w)
+        W = hat3(w)
         W2 = W @ W
         E = np.zeros((w.shape[0], 4, 4))
         E[:, 3, 3] = 1.0
@@ -296,7 +296,7 @@ class MagnusGrid:
         Jr = C * W2 - B * W
         for i in range(3):
             Jr[:, i, i] += 1.0
-        V = hat3_rows(v)
+        V = hat3(v)
         WV, VW = W @ V, V @ W
         WVW = WV @ W
         Qr = (
@@ -307,13 +307,13 @@ class MagnusGrid:
         )
         R, p = P[:, :3, :3], P[:, :3, 3]
         y = R @ (Jr @ dw)  # the base-frame rotation rate of step j
-        z = R @ (Qr @ dw + Jr @ dv) + hat3_rows(p) @ y
+        z = R @ (Qr @ dw + Jr @ dv) + hat3(p) @ y
         K, m = w.shape[0], c.shape[-1]
         S = np.zeros((K + 1, 6, m))
         np.cumsum(np.concatenate([y, z], axis=1), axis=0, out=S[1:])
         T = self._at_queries(P)
         S = S[self.index]
-        return T, S[:, 3:] - hat3_rows(T[:, :3, 3]) @ S[:, :3]
+        return T, S[:, 3:] - hat3(T[:, :3, 3]) @ S[:, :3]
 
     def twists(self, c: np.ndarray) -> np.ndarray:
         """eta at every Gauss node: c (..., m) -> (..., K, g, 6)."""

@@ -75,7 +75,7 @@ def test_dexp_is_the_derivative_of_exp(scale, rng):
 def test_coefficients_stack_equals_the_closed_forms_and_series():
     """Against the closed forms in extended precision (their cancellation, eps / t^4 for D
     and E, is what the series avoid), and against ``_coefficients`` above 1 rad."""
-    from sensing.lie import _coefficients, coefficients_stack, hat3, hat3_rows
+    from sensing.lie import _coefficients, coefficients_stack, hat3
 
     t = np.array([0.3, 0.6, 0.99], dtype=np.longdouble)  # the reference's own error < 1e-14
     s, c = np.sin(t), np.cos(t)
@@ -98,5 +98,6 @@ def test_coefficients_stack_equals_the_closed_forms_and_series():
     np.testing.assert_allclose(zero, [1, 1 / 2, 1 / 6, 1 / 24, 1 / 120], rtol=1e-15)
     big = np.array([0.2, 1.5, 3.0]) ** 2  # one angle above 1 rad: the closed forms
     np.testing.assert_array_equal(coefficients_stack(big), np.array(_coefficients(big)))
-    w = np.random.default_rng(3).normal(size=(7, 3))
-    np.testing.assert_array_equal(hat3_rows(w), hat3(w))
+    w, x = np.random.default_rng(3).normal(size=(2, 7, 3))  # the indexed hat, any stack
+    np.testing.assert_allclose(hat3(w) @ x[..., None], np.cross(w, x)[..., None], atol=1e-15)
+    assert hat3(w.reshape(7, 1, 3)).shape == (7, 1, 3, 3) and hat3(w[0]).shape == (3, 3)
