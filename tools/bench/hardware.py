@@ -1,13 +1,16 @@
 """``bench hardware``: the hardware path's acceptance measurements (issue 18):
-offline ``estimate`` on a 9,000-sample bag end to end against the one-solve-per-sample loop,
+offline ``estimate`` on a 9,000-sample bag end to end against the one-solve-per-sample loop;
 live ``stream`` -> ``estimate`` on loopback at 150 Hz and 1 kHz with rerun logging (loss,
-p99 latency, CPU share), the faults run (drops, duplicates, reordering, a stuck channel on a
-redundant robot), and the calibrate -> estimate round trip through bags.
+p99 latency, CPU share; the receiver-process form paired with the single-process one); the
+faults run (drops, duplicates, reordering, a stuck channel on a redundant robot); and the
+calibrate -> estimate round trip through bags.
 
 Register it with ``"hardware": "tools.bench.hardware"`` in ``tools.bench.SUITES``.
 """
 
 from __future__ import annotations
+
+import numpy as np
 
 from tools.hardware.acceptance import live_run, offline_speed, roundtrip
 from tools.output import format_table
@@ -17,10 +20,42 @@ from .framework import Goal, Suite
 FAULTS = {"drop": 0.05, "duplicate": 0.01, "reorder": 0.01}
 
 
+def live_pair(rate: float, seconds: float, repeats: int) -> dict:
+    """Live runs at ``rate``, the receiver-process form and the single-process one in turn
+    (paired, so that both see the same minutes of a shared machine): each form's runs, the
+    medians of their p99 latencies and CPU shares, and single / pipelined p99 per pair."""
+    runs = {"pipelined": [], "single": []}
+    for _ in range(max(1, repeats)):
+        runs["pipelined"].append(live_run(rate, seconds))
+        runs["single"].append(live_run(rate, seconds, single_process=True))
+    out = {"rate": rate, "runs": runs}
+    for form, rs in runs.items():
+        out[form] = {
+            "p99_ms_median": float(np.median([r["latency_ms"]["p99"] for r in rs])),
+            "p99_ms": [r["latency_ms"]["p99"] for r in rs],
+            "median_ms_median": float(np.median([r["latency_ms"]["median"] for r in rs])),
+            "cpu_share_median": float(np.median([r["cpu_share"] for r in rs])),
+            "lost_beyond_drops": int(max(r["lost_beyond_drops"] for r in rs)),
+        }
+    out["single_over_pipelined_p99"] = float(
+        np.median(
+            [
+                s["latency_ms"]["p99"] / p["latency_ms"]["p99"]
+                for p, s in zip(runs["pipelined"], runs["single"], strict=True)
+            ]
+        )
+    )
+    by = [r.get("cpu_share_by_process") or {} for r in runs["pipelined"]]
+    out["pipelined"]["cpu_share_by_process_median"] = {
+        k: float(np.median([b[k] for b in by if k in b])) for k in ("receiver", "estimator")
+    }
+    return out
+
+
 def bench_hardware(repeats: int = 3, quick: bool = False) -> dict:
     seconds = 10.0 if quick else 60.0
     off = offline_speed(seconds=seconds, repeats=max(1, min(repeats, 5)))
-    live = {rate: live_run(rate, 5.0 if quick else 20.0) for rate in (150.0, 1000.0)}
+    live = {rate: live_pair(rate, 5.0 if quick else 20.0, repeats) for rate in (150.0, 1000.0)}
     faults = live_run(
         150.0, 5.0 if quick else 20.0, robot="redundant", faults=FAULTS, stuck="string2@2.0"
     )
@@ -52,10 +87,11 @@ def bench_hardware(repeats: int = 3, quick: bool = False) -> dict:
         ),
     ]
     for rate, r in live.items():
+        p = r["pipelined"]
         goals.append(
             Goal(
-                f"live {rate:.0f} Hz: samples lost beyond drops",
-                r["lost_beyond_drops"],
+                f"live {rate:.0f} Hz: samples lost beyond drops (either form)",
+                max(p["lost_beyond_drops"], r["single"]["lost_beyond_drops"]),
                 0,
                 "<=",
                 "",
@@ -64,12 +100,20 @@ def bench_hardware(repeats: int = 3, quick: bool = False) -> dict:
         )
         goals.append(
             Goal(
-                f"live {rate:.0f} Hz: p99 latency with rerun",
-                r["latency_ms"]["p99"],
+                f"live {rate:.0f} Hz: p99 latency with rerun (median of runs)",
+                p["p99_ms_median"],
                 2.0,
                 "<=",
                 "ms",
                 "absolute",
+            )
+        )
+        goals.append(
+            Goal(
+                f"live {rate:.0f} Hz: single-process / receiver-process p99 (median)",
+                r["single_over_pipelined_p99"],
+                1.0,
+                ">=",
             )
         )
     rx, tx = faults["received"], faults["sent"]
@@ -122,12 +166,17 @@ def bench_hardware_text(doc: dict) -> str:
         ]
     ]
     for rate, r in doc["live"].items():
-        lat = r["latency_ms"]
+        p, s1 = r["pipelined"], r["single"]
+        by = p["cpu_share_by_process_median"]
         rows.append(
             [
-                f"live {float(rate):.0f} Hz, rerun on",
-                f"lost {r['lost_beyond_drops']}, p99 {lat['p99']:.2f} ms",
-                f"CPU {100 * r['cpu_share']:.0f} % of a core",
+                f"live {float(rate):.0f} Hz, rerun on, {len(p['p99_ms'])} runs",
+                f"lost {p['lost_beyond_drops']}, p99 {p['p99_ms_median']:.2f} ms (median; "
+                f"runs {', '.join(f'{v:.2f}' for v in p['p99_ms'])}), CPU "
+                f"{100 * p['cpu_share_median']:.0f} % of a core (receiver "
+                f"{100 * by['receiver']:.0f}, logger {100 * by['estimator']:.0f})",
+                f"single process: p99 {s1['p99_ms_median']:.2f} ms, "
+                f"{r['single_over_pipelined_p99']:.2f}x",
             ]
         )
     f = doc["faults"]

@@ -77,6 +77,11 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         default=None,
         help="live: stop after this many s without a datagram (after the first)",
     )
+    p.add_argument(
+        "--single-process",
+        action="store_true",
+        help="live: solve and pose in this process (default: the solves in a receiver process)",
+    )
     add_json(p)
 
 
@@ -120,6 +125,7 @@ def run(args: argparse.Namespace) -> int:
             ("--duration", args.duration),
             ("--samples", args.samples),
             ("--idle", args.idle),
+            ("--single-process", args.single_process or None),
         ):
             if v is not None:
                 raise ValueError(f"{flag}: only for a live udp:// source")
@@ -195,9 +201,13 @@ def _run_live(args, spec, est) -> int:
     recorder = None
     try:
         with UdpSource(host, port, est.n) as src:
-            # on stderr, also with --json: a sender (or a test) waits for this line
-            print(f"listening on udp://{host}:{src.address[1]}", file=sys.stderr, flush=True)
             recorder = _recorder(args, spec, est)
+
+            def ready() -> None:
+                # on stderr, also with --json: a sender (or a test) waits for this line, which
+                # comes once the receiver process is up and a datagram waits for nothing
+                print(f"listening on udp://{host}:{src.address[1]}", file=sys.stderr, flush=True)
+
             res = run_live(
                 src,
                 est,
@@ -206,6 +216,8 @@ def _run_live(args, spec, est) -> int:
                 samples=args.samples,
                 idle=args.idle,
                 stop=stop.is_set,
+                on_ready=ready,
+                pipeline=not args.single_process,
             )
     finally:
         for s, h in old.items():
@@ -219,7 +231,12 @@ def _run_live(args, spec, est) -> int:
     extra = {
         "source": args.source,
         "stream": res.counts.to_dict(),
-        "cpu_share": res.cpu_share,
+        # both processes' CPU time over wall time (1.0 = one core busy), then each
+        "cpu_share": res.total_cpu_share,
+        "cpu_share_by_process": {
+            "estimator": res.cpu_share,
+            **({} if res.receiver_cpu_share is None else {"receiver": res.receiver_cpu_share}),
+        },
         "wall_s": res.wall,
         "stopped_by": res.stopped_by,
     }
@@ -231,7 +248,12 @@ def _run_live(args, spec, est) -> int:
         }
     doc = summary(res.est, res.seq, None, spec.length, extra)
     doc["missing"] = res.counts.missing  # includes drops at the ends of reordering
+    if res.error:
+        doc["error"] = res.error
     _emit(args, doc)
+    if res.error:  # the table above holds every sample taken before it
+        print(f"stringsense estimate: {res.error}", file=sys.stderr)
+        return 1
     if why and why[-1] == signal.SIGTERM:
         return 128 + signal.SIGTERM
     return 0

@@ -305,11 +305,12 @@ def live_run(
     faults: dict | None = None,
     stuck: str | None = None,
     work: Path | None = None,
+    single_process: bool = False,
 ) -> dict:
     """``stream random`` at ``rate`` Hz for about ``seconds`` s into a live ``estimate``
     (separate processes, loopback), with rerun logging to a file; ``faults``: the stream's
-    --drop / --duplicate / --reorder; ``stuck``: NAME@T.  The receiver's summary beside the
-    sender's."""
+    --drop / --duplicate / --reorder; ``stuck``: NAME@T; ``single_process``: estimate
+    without the receiver process.  The receiver's summary beside the sender's."""
     tmp = None
     if work is None:
         tmp = work = Path(tempfile.mkdtemp(prefix="stringsense-live-"))
@@ -337,6 +338,8 @@ def live_run(
             rx += ["--save", str(work / "live.rrd")]
         if not covariance:
             rx += ["--no-covariance"]
+        if single_process:
+            rx += ["--single-process"]
         proc = subprocess.Popen(rx, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         try:
             line = proc.stderr.readline()
@@ -386,6 +389,7 @@ def live_run(
             "lost_beyond_drops": sent["samples"] - sent["dropped"] - got["samples"],
             "latency_ms": got.get("latency_ms"),
             "cpu_share": got["cpu_share"],
+            "cpu_share_by_process": got.get("cpu_share_by_process"),
             "not_converged": got["not_converged"],
         }
         if stuck:

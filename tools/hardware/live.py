@@ -2,27 +2,42 @@
 they arrive in (each warm-started from the last converged estimate), logged to rerun, kept
 for the output table.  Ends after ``duration`` s, ``samples`` samples, ``idle`` s without a
 datagram (after the first), or when ``stop()`` says so (the command's SIGINT / SIGTERM handler).
-"""
+
+``pipeline=True`` (the default for a UDP source) estimates in a receiver process of its own,
+handed the bound socket, and keeps the rows and logs to rerun here: a rerun flush (pieces of
+0.2-1.2 ms) and the collector then never hold a datagram up.  Latency is from a datagram's
+arrival to its estimate being complete (solve, disk poses, position std), both stamped in
+the receiver on ``time.perf_counter_ns``; the row reaches this process a pipe hop later."""
 
 from __future__ import annotations
 
 import gc
 import os
+import pickle
+import socket
+import subprocess
+import sys
 import time
+import traceback
 from dataclasses import dataclass, field
+from multiprocessing.connection import Connection
+from pathlib import Path
 
 import numpy as np
 from threadpoolctl import threadpool_limits
 
-from .pipeline import Estimates, SampleEstimator
+from sensing import SolveStatus
+
+from .pipeline import FLAGS, Estimates, SampleEstimator
 from .udp import StreamCounts, UdpSource
 
 
 @dataclass
 class LiveResult:
     """Samples in arrival order: t (N,) sender time s, seq (N,), est, latency (N,) s from
-    arrival to estimate; counts (the receiver's); cpu_share: process CPU time over wall time
-    (1.0 = one core busy); wall (s)."""
+    arrival to estimate; counts (the receiver's); cpu_share: CPU time over wall time of
+    this process (1.0 = one core busy), receiver_cpu_share: the receiver process's (None
+    without the pipeline); wall (s)."""
 
     t: np.ndarray
     seq: np.ndarray
@@ -33,6 +48,13 @@ class LiveResult:
     wall: float
     stopped_by: str = ""
     batches: list[int] = field(default_factory=list)
+    receiver_cpu_share: float | None = None
+    error: str = ""  # why the receiver process failed, when it did (stopped_by "receiver")
+
+    @property
+    def total_cpu_share(self) -> float:
+        """Both processes' CPU time over wall time."""
+        return self.cpu_share + (self.receiver_cpu_share or 0.0)
 
     def sorted(self) -> LiveResult:
         """The same samples ordered by sequence number (reordered datagrams in place)."""
@@ -48,19 +70,165 @@ class LiveResult:
             self.wall,
             self.stopped_by,
             self.batches,
+            self.receiver_cpu_share,
+            self.error,
         )
 
 
 FULL_GC_EVERY = 30.0  # s: at most this long between full collections on a busy stream
+READY_TIMEOUT = 120.0  # s: the receiver process's start-up (imports, estimator) at most
 
 
-def _collect_young(source: UdpSource) -> None:
+def _collect_young(waiting) -> None:
     """The young generations' collections, as the collector would have run them, but only
     while no datagram waits (each costs 0.1-2 ms)."""
     n0, n1, _ = gc.get_count()
     t0, t1, _ = gc.get_threshold()
-    if n0 >= t0 and not source.waiting():
+    if n0 >= t0 and not waiting():
         gc.collect(1 if n1 >= t1 else 0)
+
+
+# a status travels as its index here ('' is a sample not yet solved)
+STATUSES = ("", *(st.name for st in SolveStatus), *FLAGS)
+_STATUS_INDEX = {name: i for i, name in enumerate(STATUSES)}
+
+
+@dataclass
+class Batch:
+    """One batch of datagrams estimated: arrival (B,) ns, t (B,) s, seq (B,), est, and
+    done: when its estimate was complete (ns; the same clock as arrival)."""
+
+    arrival: np.ndarray
+    t: np.ndarray
+    seq: np.ndarray
+    est: Estimates
+    done: int
+
+    def pack(self) -> bytes:
+        """One buffer: a (3,) int64 header (B, m, k), then (B, 5 + m + 10 k) float64 rows
+        [arrival, seq, status index, converged, done, t, residual, p-value, C, P, Q, std]
+        (the integers are below 2^53: exact in float64).  A sixth of pickle's time."""
+        e = self.est
+        B, m = e.C.shape
+        k = e.P.shape[1]
+        rows = np.empty((B, 8 + m + 10 * k))
+        rows[:, 0] = self.arrival
+        rows[:, 1] = self.seq
+        rows[:, 2] = [_STATUS_INDEX[str(x)] for x in e.status]
+        rows[:, 3] = e.converged
+        rows[:, 4] = self.done
+        rows[:, 5] = self.t
+        rows[:, 6] = e.residual
+        rows[:, 7] = e.pvalue
+        j = 8
+        for a in (e.C, e.P, e.Q, e.std):
+            w = a[0].size if B else a.shape[-1] * (a.shape[-2] if a.ndim == 3 else 1)
+            rows[:, j : j + w] = a.reshape(B, w)
+            j += w
+        return np.array([B, m, k], dtype=np.int64).tobytes() + rows.tobytes()
+
+    @classmethod
+    def unpack(cls, data: bytes) -> Batch:
+        B, m, k = (int(x) for x in np.frombuffer(data, dtype=np.int64, count=3))
+        rows = np.frombuffer(data, dtype=np.float64, offset=24).reshape(B, 8 + m + 10 * k)
+        j = 8 + m
+        e = Estimates(
+            status=np.array([STATUSES[int(i)] for i in rows[:, 2]], dtype=object),
+            converged=rows[:, 3] != 0,
+            residual=rows[:, 6].copy(),
+            pvalue=rows[:, 7].copy(),
+            C=rows[:, 8:j].copy(),
+            P=rows[:, j : j + 3 * k].reshape(B, k, 3).copy(),
+            Q=rows[:, j + 3 * k : j + 7 * k].reshape(B, k, 4).copy(),
+            std=rows[:, j + 7 * k :].reshape(B, k, 3).copy(),
+        )
+        done = int(rows[0, 4]) if B else 0
+        return cls(
+            rows[:, 0].astype(np.int64), rows[:, 5].copy(), rows[:, 1].astype(np.int64), e, done
+        )
+
+
+def _estimate(est: SampleEstimator, got: list, c_last):
+    """One drained batch estimated (solves, then poses); returns (Batch, the warm start
+    for the next)."""
+    Y = np.stack([p.values for _, p in got])
+    e = est.estimate(Y, c0=c_last)
+    done = time.perf_counter_ns()
+    ok = np.flatnonzero(e.converged)
+    if ok.size:
+        c_last = e.C[ok[-1]].copy()
+    b = Batch(
+        np.array([a for a, _ in got], dtype=np.int64),
+        np.array([p.t for _, p in got]),
+        np.array([p.seq for _, p in got], dtype=np.int64),
+        e,
+        done,
+    )
+    return b, c_last
+
+
+class _Finish:
+    """What follows an estimate: the rerun log (a due flush sent in pieces while nothing
+    waits), the kept rows, and the collector between batches."""
+
+    def __init__(self, est: SampleEstimator, recorder, waiting, on_batch):
+        self.est, self.recorder, self.waiting, self.on_batch = est, recorder, waiting, on_batch
+        self.T, self.S, self.E, self.LAT, self.sizes = [], [], [], [], []
+        self.n_done = 0
+        self.last_full = time.perf_counter()
+
+    def take(self, b: Batch) -> None:
+        self.T.append(b.t)
+        self.S.append(b.seq)
+        self.E.append(b.est)
+        self.LAT.append((b.done - b.arrival) * 1e-9)
+        self.sizes.append(len(b.t))
+        self.n_done += len(b.t)
+        rec = self.recorder
+        if rec is not None:
+            rec.log(b.t, b.est)
+            # a due rerun flush goes out in pieces, each only while no datagram waits, so a
+            # sample never queues behind a whole flush (3-5 ms)
+            while rec.pending and not self.waiting():
+                rec.send_piece()
+        _collect_young(self.waiting)
+        if time.perf_counter() - self.last_full > FULL_GC_EVERY and not self.waiting():
+            gc.collect()  # a stream that never pauses still gets a full collection
+            self.last_full = time.perf_counter()
+        if self.on_batch is not None:
+            self.on_batch(self.n_done)
+
+    def idle(self) -> None:
+        """20 ms without a batch: time for the slow chores."""
+        if self.recorder is not None and self.recorder.pending:
+            self.recorder.send_piece()
+        else:
+            _collect_young(self.waiting)
+
+    def arrays(self):
+        if self.E:
+            return (
+                Estimates.concat(self.E),
+                np.concatenate(self.T),
+                np.concatenate(self.S),
+                np.concatenate(self.LAT),
+            )
+        e = self.est.estimate(np.zeros((0, self.est.n)))
+        return e, np.zeros(0), np.zeros(0, dtype=np.int64), np.zeros(0)
+
+
+def _end(t0, n_done, last_rx, duration, samples, idle, stop) -> str:
+    """Why the loop ends now, or ''."""
+    now = time.perf_counter()
+    if stop is not None and stop():
+        return "signal"
+    if duration is not None and now - t0 >= duration:
+        return "duration"
+    if samples is not None and n_done >= samples:
+        return "samples"
+    if idle is not None and n_done and now - last_rx >= idle:
+        return "idle"
+    return ""
 
 
 def run_live(
@@ -73,15 +241,14 @@ def run_live(
     idle: float | None = None,
     stop=None,
     on_batch=None,
+    on_ready=None,
+    pipeline: bool | None = None,
 ) -> LiveResult:
-    """Run the live loop (see the module docstring) until one of its ends."""
-    T, S, E, LAT, sizes = [], [], [], [], []
-    c_last = None
-    n_done = 0
-    t0 = time.perf_counter()
-    cpu0 = os.times()
-    last_rx = t0
-    why = ""
+    """Run the live loop (see the module docstring) until one of its ends.  ``pipeline``:
+    the two-process form (default: for a real :class:`UdpSource`); ``on_ready()`` is called
+    once the loop can take datagrams without delay (a sender may start then)."""
+    if pipeline is None:
+        pipeline = isinstance(source, UdpSource)
     limits = threadpool_limits(1)  # one BLAS thread: threaded BLAS on 8 x 8 only contends
     # the garbage collector runs only between datagrams (a full collection over the kept
     # estimates took 20 ms, the youngest ones up to 2 ms: samples queued behind them)
@@ -89,68 +256,202 @@ def run_live(
     gc.disable()
     if recorder is not None:
         recorder.deferred = True
-    last_full = t0
     try:
-        while True:
-            now = time.perf_counter()
-            if stop is not None and stop():
-                why = "signal"
-                break
-            if duration is not None and now - t0 >= duration:
-                why = "duration"
-                break
-            if samples is not None and n_done >= samples:
-                why = "samples"
-                break
-            if idle is not None and n_done and now - last_rx >= idle:
-                why = "idle"
-                break
-            got = source.poll(0.02)
-            if not got:  # 20 ms without a datagram: time for the slow chores
-                if recorder is not None and recorder.pending:
-                    recorder.send_piece()
-                else:
-                    _collect_young(source)
-                continue
-            last_rx = time.perf_counter()
-            Y = np.stack([p.values for _, p in got])
-            arrival = np.array([a for a, _ in got], dtype=np.int64)
-            e = est.estimate(Y, c0=c_last)
-            done = time.perf_counter_ns()
-            ok = np.flatnonzero(e.converged)
-            if ok.size:
-                c_last = e.C[ok[-1]].copy()
-            T.append(np.array([p.t for _, p in got]))
-            S.append(np.array([p.seq for _, p in got], dtype=np.int64))
-            E.append(e)
-            LAT.append((done - arrival) * 1e-9)
-            sizes.append(len(got))
-            n_done += len(got)
-            if recorder is not None:
-                recorder.log(T[-1], e)
-                # a due rerun flush goes out in pieces, each only while no datagram waits, so a
-                # sample never queues behind a whole flush (3-5 ms)
-                while recorder.pending and not source.waiting():
-                    recorder.send_piece()
-            _collect_young(source)
-            if time.perf_counter() - last_full > FULL_GC_EVERY and not source.waiting():
-                gc.collect()  # a stream that never pauses still gets a full collection
-                last_full = time.perf_counter()
-            if on_batch is not None:
-                on_batch(n_done)
+        if pipeline:
+            return _run_pipelined(
+                source, est, recorder, duration, samples, idle, stop, on_batch, on_ready
+            )
+        return _run_single(source, est, recorder, duration, samples, idle, stop, on_batch, on_ready)
     finally:
         limits.restore_original_limits()
         if gc_was_on:
             gc.enable()
+
+
+def _cpu() -> float:
+    t = os.times()
+    return t.user + t.system
+
+
+def _run_single(source, est, recorder, duration, samples, idle, stop, on_batch, on_ready):
+    fin = _Finish(est, recorder, source.waiting, on_batch)
+    c_last = None
+    t0 = time.perf_counter()
+    cpu0 = _cpu()
+    last_rx = t0
+    if on_ready is not None:
+        on_ready()
+    while True:
+        why = _end(t0, fin.n_done, last_rx, duration, samples, idle, stop)
+        if why:
+            break
+        got = source.poll(0.02)
+        if not got:
+            fin.idle()
+            continue
+        last_rx = time.perf_counter()
+        b, c_last = _estimate(est, got, c_last)
+        fin.take(b)
     wall = time.perf_counter() - t0
-    cpu1 = os.times()
-    cpu = (cpu1.user - cpu0.user) + (cpu1.system - cpu0.system)
-    if E:
-        est_all = Estimates.concat(E)
-        t, s, lat = np.concatenate(T), np.concatenate(S), np.concatenate(LAT)
+    cpu = _cpu() - cpu0
+    e, t, s, lat = fin.arrays()
+    share = cpu / wall if wall > 0 else 0.0
+    return LiveResult(t, s, e, lat, source.counts, share, wall, why, fin.sizes)
+
+
+# ------------------------------------------------------------------ the two-process form
+# The receiver is a child interpreter of its own (``subprocess``, not ``multiprocessing``:
+# spawn re-runs a caller's unguarded main script, fork would copy rerun's threads), in a
+# session of its own so that a terminal's Ctrl-C reaches only this process, which stops it.
+# It gets the bound socket as an inherited descriptor, its set-up and the halt on one pipe
+# and sends its batches back on another (``multiprocessing.connection`` framing, pickled).
+RECEIVER = (
+    "import sys; from tools.hardware.live import _receiver_main; _receiver_main(sys.argv[1:])"
+)
+
+
+def _send(out: Connection, msg: tuple) -> None:
+    """A control message (pickled, tag P); a batch goes as b"B" + Batch.pack()."""
+    out.send_bytes(b"P" + pickle.dumps(msg, protocol=pickle.HIGHEST_PROTOCOL))
+
+
+def _receiver_main(argv: list[str]) -> None:
+    """The receiver process: datagrams -> solves -> the out pipe until the parent halts it
+    (a message, or its end of the control pipe closing); then ("end", counts, cpu s,
+    wall s), or ("error", traceback)."""
+    ctrl_fd, out_fd, sock_fd = (int(a) for a in argv)
+    ctrl, out = Connection(ctrl_fd, writable=False), Connection(out_fd, readable=False)
+    try:
+        spec, options, window = ctrl.recv()
+        threadpool_limits(1)
+        est = SampleEstimator(spec, **options)
+        src = UdpSource.adopt(socket.socket(fileno=sock_fd), est.n, window)
+        gc.disable()  # collected only while no datagram waits, as in the parent
+        _send(out, ("ready",))
+        t0, cpu0 = time.perf_counter(), _cpu()
+        c_last = None
+        while not ctrl.poll(0):  # a halt message, or EOF: the parent is gone
+            got = src.poll(0.02)
+            if not got:
+                _collect_young(src.waiting)
+                continue
+            b, c_last = _estimate(est, got, c_last)
+            out.send_bytes(b"B" + b.pack())
+        _send(out, ("end", src.counts, _cpu() - cpu0, time.perf_counter() - t0))
+    except BaseException:  # reported to the parent, which says so
+        try:
+            _send(out, ("error", traceback.format_exc()))
+        except OSError:
+            pass
+    finally:
+        out.close()
+
+
+class ReceiverError(RuntimeError):
+    """The receiver process failed (its traceback in the message) or died."""
+
+
+def _run_pipelined(source, est, recorder, duration, samples, idle, stop, on_batch, on_ready):
+    ctrl_r, ctrl_w = os.pipe()
+    out_r, out_w = os.pipe()
+    sock_fd = source.sock.fileno()
+    root = str(Path(__file__).resolve().parents[2])  # where ``tools`` is importable from
+    env = dict(os.environ)
+    env["PYTHONPATH"] = os.pathsep.join(p for p in (root, env.get("PYTHONPATH")) if p)
+    try:
+        proc = subprocess.Popen(
+            [sys.executable, "-c", RECEIVER, str(ctrl_r), str(out_w), str(sock_fd)],
+            pass_fds=(ctrl_r, out_w, sock_fd),
+            env=env,
+            start_new_session=True,
+        )
+    finally:
+        os.close(ctrl_r)
+        os.close(out_w)
+    ctrl, conn = Connection(ctrl_w, readable=False), Connection(out_r, writable=False)
+    try:
+        ctrl.send((est.spec, est.options, source.window))
+        return _pipelined_loop(
+            conn, ctrl, proc, source, est, recorder, duration, samples, idle, stop,
+            on_batch, on_ready,
+        )  # fmt: skip
+    finally:
+        ctrl.close()  # EOF: halts a receiver that is still running
+        try:
+            proc.wait(10)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.wait()
+        conn.close()
+
+
+def _recv(conn, proc):
+    try:
+        data = conn.recv_bytes()
+    except (EOFError, OSError):
+        try:
+            proc.wait(5)
+        except subprocess.TimeoutExpired:
+            pass
+        raise ReceiverError(
+            f"the receiver process ended without a word (exit code {proc.returncode})"
+        ) from None
+    if data[:1] == b"B":
+        return ("batch", Batch.unpack(data[1:]))
+    msg = pickle.loads(data[1:])
+    if msg[0] == "error":
+        raise ReceiverError(f"the receiver process failed:\n{msg[1]}")
+    return msg
+
+
+def _pipelined_loop(
+    conn, ctrl, proc, source, est, recorder, duration, samples, idle, stop, on_batch, on_ready
+):
+    deadline = time.perf_counter() + READY_TIMEOUT
+    why = ""
+    while not conn.poll(0.05):
+        if stop is not None and stop():  # Ctrl-C during the start-up: nothing received
+            ctrl.send("halt")
+            why = "signal"
+            break
+        if proc.poll() is not None or time.perf_counter() > deadline:
+            raise ReceiverError(f"the receiver process did not start (exit code {proc.returncode})")
     else:
-        est_all = est.estimate(np.zeros((0, est.n)))
-        t, s, lat = np.zeros(0), np.zeros(0, dtype=np.int64), np.zeros(0)
-    return LiveResult(
-        t, s, est_all, lat, source.counts, cpu / wall if wall > 0 else 0.0, wall, why, sizes
-    )
+        _recv(conn, proc)  # ("ready",)
+    fin = _Finish(est, recorder, lambda: conn.poll(0), on_batch)
+    t0 = time.perf_counter()
+    cpu0 = _cpu()
+    last_rx = t0
+    halted = bool(why)
+    if on_ready is not None and not halted:
+        on_ready()
+    counts, rx_cpu, rx_wall = source.counts, 0.0, 0.0
+    error = ""
+    while True:
+        if not halted:
+            why = _end(t0, fin.n_done, last_rx, duration, samples, idle, stop)
+            if why:  # the receiver ends its batch and says "end"; what it sent is taken
+                ctrl.send("halt")
+                halted = True
+        if not conn.poll(0.02):
+            fin.idle()
+            continue
+        try:
+            msg = _recv(conn, proc)
+        except ReceiverError as exc:  # keep every sample taken so far; the caller reports it
+            why, error = "receiver", str(exc)
+            break
+        if msg[0] == "ready":  # stopped during the start-up: the "end" follows
+            continue
+        if msg[0] == "end":
+            counts, rx_cpu, rx_wall = msg[1], msg[2], msg[3]
+            break
+        last_rx = time.perf_counter()
+        fin.take(msg[1])
+    wall = time.perf_counter() - t0
+    cpu = _cpu() - cpu0
+    source.counts = counts  # the caller's source reports what its socket received
+    e, t, s, lat = fin.arrays()
+    share = cpu / wall if wall > 0 else 0.0
+    rx_share = rx_cpu / rx_wall if rx_wall > 0 else 0.0
+    return LiveResult(t, s, e, lat, counts, share, wall, why, fin.sizes, rx_share, error)

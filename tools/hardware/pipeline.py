@@ -46,6 +46,21 @@ class Estimates:
     def __len__(self) -> int:
         return int(self.C.shape[0])
 
+    @classmethod
+    def empty(cls, B: int, m: int, k: int) -> Estimates:
+        """B unsolved rows: status '', not converged, NaN elsewhere."""
+        nan = np.nan
+        return cls(
+            status=np.full(B, "", dtype=object),
+            converged=np.zeros(B, dtype=bool),
+            residual=np.full(B, nan),
+            pvalue=np.full(B, nan),
+            C=np.full((B, m), nan),
+            P=np.full((B, k, 3), nan),
+            Q=np.full((B, k, 4), nan),
+            std=np.full((B, k, 3), nan),
+        )
+
     def put(self, idx: np.ndarray, other: Estimates) -> None:
         """Rows ``idx`` replaced by ``other``'s rows, in order."""
         for f in dataclasses.fields(self):
@@ -81,6 +96,13 @@ class SampleEstimator:
         frame_steps: int = FRAME_STEPS,
     ) -> None:
         self.spec = spec
+        # what rebuilds this estimator in another process (the live pipeline's receiver)
+        self.options = {
+            "length_model": length_model,
+            "covariance": bool(covariance),
+            "alpha": alpha,
+            "frame_steps": int(frame_steps),
+        }
         self.model = estimator_model(spec, length_model)
         m = self.model
         # the disk frames on a coarser uniform Magnus grid (the disks are grid points too):
@@ -117,58 +139,107 @@ class SampleEstimator:
         self, Y: np.ndarray, c0: np.ndarray | None = None, *, poses: bool = True
     ) -> Estimates:
         """Estimates for readings Y (B, n) m; c0: warm start (m,) or (B, m), default straight;
-        ``poses=False``: the solves only (P, Q, std stay NaN), as for warm-start anchors."""
+        ``poses=False``: the solves only (P, Q, std stay NaN), as for warm-start anchors.
+        :meth:`solves`, then :meth:`add_poses` (the live pipeline runs them in two
+        processes)."""
+        est, Jm = self.solves(Y, c0)
+        if poses:
+            self.add_poses(est, Jm)
+        return est
+
+    def solves(
+        self, Y: np.ndarray, c0: np.ndarray | None = None
+    ) -> tuple[Estimates, np.ndarray | None]:
+        """The solves of :meth:`estimate`: status, converged, residual, p-value and C filled
+        (P, Q, std NaN); and the measurement Jacobians Jm (B, n, m) at the solutions where
+        the covariance needs them (NaN rows elsewhere; None without a covariance).  Up to
+        ``SINGLE_SOLVES`` samples are solved one at a time, each warm-started from the
+        previous converged one (the first from ``c0``)."""
         Y = np.asarray(Y, dtype=float)
         if Y.ndim != 2 or Y.shape[1] != self.n:
             raise ValueError(f"readings: expected shape (B, {self.n}), got {Y.shape}")
-        B, m, k = Y.shape[0], self.model.m, len(self.s)
-        if B <= SINGLE_SOLVES and poses and self._one:
-            return self._estimate_few(Y, c0)
-        status = self.flags(Y)
-        ok = status == ""
-        est = Estimates(
-            status=status,
-            converged=np.zeros(B, dtype=bool),
-            residual=np.full(B, np.nan),
-            pvalue=np.full(B, np.nan),
-            C=np.full((B, m), np.nan),
-            P=np.full((B, k, 3), np.nan),
-            Q=np.full((B, k, 4), np.nan),
-            std=np.full((B, k, 3), np.nan),
-        )
-        idx = np.flatnonzero(ok)
+        B, m = Y.shape[0], self.model.m
+        est = Estimates.empty(B, m, len(self.s))
+        Jm = np.full((B, self.n, m), np.nan) if self.covariance else None
+        if B <= SINGLE_SOLVES:  # a few live samples: single solves are 6x faster
+            self._solve_few(Y, c0, est, Jm)
+            return est, Jm
+        est.status[:] = self.flags(Y)
+        idx = np.flatnonzero(est.status == "")
         if idx.size == 0:
-            return est
+            return est, Jm
         if c0 is not None and np.ndim(c0) == 2:
             c0 = np.asarray(c0)[idx]
-        Jm = None  # (B, n, m) d measure / dc at the solutions, from the solver
-        if idx.size <= SINGLE_SOLVES:  # a few live samples: single solves are 6x faster
-            Jm = self._solve_each(Y, idx, c0, est)
+        res = self.model.solve_batch(Y[idx], c0=c0, alpha=self.alpha)
+        est.status[idx] = [s.name for s in res.status]
+        est.converged[idx] = res.converged
+        with np.errstate(over="ignore", invalid="ignore"):
+            est.residual[idx] = np.sqrt(np.einsum("bi,bi->b", res.residual, res.residual))
+        est.pvalue[idx] = res.chi2_pvalue
+        est.C[idx] = res.c
+        if Jm is not None and res.jacobian is not None:
+            Jm[idx] = res.jacobian
+        return est, Jm
+
+    def _solve_few(self, Y: np.ndarray, c0, est: Estimates, Jm: np.ndarray | None) -> None:
+        """A live batch of a few samples, one ``SensingModel.solve`` each (its Gauss-Newton
+        route, about a third of the batched route's numpy calls), each warm-started from
+        the previous converged one (the first from ``c0``): the batched route's numbers
+        (tested), flags included."""
+        c = None if c0 is None else np.asarray(c0, dtype=float)
+        for i in range(Y.shape[0]):
+            y = Y[i]
+            if not np.isfinite(y).all():
+                est.status[i] = NON_FINITE_READING
+                continue
+            if np.abs(y - self.home).max() > self.span:
+                est.status[i] = OUT_OF_RANGE
+                continue
+            start = c if c is None or c.ndim == 1 else c[i]
+            r = self.model.solve(y, c0=start, alpha=self.alpha)
+            est.status[i] = r.status.name
+            est.converged[i] = r.converged
+            est.residual[i] = math.sqrt(np.dot(r.residual, r.residual))
+            est.pvalue[i] = r.chi2_pvalue
+            est.C[i] = r.c
+            if Jm is not None and r.jacobian is not None:
+                Jm[i] = r.jacobian
+            if r.converged and (c is None or c.ndim == 1):
+                c = r.c
+
+    def add_poses(self, est: Estimates, Jm: np.ndarray | None) -> None:
+        """Fill P, Q (and std, with the covariance) of every row of ``est`` with a finite C,
+        in place; Jm (B, n, m) from :meth:`solves` (a row that is not finite is computed
+        again).  Up to ``SINGLE_SOLVES`` rows take the grid's one-sample kinematics."""
+        j = np.flatnonzero(np.isfinite(est.C).all(axis=1))
+        if j.size == 0:
+            return
+        C = est.C[j]
+        if j.size <= SINGLE_SOLVES and self._one:
+            grid = self._grid
+            for i, c in zip(j, C, strict=True):
+                if self.covariance:
+                    T, G = grid.frames_and_position_jacobian_one(c)
+                    Ji = Jm[i] if Jm is not None else None
+                    if Ji is None or not np.isfinite(Ji).all():
+                        Ji = self.model.measurement_jacobian(c)
+                    est.std[i] = self._position_std(Ji[None], G[None])[0]
+                else:
+                    T = grid.frames_one(c)
+                est.P[i] = T[:, :3, 3]
+                est.Q[i] = quaternions(T[:, :3, :3])
+            return
+        if self.covariance:  # dp/dc = R J_v
+            T, G = self.frames_model.frames_and_position_jacobian(C, self.s)
         else:
-            res = self.model.solve_batch(Y[idx], c0=c0, alpha=self.alpha)
-            est.status[idx] = [s.name for s in res.status]
-            est.converged[idx] = res.converged
-            with np.errstate(over="ignore", invalid="ignore"):
-                est.residual[idx] = np.sqrt(np.einsum("bi,bi->b", res.residual, res.residual))
-            est.pvalue[idx] = res.chi2_pvalue
-            est.C[idx] = res.c
-            Jm = res.jacobian
-        fin = np.isfinite(est.C[idx]).all(axis=1)
-        j = idx[fin]
-        if j.size and poses:
-            C = est.C[j]
-            if self.covariance:  # dp/dc = R J_v; a live sample's takes the one-sample route
-                T, G = self.frames_model.frames_and_position_jacobian(C, self.s)
-            else:
-                T = self.frames_model.frames(C, self.s)
-            est.P[j] = T[..., :3, 3]
-            est.Q[j] = quaternions(T[..., :3, :3])
-            if self.covariance:
-                Jf = None if Jm is None else Jm[fin]
-                if Jf is None or not np.isfinite(Jf).all():
-                    Jf = self.model.measurement_jacobian(C)
-                est.std[j] = self._position_std(Jf, G)
-        return est
+            T = self.frames_model.frames(C, self.s)
+        est.P[j] = T[..., :3, 3]
+        est.Q[j] = quaternions(T[..., :3, :3])
+        if self.covariance:
+            Jf = None if Jm is None else Jm[j]
+            if Jf is None or not np.isfinite(Jf).all():
+                Jf = self.model.measurement_jacobian(C)
+            est.std[j] = self._position_std(Jf, G)
 
     def warm_starts(self, Y: np.ndarray, stride: int) -> np.ndarray:
         """Starts (B, m) for the readings Y (B, n): every ``stride``-th reading (an anchor) is
@@ -192,76 +263,6 @@ class SampleEstimator:
         bad = ~np.isfinite(c0).all(axis=1)
         c0[bad] = C[rep[bad]]
         return c0
-
-    def _estimate_few(self, Y: np.ndarray, c0) -> Estimates:
-        """A live batch of a few samples, one at a time, each warm-started from the previous
-        converged one (the first from ``c0``): the batched route's numbers (tested) with
-        about a third of its numpy calls (``SensingModel.solve``'s Gauss-Newton route, the
-        grid's one-sample kinematics), which is what bounds a single sample's latency."""
-        B, m, k = Y.shape[0], self.model.m, len(self.s)
-        nan = np.nan
-        est = Estimates(
-            status=np.full(B, "", dtype=object),
-            converged=np.zeros(B, dtype=bool),
-            residual=np.full(B, nan),
-            pvalue=np.full(B, nan),
-            C=np.full((B, m), nan),
-            P=np.full((B, k, 3), nan),
-            Q=np.full((B, k, 4), nan),
-            std=np.full((B, k, 3), nan),
-        )
-        c = None if c0 is None else np.asarray(c0, dtype=float)
-        grid = self._grid
-        for i in range(B):
-            y = Y[i]
-            if not np.isfinite(y).all():
-                est.status[i] = NON_FINITE_READING
-                continue
-            if np.abs(y - self.home).max() > self.span:
-                est.status[i] = OUT_OF_RANGE
-                continue
-            start = c if c is None or c.ndim == 1 else c[i]
-            r = self.model.solve(y, c0=start, alpha=self.alpha)
-            est.status[i] = r.status.name
-            est.converged[i] = r.converged
-            est.residual[i] = math.sqrt(np.dot(r.residual, r.residual))
-            est.pvalue[i] = r.chi2_pvalue
-            est.C[i] = r.c
-            if r.converged and (c is None or c.ndim == 1):
-                c = r.c
-            if not np.isfinite(r.c).all():
-                continue
-            if self.covariance:
-                T, G = grid.frames_and_position_jacobian_one(r.c)
-                Jm = r.jacobian
-                if Jm is None or not np.isfinite(Jm).all():
-                    Jm = self.model.measurement_jacobian(r.c)
-                est.std[i] = self._position_std(Jm[None], G[None])[0]
-            else:
-                T = grid.frames_one(r.c)
-            est.P[i] = T[:, :3, 3]
-            est.Q[i] = quaternions(T[:, :3, :3])
-        return est
-
-    def _solve_each(self, Y: np.ndarray, idx: np.ndarray, c0, est: Estimates) -> np.ndarray:
-        """``SensingModel.solve`` per sample (its fast Gauss-Newton route), each warm-started
-        from the previous converged one (the first from ``c0``); returns the measurement
-        Jacobians (len(idx), n, m) at the solutions where they are needed (else NaN)."""
-        c = None if c0 is None else np.asarray(c0, dtype=float)
-        Jm = np.full((idx.size, self.n, self.model.m), np.nan)
-        for k, i in enumerate(idx):
-            start = c if c is None or c.ndim == 1 else c[k]
-            r = self.model.solve(Y[i], c0=start, alpha=self.alpha)
-            est.status[i] = r.status.name
-            est.converged[i] = r.converged
-            est.residual[i] = float(np.sqrt(np.dot(r.residual, r.residual)))
-            est.pvalue[i] = r.chi2_pvalue
-            est.C[i] = r.c
-            if self.covariance and np.isfinite(r.c).all():
-                Jm[k] = r.jacobian
-            if r.converged and (c is None or c.ndim == 1):
-                c = r.c
-        return Jm
 
     def _position_std(self, Jm: np.ndarray, G: np.ndarray) -> np.ndarray:
         """(B, k, 3) m: the diagonal of the disk position covariance in the base frame,

@@ -103,9 +103,33 @@ class HardwareRecorder:
             static=True,
             recording=self.rec,
         )
+        # what does not change from sample to sample is logged once, statically, so that a
+        # flush sends positions and sizes only (half the cost of a send with colours)
+        rr.log(
+            "world/estimate/disks",
+            rr.Points3D.from_fields(colors=EST_RGB, radii=0.0025),
+            static=True,
+            recording=self.rec,
+        )
+        rr.log(
+            "world/estimate/backbone",
+            rr.LineStrips3D.from_fields(colors=EST_RGB, radii=0.0015),
+            static=True,
+            recording=self.rec,
+        )
+        rr.log(
+            "world/estimate/uncertainty",
+            rr.Ellipsoids3D.from_fields(colors=np.array([*EST_RGB, 80], dtype=np.uint8)),
+            static=True,
+            recording=self.rec,
+        )
         self._closed = False
         self.flush_s = float(flush_s)
-        self._buf: list = []
+        # the series' columns as they grow: t, residual (um), status code, p-value
+        self._series = np.empty((1024, 4))
+        self._n_series = 0
+        self._shapes: list = []  # per 3-D sample kept: t, disk positions, std, backbone
+        self._tracks: list = []
         self._buffered = 0
         self._t_first = np.inf
         #: live use: a due flush is not sent from log() but in pieces, one send_columns per
@@ -117,17 +141,51 @@ class HardwareRecorder:
     def log(self, t: np.ndarray, est: Estimates, tracker_t=None, tracker=None) -> None:
         """Buffer one batch of samples (times t (B,) s) and the tracker poses among them; the
         buffer is sent when it spans ``flush_s`` s of sample time (each ``send_columns``
-        costs about a millisecond, so a live run sends a few times a second, not per
-        datagram) and on :meth:`close`."""
-        self._buf.append((np.asarray(t, dtype=float), est, tracker_t, tracker))
+        costs 0.1-0.3 ms, so a live run sends a few times a second, not per datagram) and
+        on :meth:`close`.  What a flush sends is built here, batch by batch (the 3-D
+        samples' backbones too), so that each piece of a deferred flush is one send."""
+        t = np.asarray(t, dtype=float)
+        if len(t):
+            n0, n1 = self._n_series, self._n_series + len(t)
+            if n1 > len(self._series):
+                grown = np.empty((max(2 * len(self._series), n1), 4))
+                grown[:n0] = self._series[:n0]
+                self._series = grown
+            rows = self._series[n0:n1]
+            rows[:, 0] = t
+            rows[:, 1] = est.residual * 1e6
+            rows[:, 2] = status_codes(est.status, est.converged)
+            rows[:, 3] = est.pvalue
+            self._n_series = n1
+            keep = self._keep_3d(t, est)
+            if keep.size:
+                # one sample (live) takes the one-configuration kinematics
+                C = est.C[keep[0]] if keep.size == 1 else est.C[keep]
+                bb = self.model.frames(C, self._s)[..., :3, 3]
+                self._shapes.append(
+                    (t[keep], est.P[keep], est.std[keep], bb.reshape(keep.size, *bb.shape[-2:]))
+                )
+        if tracker_t is not None and len(tracker_t):
+            self._tracks.append((np.asarray(tracker_t, dtype=float), np.asarray(tracker)))
         self._buffered += len(t)
-        t = self._buf[-1][0]
         if len(t):
             self._t_first = min(self._t_first, float(t.min()))
             if float(t.max()) - self._t_first >= self.flush_s or self._buffered >= 50_000:
                 self._flush_or_defer()
         elif tracker_t is not None:
             self._flush_or_defer()
+
+    def _keep_3d(self, t: np.ndarray, est: Estimates) -> np.ndarray:
+        """The samples of a batch the 3-D entities show: at most ``rate_3d`` per second of
+        sample time, and only whole estimates."""
+        gap = 1.0 / self.rate_3d if self.rate_3d > 0 else 0.0
+        good = np.isfinite(est.C).all(axis=1) & np.isfinite(est.P).all(axis=(1, 2))
+        keep = []
+        for i in np.flatnonzero(good):
+            if t[i] - self._last_3d >= gap:
+                keep.append(i)
+                self._last_3d = t[i]
+        return np.array(keep, dtype=int)
 
     def _flush_or_defer(self) -> None:
         if not self.deferred:
@@ -144,17 +202,17 @@ class HardwareRecorder:
         return bool(self._jobs) or self._due
 
     def send_piece(self) -> bool:
-        """Send one piece of a due flush (one ``send_columns``, ~0.3-1 ms); True while more
-        remain.  A flush sent whole costs 3-5 ms, which a datagram arriving meanwhile would
-        wait for: the live loop's p99 latency."""
+        """Send one piece of a due flush (one ``send_columns``, 0.1-0.3 ms); True while more
+        remain.  A flush sent whole costs about 1.5 ms, which a datagram arriving meanwhile
+        would wait for."""
         if not self._jobs:
-            if not (self._due and self._buf):
+            if not (self._due and (self._n_series or self._tracks)):
                 self._due = False
                 return False
             self._due = False
-            self._jobs = self._jobs_for(*self._take())
-        if self._jobs:
-            self._jobs.pop(0)()
+            self._jobs = self._take()
+            return self.pending  # the columns' concatenation was this piece
+        self._jobs.pop(0)()
         return self.pending
 
     def flush(self) -> None:
@@ -162,41 +220,40 @@ class HardwareRecorder:
         while self._jobs:
             self._jobs.pop(0)()
         self._due = False
-        if not self._buf:
-            return
-        for job in self._jobs_for(*self._take()):
+        for job in self._take():
             job()
 
-    def _take(self) -> tuple:
-        """The buffer as one batch (t, est, tracker_t, tracker), emptied."""
-        parts, self._buf, self._buffered, self._t_first = self._buf, [], 0, np.inf
-        t = np.concatenate([p[0] for p in parts])
-        est = Estimates.concat([p[1] for p in parts])
-        trk = [(p[2], p[3]) for p in parts if p[2] is not None and len(p[2])]
-        tracker_t = np.concatenate([a for a, _ in trk]) if trk else None
-        tracker = np.concatenate([b for _, b in trk]) if trk else None
-        return t, est, tracker_t, tracker
-
-    def _jobs_for(self, t: np.ndarray, est: Estimates, tracker_t=None, tracker=None) -> list:
-        """The sends of one batch, each a callable (one ``send_columns`` or two)."""
+    def _take(self) -> list:
+        """The buffer as its sends (each a callable, one ``send_columns`` or two), emptied."""
+        series = self._series[: self._n_series].T.copy()
+        shapes, tracks = self._shapes, self._tracks
+        self._n_series, self._shapes, self._tracks = 0, [], []
+        self._buffered, self._t_first = 0, np.inf
         jobs = []
-        if len(t):
-            idx = [rr.TimeColumn("t", duration=t)]
-            with np.errstate(invalid="ignore"):
-                series = {
-                    "series/residual_um": est.residual * 1e6,
-                    "series/status": status_codes(est.status, est.converged),
-                    "series/chi2_pvalue": est.pvalue,
-                }
-            for path, v in series.items():
+        if series.shape[1]:
+            ts = [rr.TimeColumn("t", duration=series[0])]
+            for j, path in enumerate(("series/residual_um", "series/status", "series/chi2_pvalue")):
+                v = series[j + 1]
                 jobs.append(
                     lambda path=path, v=v: rr.send_columns(
-                        path, indexes=idx, columns=rr.Scalars.columns(scalars=v), recording=self.rec
+                        path, indexes=ts, columns=rr.Scalars.columns(scalars=v), recording=self.rec
                     )
                 )
-            jobs += self._jobs_3d(t, est)
-        if tracker_t is not None and len(tracker_t):
-            jobs.append(lambda: self._send_tracker(tracker_t, tracker))
+        if shapes:
+            t = np.concatenate([p[0] for p in shapes])
+            P = np.concatenate([p[1] for p in shapes])
+            std = np.concatenate([p[2] for p in shapes])
+            bb = np.concatenate([p[3] for p in shapes])
+            idx = [rr.TimeColumn("t", duration=t)]
+            jobs += [
+                lambda: self._send_disks(idx, P),
+                lambda: self._send_backbone(idx, bb),
+                lambda: self._send_uncertainty(idx, P, std),
+            ]
+        if tracks:
+            tt = np.concatenate([a for a, _ in tracks])
+            tp = np.concatenate([b for _, b in tracks])
+            jobs.append(lambda: self._send_tracker(tt, tp))
         return jobs
 
     def _send_tracker(self, tracker_t, tracker) -> None:
@@ -224,66 +281,35 @@ class HardwareRecorder:
                 recording=rec,
             )
 
-    def _jobs_3d(self, t: np.ndarray, est: Estimates) -> list:
-        keep = []
-        gap = 1.0 / self.rate_3d if self.rate_3d > 0 else 0.0
-        good = np.isfinite(est.C).all(axis=1) & np.isfinite(est.P).all(axis=(1, 2))
-        for i in np.flatnonzero(good):
-            if t[i] - self._last_3d >= gap:
-                keep.append(i)
-                self._last_3d = t[i]
-        if not keep:
-            return []
-        keep = np.array(keep)
-        n, k = len(keep), est.P.shape[1]
-        idx = [rr.TimeColumn("t", duration=t[keep])]
-        P = est.P[keep]
-        return [
-            lambda: self._send_disks(idx, P, n, k),
-            lambda: self._send_backbone(idx, est.C[keep], n),
-            lambda: self._send_uncertainty(idx, P, est.std[keep], n, k),
-        ]
-
-    def _send_disks(self, idx, P, n: int, k: int) -> None:
-        rec = self.rec
+    def _send_disks(self, idx, P: np.ndarray) -> None:
+        n, k = P.shape[:2]
         rr.send_columns(
             "world/estimate/disks",
             indexes=idx,
-            columns=rr.Points3D.columns(
-                positions=P.reshape(-1, 3),
-                colors=np.tile(EST_RGB, (n * k, 1)),
-                radii=np.full(n * k, 0.0025, dtype=np.float32),
-            ).partition([k] * n),
-            recording=rec,
+            columns=rr.Points3D.columns(positions=P.reshape(-1, 3)).partition([k] * n),
+            recording=self.rec,
         )
 
-    def _send_backbone(self, idx, C, n: int) -> None:
-        rec = self.rec
-        B = self.model.frames(C, self._s)[..., :3, 3]  # (n, points, 3)
+    def _send_backbone(self, idx, B: np.ndarray) -> None:
+        """B (n, points, 3) m: one strip per sample."""
         rr.send_columns(
             "world/estimate/backbone",
             indexes=idx,
-            columns=rr.LineStrips3D.columns(
-                strips=list(B),
-                colors=np.tile(EST_RGB, (n, 1)),
-                radii=np.full(n, 0.0015, dtype=np.float32),
-            ),
-            recording=rec,
+            columns=rr.LineStrips3D.columns(strips=list(B)),
+            recording=self.rec,
         )
 
-    def _send_uncertainty(self, idx, P, std, n: int, k: int) -> None:
-        rec = self.rec
+    def _send_uncertainty(self, idx, P: np.ndarray, std: np.ndarray) -> None:
+        n, k = P.shape[:2]
         if np.isfinite(std).any():
             half = np.where(np.isfinite(std), 3.0 * std, 0.0).reshape(-1, 3)
             rr.send_columns(
                 "world/estimate/uncertainty",
                 indexes=idx,
                 columns=rr.Ellipsoids3D.columns(
-                    centers=P.reshape(-1, 3),
-                    half_sizes=np.maximum(half, 1e-5),
-                    colors=np.tile(np.array([*EST_RGB, 80], dtype=np.uint8), (n * k, 1)),
+                    centers=P.reshape(-1, 3), half_sizes=np.maximum(half, 1e-5)
                 ).partition([k] * n),
-                recording=rec,
+                recording=self.rec,
             )
 
     def close(self, keep: bool = True) -> Path | None:

@@ -62,18 +62,37 @@ class UdpSource:
     ``poll(timeout)`` waits up to ``timeout`` s for the first datagram, then drains what is
     queued: a list of (arrival ns on ``time.perf_counter_ns``, Packet)."""
 
-    def __init__(self, host: str, port: int, n: int, window: int = 1 << 16, rcvbuf: int = 1 << 22):
+    def __init__(
+        self,
+        host: str,
+        port: int,
+        n: int,
+        window: int = 1 << 16,
+        rcvbuf: int = 1 << 22,
+        *,
+        sock: socket.socket | None = None,
+    ):
         self.n = n
+        self.window = window
         self.counts = StreamCounts()
         self._seen: set[int] = set()
-        self._window = window
-        try:
-            self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-            self.sock.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, rcvbuf)
-            self.sock.bind((host, port))
-        except OSError as exc:
-            raise ValueError(f"SOURCE: cannot listen on udp://{host}:{port} ({exc})") from None
+        if sock is not None:  # a bound socket handed over (the live pipeline's receiver)
+            self.sock = sock
+        else:
+            try:
+                self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+                self.sock.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, rcvbuf)
+                self.sock.bind((host, port))
+            except OSError as exc:
+                raise ValueError(f"SOURCE: cannot listen on udp://{host}:{port} ({exc})") from None
         self.address = self.sock.getsockname()
+
+    @classmethod
+    def adopt(cls, sock: socket.socket, n: int, window: int = 1 << 16) -> UdpSource:
+        """A source on an already bound socket (in another process than the one that bound
+        it); its counts start from zero."""
+        host, port = sock.getsockname()[:2]
+        return cls(host, port, n, window, sock=sock)
 
     def close(self) -> None:
         self.sock.close()
@@ -95,7 +114,7 @@ class UdpSource:
             c.malformed_reasons[reason] = c.malformed_reasons.get(reason, 0) + 1
             return
         s = pkt.seq
-        if s in self._seen or (c.first_seq is not None and s < c.last_seq - self._window):
+        if s in self._seen or (c.first_seq is not None and s < c.last_seq - self.window):
             c.duplicates += 1
             return
         self._seen.add(s)
@@ -106,8 +125,8 @@ class UdpSource:
             c.first_seq = min(c.first_seq, s)
         else:
             c.last_seq = s
-        if len(self._seen) > 2 * self._window:
-            lo = c.last_seq - self._window
+        if len(self._seen) > 2 * self.window:
+            lo = c.last_seq - self.window
             self._seen = {x for x in self._seen if x >= lo}
         c.accepted += 1
         out.append((arrival, pkt))

@@ -30,7 +30,8 @@ def _free_port() -> int:
         return s.getsockname()[1]
 
 
-def test_faults_are_counted_and_duplicates_ignored(spec, playback):
+@pytest.mark.parametrize("pipeline", [True, False], ids=["receiver-process", "single-process"])
+def test_faults_are_counted_and_duplicates_ignored(spec, playback, pipeline):
     est = SampleEstimator(spec)
     Y, t = playback.Y, playback.t
     N = len(Y)
@@ -41,9 +42,12 @@ def test_faults_are_counted_and_duplicates_ignored(spec, playback):
         th = threading.Thread(
             target=lambda: reports.append(send("127.0.0.1", port, t, Y, 1000.0, faults))
         )
-        th.start()
-        res = run_live(src, est, idle=0.5)
+        res = run_live(src, est, idle=0.5, pipeline=pipeline, on_ready=th.start)
         th.join()
+    assert (res.receiver_cpu_share is not None) == pipeline
+    if pipeline:
+        assert src.counts is res.counts  # the caller's source reports what was received
+        assert 0 < res.receiver_cpu_share < 2 and res.total_cpu_share > res.cpu_share
     rep = reports[0]
     assert rep.dropped and rep.duplicated and rep.reordered and rep.malformed  # all exercised
     lost = set(rep.dropped) | set(rep.malformed)
@@ -88,9 +92,17 @@ def test_stream_command_feeds_the_live_loop(spec):
     assert len(res.seq) == 160 and res.counts.missing == 0 and res.est.converged.all()
 
 
-@pytest.mark.parametrize("sig, code", [(signal.SIGTERM, 128 + signal.SIGTERM), (signal.SIGINT, 0)])
-def test_a_signal_leaves_a_complete_table(tmp_path, playback, sig, code):
-    """SIGTERM (exit 143) or Ctrl-C (SIGINT, exit 0): every sample so far is written."""
+@pytest.mark.parametrize(
+    "sig, code, single",
+    [
+        (signal.SIGTERM, 128 + signal.SIGTERM, False),
+        (signal.SIGINT, 0, False),
+        (signal.SIGTERM, 128 + signal.SIGTERM, True),
+    ],
+)
+def test_a_signal_leaves_a_complete_table(tmp_path, playback, sig, code, single):
+    """SIGTERM (exit 143) or Ctrl-C (SIGINT, exit 0): every sample so far is written, with
+    the receiver process (the default) and without (``--single-process``)."""
     port = _free_port()
     out = tmp_path / "live.parquet"
     cli = "import sys; from tools.cli import main; sys.exit(main(sys.argv[1:]))"
@@ -104,7 +116,7 @@ def test_a_signal_leaves_a_complete_table(tmp_path, playback, sig, code):
         "--out",
         str(out),
         "--json",
-    ]
+    ] + (["--single-process"] if single else [])
     proc = subprocess.Popen(
         cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=os.getcwd()
     )
@@ -121,6 +133,8 @@ def test_a_signal_leaves_a_complete_table(tmp_path, playback, sig, code):
     assert proc.returncode == code, stderr
     doc = json.loads(stdout)
     assert doc["stopped_by"] == "signal" and doc["samples"] == rep.samples == 200
+    by = doc["cpu_share_by_process"]
+    assert ("receiver" in by) != single and doc["cpu_share"] == pytest.approx(sum(by.values()))
     tab = read_table(out)
     assert list(tab["seq"]) == list(range(200)) and np.all(tab["latency"] > 0)
     assert bool(np.all(tab["converged"]))
@@ -151,12 +165,85 @@ def test_the_collector_is_held_during_the_loop_and_restored_after(spec):
 
     assert gc.isenabled()
     with pytest.raises(OSError, match="went away"):
-        run_live(Failing(), est, duration=5.0)
+        run_live(Failing(), est, duration=5.0, pipeline=False)
     assert gc.isenabled()
     gc.disable()
     try:  # a caller that had it off keeps it off
         with pytest.raises(OSError):
-            run_live(Failing(), est, duration=5.0)
+            run_live(Failing(), est, duration=5.0, pipeline=False)
         assert not gc.isenabled()
     finally:
         gc.enable()
+
+
+def test_a_batch_crosses_the_pipe_whole():
+    """Batch.pack / unpack: every field back exactly, statuses of every kind, NaN rows."""
+    from tools.hardware.live import STATUSES, Batch
+    from tools.hardware.pipeline import Estimates
+
+    rng = np.random.default_rng(3)
+    B, m, k = len(STATUSES), 8, 10
+    e = Estimates.empty(B, m, k)
+    e.status[:] = STATUSES
+    e.converged[:] = rng.random(B) > 0.5
+    for f in ("residual", "pvalue", "C", "P", "Q", "std"):
+        a = getattr(e, f)
+        a[1:] = rng.normal(size=a[1:].shape)  # row 0 stays NaN
+    arrival = np.arange(B, dtype=np.int64) + 2**50 + 7  # perf_counter_ns scale, odd
+    b = Batch(arrival, rng.random(B), np.arange(B, dtype=np.int64) * 3 + 2**40, e, 2**51 + 1)
+    back = Batch.unpack(b.pack())
+    np.testing.assert_array_equal(back.arrival, arrival)
+    np.testing.assert_array_equal(back.seq, b.seq)
+    np.testing.assert_array_equal(back.t, b.t)
+    assert back.done == b.done
+    assert list(back.est.status) == list(STATUSES)
+    np.testing.assert_array_equal(back.est.converged, e.converged)
+    for f in ("residual", "pvalue", "C", "P", "Q", "std"):
+        np.testing.assert_array_equal(getattr(back.est, f), getattr(e, f))
+
+
+def _receiver_pids() -> list[int]:
+    me = os.getpid()
+    out = []
+    for tid in os.listdir(f"/proc/{me}/task"):
+        for pid in open(f"/proc/{me}/task/{tid}/children").read().split():
+            cmd = open(f"/proc/{pid}/cmdline", "rb").read()
+            if b"_receiver_main" in cmd:
+                out.append(int(pid))
+    return out
+
+
+def test_a_receiver_that_dies_is_reported_and_its_samples_kept(spec, playback):
+    """The receiver process killed mid-stream: run_live returns every sample it had taken,
+    stopped_by "receiver" and a message that says so; no receiver is left behind."""
+    est = SampleEstimator(spec)
+    Y, t = playback.Y, playback.t
+    with UdpSource("127.0.0.1", 0, est.n) as src:
+        port = src.address[1]
+        th = threading.Thread(target=lambda: send("127.0.0.1", port, t, Y, 400.0))
+        killed = []
+
+        def on_batch(n):
+            if n >= 40 and not killed:
+                pids = _receiver_pids()
+                assert len(pids) == 1
+                os.kill(pids[0], signal.SIGKILL)
+                killed.append(n)
+
+        res = run_live(src, est, idle=5.0, on_ready=th.start, on_batch=on_batch)
+        th.join()
+    assert killed and res.stopped_by == "receiver"
+    assert "ended without a word" in res.error and "-9" in res.error
+    assert len(res.seq) >= 40 and res.est.converged[:40].all()
+    assert _receiver_pids() == []
+
+
+def test_a_stop_during_the_start_up_ends_cleanly(spec):
+    """Ctrl-C before the receiver is up: no samples, stopped_by "signal", nothing left."""
+    est = SampleEstimator(spec)
+    ready = []
+    with UdpSource("127.0.0.1", 0, est.n) as src:
+        t0 = time.perf_counter()
+        res = run_live(src, est, stop=lambda: True, on_ready=lambda: ready.append(1))
+    assert res.stopped_by == "signal" and len(res.seq) == 0 and not ready
+    assert time.perf_counter() - t0 < 30 and _receiver_pids() == []
