@@ -12,6 +12,7 @@ the receiver on ``time.perf_counter_ns``; the row reaches this process a pipe ho
 from __future__ import annotations
 
 import gc
+import math
 import os
 import pickle
 import socket
@@ -77,6 +78,7 @@ class LiveResult:
 
 FULL_GC_EVERY = 30.0  # s: at most this long between full collections on a busy stream
 READY_TIMEOUT = 120.0  # s: the receiver process's start-up (imports, estimator) at most
+HALT_TIMEOUT = 10.0  # s: from the halt to the receiver's "end" at most (it polls every 20 ms)
 
 
 def _collect_young(waiting) -> None:
@@ -378,7 +380,7 @@ def _run_pipelined(source, est, recorder, duration, samples, idle, stop, on_batc
     finally:
         ctrl.close()  # EOF: halts a receiver that is still running
         try:
-            proc.wait(10)
+            proc.wait(HALT_TIMEOUT)
         except subprocess.TimeoutExpired:
             proc.kill()
             proc.wait()
@@ -404,6 +406,13 @@ def _recv(conn, proc):
     return msg
 
 
+def _halt(ctrl: Connection) -> None:
+    try:
+        ctrl.send("halt")
+    except OSError:  # the receiver is gone: its end of the pipe is closed (reported below)
+        pass
+
+
 def _pipelined_loop(
     conn, ctrl, proc, source, est, recorder, duration, samples, idle, stop, on_batch, on_ready
 ):
@@ -411,7 +420,7 @@ def _pipelined_loop(
     why = ""
     while not conn.poll(0.05):
         if stop is not None and stop():  # Ctrl-C during the start-up: nothing received
-            ctrl.send("halt")
+            _halt(ctrl)
             why = "signal"
             break
         if proc.poll() is not None or time.perf_counter() > deadline:
@@ -427,13 +436,17 @@ def _pipelined_loop(
         on_ready()
     counts, rx_cpu, rx_wall = source.counts, 0.0, 0.0
     error = ""
+    halted_at = time.perf_counter() if halted else math.inf
     while True:
         if not halted:
             why = _end(t0, fin.n_done, last_rx, duration, samples, idle, stop)
             if why:  # the receiver ends its batch and says "end"; what it sent is taken
-                ctrl.send("halt")
-                halted = True
+                _halt(ctrl)
+                halted, halted_at = True, time.perf_counter()
         if not conn.poll(0.02):
+            if time.perf_counter() - halted_at > HALT_TIMEOUT:
+                why, error = "receiver", f"the receiver process did not stop in {HALT_TIMEOUT:g} s"
+                break
             fin.idle()
             continue
         try:

@@ -247,3 +247,28 @@ def test_a_stop_during_the_start_up_ends_cleanly(spec):
         res = run_live(src, est, stop=lambda: True, on_ready=lambda: ready.append(1))
     assert res.stopped_by == "signal" and len(res.seq) == 0 and not ready
     assert time.perf_counter() - t0 < 30 and _receiver_pids() == []
+
+
+def test_a_receiver_that_does_not_stop_is_reported_and_killed(spec, playback, monkeypatch):
+    """A receiver frozen (SIGSTOP) before the halt: after HALT_TIMEOUT the loop returns what
+    it took, stopped_by "receiver", and the receiver is killed, not left behind."""
+    import tools.hardware.live as live
+
+    monkeypatch.setattr(live, "HALT_TIMEOUT", 1.0)
+    est = SampleEstimator(spec)
+    frozen = []
+    with UdpSource("127.0.0.1", 0, est.n) as src:
+        port = src.address[1]
+        th = threading.Thread(target=lambda: send("127.0.0.1", port, playback.t, playback.Y, 400.0))
+
+        def on_batch(n):
+            if n >= 20 and not frozen:
+                frozen.extend(_receiver_pids())
+                os.kill(frozen[0], signal.SIGSTOP)
+
+        t0 = time.perf_counter()
+        res = run_live(src, est, on_ready=th.start, on_batch=on_batch, stop=lambda: bool(frozen))
+        th.join()
+    assert frozen and res.stopped_by == "receiver" and "did not stop in 1 s" in res.error
+    assert len(res.seq) >= 20 and time.perf_counter() - t0 < 30
+    assert _receiver_pids() == []
