@@ -1,11 +1,13 @@
 """The live loop: datagrams from a :class:`~.sources.UdpSource`, estimated in the batches
 they arrive in (each warm-started from the last converged estimate), logged to rerun, kept
-for the output table.  Ends after ``duration`` s, ``samples`` samples, ``idle`` s without a
-datagram (after the first), or when ``stop()`` says so (the command's SIGINT / SIGTERM handler).
+for the output table.  Ends after ``duration`` s, ``samples`` samples (exactly that many
+kept), ``idle`` s without a datagram (after the first), or when ``stop()`` says so (the
+command's SIGINT / SIGTERM handler); except after ``samples``, what the socket still holds
+at the end is estimated and kept too.
 
 ``pipeline=True`` (the default for a UDP source) estimates in a receiver process of its own,
 handed the bound socket, and keeps the rows and logs to rerun here: a rerun flush (pieces of
-0.2-1.2 ms) and the collector then never hold a datagram up.  Latency is from a datagram's
+0.2-0.6 ms) and the collector then never hold a datagram up.  Latency is from a datagram's
 arrival to its estimate being complete (solve, disk poses, position std), both stamped in
 the receiver on ``time.perf_counter_ns``; the row reaches this process a pipe hop later."""
 
@@ -173,13 +175,20 @@ class _Finish:
     """What follows an estimate: the rerun log (a due flush sent in pieces while nothing
     waits), the kept rows, and the collector between batches."""
 
-    def __init__(self, est: SampleEstimator, recorder, waiting, on_batch):
+    def __init__(self, est: SampleEstimator, recorder, waiting, on_batch, limit=None):
         self.est, self.recorder, self.waiting, self.on_batch = est, recorder, waiting, on_batch
+        self.limit = limit  # at most this many samples are kept (``samples``)
         self.T, self.S, self.E, self.LAT, self.sizes = [], [], [], [], []
         self.n_done = 0
         self.last_full = time.perf_counter()
 
     def take(self, b: Batch) -> None:
+        if self.limit is not None and self.n_done + len(b.t) > self.limit:
+            keep = max(self.limit - self.n_done, 0)  # the rest came after the limit
+            if keep == 0:
+                return
+            e = Estimates(*(getattr(b.est, f)[:keep] for f in Estimates.__dataclass_fields__))
+            b = Batch(b.arrival[:keep], b.t[:keep], b.seq[:keep], e, b.done)
         self.T.append(b.t)
         self.S.append(b.seq)
         self.E.append(b.est)
@@ -276,7 +285,7 @@ def _cpu() -> float:
 
 
 def _run_single(source, est, recorder, duration, samples, idle, stop, on_batch, on_ready):
-    fin = _Finish(est, recorder, source.waiting, on_batch)
+    fin = _Finish(est, recorder, source.waiting, on_batch, samples)
     c_last = None
     t0 = time.perf_counter()
     cpu0 = _cpu()
@@ -286,6 +295,10 @@ def _run_single(source, est, recorder, duration, samples, idle, stop, on_batch, 
     while True:
         why = _end(t0, fin.n_done, last_rx, duration, samples, idle, stop)
         if why:
+            if why != "samples":  # what the socket holds at the end was received: taken
+                got = source.poll(0.0)
+                if got:
+                    fin.take(_estimate(est, got, c_last)[0])
             break
         got = source.poll(0.02)
         if not got:
@@ -339,6 +352,13 @@ def _receiver_main(argv: list[str]) -> None:
                 continue
             b, c_last = _estimate(est, got, c_last)
             out.send_bytes(b"B" + b.pack())
+        try:
+            drain = ctrl.recv() == ("halt", True)
+        except EOFError:
+            drain = False
+        got = src.poll(0.0) if drain else []
+        if got:  # what the socket holds at the halt was received: taken
+            out.send_bytes(b"B" + _estimate(est, got, c_last)[0].pack())
         _send(out, ("end", src.counts, _cpu() - cpu0, time.perf_counter() - t0))
     except BaseException:  # reported to the parent, which says so
         try:
@@ -406,9 +426,10 @@ def _recv(conn, proc):
     return msg
 
 
-def _halt(ctrl: Connection) -> None:
+def _halt(ctrl: Connection, drain: bool) -> None:
+    """Halt the receiver; ``drain``: after estimating what its socket still holds."""
     try:
-        ctrl.send("halt")
+        ctrl.send(("halt", drain))
     except OSError:  # the receiver is gone: its end of the pipe is closed (reported below)
         pass
 
@@ -420,14 +441,14 @@ def _pipelined_loop(
     why = ""
     while not conn.poll(0.05):
         if stop is not None and stop():  # Ctrl-C during the start-up: nothing received
-            _halt(ctrl)
+            _halt(ctrl, False)
             why = "signal"
             break
         if proc.poll() is not None or time.perf_counter() > deadline:
             raise ReceiverError(f"the receiver process did not start (exit code {proc.returncode})")
     else:
         _recv(conn, proc)  # ("ready",)
-    fin = _Finish(est, recorder, lambda: conn.poll(0), on_batch)
+    fin = _Finish(est, recorder, lambda: conn.poll(0), on_batch, samples)
     t0 = time.perf_counter()
     cpu0 = _cpu()
     last_rx = t0
@@ -441,7 +462,7 @@ def _pipelined_loop(
         if not halted:
             why = _end(t0, fin.n_done, last_rx, duration, samples, idle, stop)
             if why:  # the receiver ends its batch and says "end"; what it sent is taken
-                _halt(ctrl)
+                _halt(ctrl, why != "samples")
                 halted, halted_at = True, time.perf_counter()
         if not conn.poll(0.02):
             if time.perf_counter() - halted_at > HALT_TIMEOUT:

@@ -90,6 +90,7 @@ def test_stream_command_feeds_the_live_loop(spec):
         th.join()
     assert codes == [0]
     assert len(res.seq) == 160 and res.counts.missing == 0 and res.est.converged.all()
+    assert len(res.est) == len(res.latency) == 160  # exactly the samples asked for
 
 
 @pytest.mark.parametrize(
@@ -272,3 +273,29 @@ def test_a_receiver_that_does_not_stop_is_reported_and_killed(spec, playback, mo
     assert frozen and res.stopped_by == "receiver" and "did not stop in 1 s" in res.error
     assert len(res.seq) >= 20 and time.perf_counter() - t0 < 30
     assert _receiver_pids() == []
+
+
+@pytest.mark.parametrize("pipeline", [True, False], ids=["receiver-process", "single-process"])
+def test_a_stop_takes_what_the_socket_holds(spec, playback, pipeline):
+    """Datagrams queued in the socket when the stop comes are estimated and kept: the first
+    half sent before the loop starts, the second half sent by the first batch's callback,
+    which then stops the loop at once: every datagram is in the table."""
+    est = SampleEstimator(spec)
+    Y, t = playback.Y, playback.t
+    h = len(Y) // 2
+    assert h > 50
+    with UdpSource("127.0.0.1", 0, est.n) as src:
+        port = src.address[1]
+        stop = threading.Event()
+
+        def on_batch(n):
+            if not stop.is_set():
+                send("127.0.0.1", port, t[h:], Y[h:], 1e5, first_seq=h)
+                stop.set()
+
+        res = run_live(
+            src, est, pipeline=pipeline, on_batch=on_batch, stop=stop.is_set,
+            on_ready=lambda: send("127.0.0.1", port, t[:h], Y[:h], 1e5),
+        )  # fmt: skip
+    assert res.stopped_by == "signal"
+    assert sorted(res.seq.tolist()) == list(range(len(Y))) and res.est.converged.all()
