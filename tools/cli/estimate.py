@@ -82,6 +82,11 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         action="store_true",
         help="live: solve and pose in this process (default: the solves in a receiver process)",
     )
+    p.add_argument(
+        "--busy-poll",
+        action="store_true",
+        help="live: spin between datagrams instead of sleeping (lower latency, a whole core)",
+    )
     add_json(p)
 
 
@@ -126,6 +131,7 @@ def run(args: argparse.Namespace) -> int:
             ("--samples", args.samples),
             ("--idle", args.idle),
             ("--single-process", args.single_process or None),
+            ("--busy-poll", args.busy_poll or None),
         ):
             if v is not None:
                 raise ValueError(f"{flag}: only for a live udp:// source")
@@ -218,6 +224,7 @@ def _run_live(args, spec, est) -> int:
                 stop=stop.is_set,
                 on_ready=ready,
                 pipeline=not args.single_process,
+                busy_poll=args.busy_poll,
             )
     finally:
         for s, h in old.items():

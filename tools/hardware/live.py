@@ -254,10 +254,14 @@ def run_live(
     on_batch=None,
     on_ready=None,
     pipeline: bool | None = None,
+    busy_poll: bool = False,
 ) -> LiveResult:
     """Run the live loop (see the module docstring) until one of its ends.  ``pipeline``:
     the two-process form (default: for a real :class:`UdpSource`); ``on_ready()`` is called
-    once the loop can take datagrams without delay (a sender may start then)."""
+    once the loop can take datagrams without delay (a sender may start then); ``busy_poll``:
+    the process that reads the socket spins between datagrams instead of sleeping (a whole
+    core; at 150 Hz the median latency 1.2-1.4 -> 0.7-1.0 ms here: a sleeping process wakes
+    with cold caches)."""
     if pipeline is None:
         pipeline = isinstance(source, UdpSource)
     limits = threadpool_limits(1)  # one BLAS thread: threaded BLAS on 8 x 8 only contends
@@ -268,11 +272,8 @@ def run_live(
     if recorder is not None:
         recorder.deferred = True
     try:
-        if pipeline:
-            return _run_pipelined(
-                source, est, recorder, duration, samples, idle, stop, on_batch, on_ready
-            )
-        return _run_single(source, est, recorder, duration, samples, idle, stop, on_batch, on_ready)
+        args = (source, est, recorder, duration, samples, idle, stop, on_batch, on_ready, busy_poll)
+        return _run_pipelined(*args) if pipeline else _run_single(*args)
     finally:
         limits.restore_original_limits()
         if gc_was_on:
@@ -284,7 +285,7 @@ def _cpu() -> float:
     return t.user + t.system
 
 
-def _run_single(source, est, recorder, duration, samples, idle, stop, on_batch, on_ready):
+def _run_single(source, est, recorder, duration, samples, idle, stop, on_batch, on_ready, busy):
     fin = _Finish(est, recorder, source.waiting, on_batch, samples)
     c_last = None
     t0 = time.perf_counter()
@@ -300,7 +301,7 @@ def _run_single(source, est, recorder, duration, samples, idle, stop, on_batch, 
                 if got:
                     fin.take(_estimate(est, got, c_last)[0])
             break
-        got = source.poll(0.02)
+        got = source.poll(0.02, busy) if busy else source.poll(0.02)
         if not got:
             fin.idle()
             continue
@@ -337,7 +338,7 @@ def _receiver_main(argv: list[str]) -> None:
     ctrl_fd, out_fd, sock_fd = (int(a) for a in argv)
     ctrl, out = Connection(ctrl_fd, writable=False), Connection(out_fd, readable=False)
     try:
-        spec, options, window = ctrl.recv()
+        spec, options, window, busy = ctrl.recv()
         threadpool_limits(1)
         est = SampleEstimator(spec, **options)
         src = UdpSource.adopt(socket.socket(fileno=sock_fd), est.n, window)
@@ -346,7 +347,7 @@ def _receiver_main(argv: list[str]) -> None:
         t0, cpu0 = time.perf_counter(), _cpu()
         c_last = None
         while not ctrl.poll(0):  # a halt message, or EOF: the parent is gone
-            got = src.poll(0.02)
+            got = src.poll(0.02, busy)
             if not got:
                 _collect_young(src.waiting)
                 continue
@@ -373,7 +374,7 @@ class ReceiverError(RuntimeError):
     """The receiver process failed (its traceback in the message) or died."""
 
 
-def _run_pipelined(source, est, recorder, duration, samples, idle, stop, on_batch, on_ready):
+def _run_pipelined(source, est, recorder, duration, samples, idle, stop, on_batch, on_ready, busy):
     ctrl_r, ctrl_w = os.pipe()
     out_r, out_w = os.pipe()
     sock_fd = source.sock.fileno()
@@ -392,7 +393,7 @@ def _run_pipelined(source, est, recorder, duration, samples, idle, stop, on_batc
         os.close(out_w)
     ctrl, conn = Connection(ctrl_w, readable=False), Connection(out_r, writable=False)
     try:
-        ctrl.send((est.spec, est.options, source.window))
+        ctrl.send((est.spec, est.options, source.window, bool(busy)))
         return _pipelined_loop(
             conn, ctrl, proc, source, est, recorder, duration, samples, idle, stop,
             on_batch, on_ready,

@@ -135,14 +135,27 @@ class UdpSource:
         """A datagram is queued (select with a zero timeout)."""
         return bool(select.select([self.sock], [], [], 0.0)[0])
 
-    def poll(self, timeout: float) -> list[tuple[int, Packet]]:
+    def poll(self, timeout: float, busy: bool = False) -> list[tuple[int, Packet]]:
+        """``busy``: spin on non-blocking reads for the timeout instead of sleeping in the
+        kernel (a core for lower latency: the process never goes cold between datagrams)."""
         out: list[tuple[int, Packet]] = []
         sock = self.sock
-        sock.settimeout(timeout)
-        try:
-            data = sock.recv(65536)
-        except (TimeoutError, BlockingIOError):
-            return out
+        if busy:
+            sock.setblocking(False)
+            end = time.perf_counter() + timeout
+            while True:
+                try:
+                    data = sock.recv(65536)
+                    break
+                except (BlockingIOError, InterruptedError):
+                    if time.perf_counter() >= end:
+                        return out
+        else:
+            sock.settimeout(timeout)
+            try:
+                data = sock.recv(65536)
+            except (TimeoutError, BlockingIOError):
+                return out
         self._accept(data, time.perf_counter_ns(), out)
         sock.setblocking(False)
         while True:

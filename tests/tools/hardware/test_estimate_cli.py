@@ -110,6 +110,8 @@ def test_bad_input_is_refused_before_work(tmp_path, bag, capsys):
         ".rrd",
     )
     refused([*base, "--duration", "3"], capsys, "--duration", "udp://")
+    refused([*base, "--single-process"], capsys, "--single-process", "udp://")
+    refused([*base, "--busy-poll"], capsys, "--busy-poll", "udp://")
     refused(["estimate", "soft_helical", "udp://127.0.0.1:notaport"], capsys, "udp://HOST:PORT")
     refused(["estimate", "soft_helical", str(tmp_path / "x.csv")], capsys, "no such CSV")
     assert files_under(tmp_path) == []

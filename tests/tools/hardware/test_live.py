@@ -30,8 +30,12 @@ def _free_port() -> int:
         return s.getsockname()[1]
 
 
-@pytest.mark.parametrize("pipeline", [True, False], ids=["receiver-process", "single-process"])
-def test_faults_are_counted_and_duplicates_ignored(spec, playback, pipeline):
+@pytest.mark.parametrize(
+    "pipeline, busy",
+    [(True, False), (False, False), (True, True), (False, True)],
+    ids=["receiver-process", "single-process", "receiver-process-busy", "single-process-busy"],
+)
+def test_faults_are_counted_and_duplicates_ignored(spec, playback, pipeline, busy):
     est = SampleEstimator(spec)
     Y, t = playback.Y, playback.t
     N = len(Y)
@@ -42,9 +46,11 @@ def test_faults_are_counted_and_duplicates_ignored(spec, playback, pipeline):
         th = threading.Thread(
             target=lambda: reports.append(send("127.0.0.1", port, t, Y, 1000.0, faults))
         )
-        res = run_live(src, est, idle=0.5, pipeline=pipeline, on_ready=th.start)
+        res = run_live(src, est, idle=0.5, pipeline=pipeline, on_ready=th.start, busy_poll=busy)
         th.join()
     assert (res.receiver_cpu_share is not None) == pipeline
+    if busy:  # the reading process spins for the whole run, between datagrams too
+        assert (res.receiver_cpu_share if pipeline else res.cpu_share) > 0.3
     if pipeline:
         assert src.counts is res.counts  # the caller's source reports what was received
         assert 0 < res.receiver_cpu_share < 2 and res.total_cpu_share > res.cpu_share
