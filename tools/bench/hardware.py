@@ -21,13 +21,15 @@ FAULTS = {"drop": 0.05, "duplicate": 0.01, "reorder": 0.01}
 
 
 def live_pair(rate: float, seconds: float, repeats: int) -> dict:
-    """Live runs at ``rate``, the receiver-process form and the single-process one in turn
-    (paired, so that both see the same minutes of a shared machine): each form's runs, the
-    medians of their p99 latencies and CPU shares, and single / pipelined p99 per pair."""
-    runs = {"pipelined": [], "single": []}
+    """Live runs at ``rate``: the receiver-process form, the single-process one and the
+    receiver-process one with ``--busy-poll``, in turn (so that all see the same minutes of a
+    shared machine): each form's runs, the medians of their p99 latencies and CPU shares, and
+    single / pipelined p99 per pair."""
+    runs = {"pipelined": [], "single": [], "busy": []}
     for _ in range(max(1, repeats)):
         runs["pipelined"].append(live_run(rate, seconds))
         runs["single"].append(live_run(rate, seconds, single_process=True))
+        runs["busy"].append(live_run(rate, seconds, busy_poll=True))
     out = {"rate": rate, "runs": runs}
     for form, rs in runs.items():
         out[form] = {
@@ -176,7 +178,9 @@ def bench_hardware_text(doc: dict) -> str:
                 f"{100 * p['cpu_share_median']:.0f} % of a core (receiver "
                 f"{100 * by['receiver']:.0f}, logger {100 * by['estimator']:.0f})",
                 f"single process: p99 {s1['p99_ms_median']:.2f} ms, "
-                f"{r['single_over_pipelined_p99']:.2f}x",
+                f"{r['single_over_pipelined_p99']:.2f}x; busy-poll: p99 "
+                f"{r['busy']['p99_ms_median']:.2f} ms, CPU "
+                f"{100 * r['busy']['cpu_share_median']:.0f} %",
             ]
         )
     f = doc["faults"]

@@ -306,11 +306,13 @@ def live_run(
     stuck: str | None = None,
     work: Path | None = None,
     single_process: bool = False,
+    busy_poll: bool = False,
 ) -> dict:
     """``stream random`` at ``rate`` Hz for about ``seconds`` s into a live ``estimate``
     (separate processes, loopback), with rerun logging to a file; ``faults``: the stream's
     --drop / --duplicate / --reorder; ``stuck``: NAME@T; ``single_process``: estimate
-    without the receiver process.  The receiver's summary beside the sender's."""
+    without the receiver process; ``busy_poll``: ``--busy-poll``.  The receiver's summary
+    beside the sender's."""
     tmp = None
     if work is None:
         tmp = work = Path(tempfile.mkdtemp(prefix="stringsense-live-"))
@@ -340,6 +342,8 @@ def live_run(
             rx += ["--no-covariance"]
         if single_process:
             rx += ["--single-process"]
+        if busy_poll:
+            rx += ["--busy-poll"]
         proc = subprocess.Popen(rx, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         try:
             line = proc.stderr.readline()
