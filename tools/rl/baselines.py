@@ -50,6 +50,9 @@ class Run:
     steps: int
     vecnormalize: bool = True
     relative: bool = False  # append the target minus the observed tip, mm (RelativeTarget)
+    #: with ``relative``, also append the same error on a log scale (relative_target's
+    #: ``log_scale``): resolution where the last millimetres are
+    log_error: bool = False
     action: str = "absolute"  # the env's action option: "absolute" or "delta" (a rate)
     #: SB3 keyword overrides, as pairs (frozen): e.g. (("target_entropy", -12.0),)
     algo_kwargs: tuple = ()
@@ -87,6 +90,27 @@ RUNS: dict[str, Run] = {
         action="delta",
         train_episode_steps=100,
         env_options=(("delta_step", 0.05),),
+    ),
+    # the error on a log scale too (relative_target's log_scale)
+    "sac-privileged-delta-rel-short-log": Run(
+        "SAC",
+        TIPREACH,
+        "privileged",
+        100_000,
+        relative=True,
+        log_error=True,
+        action="delta",
+        train_episode_steps=100,
+        env_options=(("delta_step", 0.05),),
+    ),
+    "sac-privileged-rel-short-log": Run(
+        "SAC",
+        TIPREACH,
+        "privileged",
+        100_000,
+        relative=True,
+        log_error=True,
+        train_episode_steps=100,
     ),
     # generalised state-dependent exploration (gSDE): smooth exploration noise, often the
     # more precise deterministic policy on continuous control
@@ -172,17 +196,23 @@ def make_env(run: Run, training: bool = False, **options):
 
     opts = {**dict(run.env_options), **options}
     env = gym.make(run.env_id, observation=run.observation, action=run.action, **opts)
-    env = relative_target(env) if run.relative else env
+    env = relative_target(env, log_scale=run.log_error) if run.relative else env
     if training and run.train_episode_steps is not None:
         env = gym.wrappers.TimeLimit(env, max_episode_steps=int(run.train_episode_steps))
     return env
 
 
-def relative_target(env):
+def relative_target(env, log_scale: bool = False):
     """Append ``1000 (target - tip)`` (mm, base frame) to TipReach's flat observation, with
     the tip as the observation has it: the last disk of ``disk_positions`` (true for
     "privileged", estimated for "estimate").  Computed from the observation alone, so it adds
-    no information, only a scale the policy need not learn: the 2 mm radius is 2 units."""
+    no information, only a scale the policy need not learn: the 2 mm radius is 2 units.
+
+    ``log_scale``: also append e / |e| log(1 + |e| / r) with r the success radius (0.69 at
+    the radius, 1.1 at twice it, 3.0 at 20 times).  Normalised by its spread over training,
+    the millimetre error is about 0.1 unit per radius (spread 20-30 mm): trained policies
+    stopped, action exactly 0, 4-5 mm from the target.  The log scale gives the last radius
+    about a third of a unit."""
     import gymnasium as gym
 
     task = env.unwrapped.task
@@ -197,13 +227,21 @@ def relative_target(env):
     tip = slice(blocks["disk_positions"].stop - 3, blocks["disk_positions"].stop)
     tgt = blocks["target"]
 
+    r = float(task.success_radius)
+
     def extend(o):
-        return np.concatenate([o, 1e3 * (o[tgt] - o[tip])])
+        e = o[tgt] - o[tip]
+        if not log_scale:
+            return np.concatenate([o, 1e3 * e])
+        n = float(np.sqrt(e @ e))
+        f = e * (np.log1p(n / r) / n) if n > 0 else np.zeros(3)
+        return np.concatenate([o, 1e3 * e, f])
 
     box = env.observation_space
+    extra = 6 if log_scale else 3
     space = gym.spaces.Box(
-        np.concatenate([box.low, np.full(3, -np.inf)]),
-        np.concatenate([box.high, np.full(3, np.inf)]),
+        np.concatenate([box.low, np.full(extra, -np.inf)]),
+        np.concatenate([box.high, np.full(extra, np.inf)]),
         dtype=np.float64,
     )
     return gym.wrappers.TransformObservation(env, extend, space)

@@ -124,6 +124,28 @@ def test_relative_target_observation_is_the_tip_error_in_mm():
         make_env(Run("SAC", "stringsense/TipReach-v0", "sensors", 10, relative=True))
 
 
+def test_the_log_scaled_error_is_the_mm_error_on_a_log_scale():
+    """e / |e| log(1 + |e| / r): the same direction as the mm error, magnitude log1p(|e|/r)
+    (0.69 at the success radius), zero at zero error."""
+    import numpy as np
+
+    from tools.rl.baselines import make_env
+
+    env = make_env(RUNS["sac-privileged-delta-rel-short-log"])
+    o, _ = env.reset(seed=0)
+    assert env.observation_space.shape == (83,) and env.observation_space.contains(o)
+    r = env.unwrapped.task.success_radius
+    for _ in range(3):
+        o, *_, info = env.step(env.action_space.sample())
+        e = info["target"] - info["tip"]
+        np.testing.assert_allclose(o[-6:-3], 1e3 * e, atol=1e-9)
+        n = np.linalg.norm(e)
+        np.testing.assert_allclose(o[-3:], e / n * np.log1p(n / r), atol=1e-12)
+        assert np.linalg.norm(o[-3:]) < np.linalg.norm(o[-6:-3])  # compressed far away
+    f = env.observation(np.zeros_like(o[:-6]))  # target = tip: no error, no NaN
+    np.testing.assert_array_equal(f[-6:], 0.0)
+
+
 def test_training_episodes_are_cut_where_the_run_says_and_evaluation_is_not():
     from tools.rl.baselines import RUNS, make_env
 
