@@ -112,28 +112,6 @@ RUNS: dict[str, Run] = {
         log_error=True,
         train_episode_steps=100,
     ),
-    # generalised state-dependent exploration (gSDE): smooth exploration noise, often the
-    # more precise deterministic policy on continuous control
-    "sac-privileged-delta-rel-short-sde": Run(
-        "SAC",
-        TIPREACH,
-        "privileged",
-        100_000,
-        relative=True,
-        action="delta",
-        train_episode_steps=100,
-        env_options=(("delta_step", 0.05),),
-        algo_kwargs=(("use_sde", True),),
-    ),
-    "sac-privileged-rel-short-sde": Run(
-        "SAC",
-        TIPREACH,
-        "privileged",
-        100_000,
-        relative=True,
-        train_episode_steps=100,
-        algo_kwargs=(("use_sde", True),),
-    ),
     "ppo-privileged": Run("PPO", TIPREACH, "privileged", 50_000),
     "sac-sensors": Run("SAC", TIPREACH, "sensors", 10_000),
     "sac-estimate": Run("SAC", TIPREACH, "estimate", 10_000),
