@@ -82,6 +82,8 @@ def load_results(out: Path) -> dict[str, list[dict]]:
 def _obs_label(run: dict) -> str:
     scale = "VecNormalize" if run["vecnormalize"] else "raw SI"
     rel = " + target - tip (mm)" if run.get("relative") else ""
+    if run.get("log_error"):
+        rel += " and on a log scale"
     return f"{run['observation']}{rel}, {scale}"
 
 
@@ -148,7 +150,7 @@ def plot_curves(results: dict[str, list[dict]], path: Path) -> Path:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, (a1, a2) = plt.subplots(1, 2, figsize=(11, 4.2), constrained_layout=True)
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(13, 4.2), constrained_layout=True)
     colors = plt.get_cmap("tab20").colors  # one colour per run, all of its seeds alike
     for i, (name, rs) in enumerate(results.items()):
         style = "--" if rs[0]["run"]["algo"] == "PPO" else "-"
@@ -178,7 +180,9 @@ def plot_curves(results: dict[str, list[dict]], path: Path) -> Path:
     a2.yaxis.set_minor_formatter(FuncFormatter(lambda v, _: ""))
     for a in (a1, a2):
         a.grid(alpha=0.3)
-    a1.legend(fontsize=8, loc="upper left")
+    # beside the panels, not on them: a legend of 14 runs covered the curves' rise
+    h, lab = a1.get_legend_handles_labels()
+    fig.legend(h, lab, fontsize=8, loc="outside right center")
     fig.suptitle(
         "deterministic policy on 10 held-out seeds during training (every training seed "
         "drawn; PPO dashed)",
