@@ -44,6 +44,7 @@ class EnvOptions:
     info_estimate: bool | None = None
     action: str = "absolute"
     delta_step: float = 0.1
+    reward_centre: float = 0.0
 
     def check(self, spec: RobotSpec) -> int:
         """Validate; return the MuJoCo steps per control step."""
@@ -127,6 +128,7 @@ def build(task: str, seed: int | None = None, **options) -> tuple[RobotPhysics, 
         info_estimate=opt.info_estimate,
         action=opt.action,
         delta_step=opt.delta_step,
+        reward_centre=opt.reward_centre,
     )
     return physics, t, n_sub
 

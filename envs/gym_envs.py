@@ -216,8 +216,8 @@ class TipReachEnv(StringSenseEnv):
 
     ``gymnasium.make("stringsense/TipReach-v0", preset="soft_helical", observation="sensors",
     control_hz=50, noise=None, disturbance=2.0, dynamics="dynamic", model="reduced",
-    info_estimate=None, action="absolute", delta_step=0.1, render_mode=None, width=320,
-    height=320)``
+    info_estimate=None, action="absolute", delta_step=0.1, reward_centre=0.0,
+    render_mode=None, width=320, height=320)``
 
     | Parameter | Default | Meaning |
     |-----------|---------|---------|
@@ -231,6 +231,7 @@ class TipReachEnv(StringSenseEnv):
     | info_estimate | None | run the estimator for info even with sensors/privileged obs |
     | action | "absolute" | "absolute" (a is the command) or "delta" (a moves the command) |
     | delta_step | 0.1 | "delta": the largest command change per step (normalised units) |
+    | reward_centre | 0.0 | weight in [0, 1) of a term that rises inside the success radius |
     """
 
     task_name = "TipReach"
@@ -438,7 +439,7 @@ class TipReachGoalEnv(StringSenseEnv):
                 "do not broadcast"
             ) from None
         d = np.linalg.norm(diff, axis=-1)
-        return reach_reward(d, RobotTask.success_radius, self.task.margin)
+        return reach_reward(d, RobotTask.success_radius, self.task.margin, self.task.reward_centre)
 
     def step(self, action):
         obs, _, term, trunc, info = super().step(action)

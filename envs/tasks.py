@@ -107,7 +107,18 @@ class RobotTask(control.Task):
         info_estimate: bool | None = None,
         action: str = "absolute",
         delta_step: float = 0.1,
+        reward_centre: float = 0.0,
     ):
+        if not (
+            isinstance(reward_centre, int | float)
+            and not isinstance(reward_centre, bool)
+            and math.isfinite(reward_centre)
+            and 0 <= reward_centre < 1
+        ):
+            raise ValueError(
+                f"reward_centre: must be a number in [0, 1) (the centre term's weight), "
+                f"got {reward_centre!r}"
+            )
         if action not in ACTIONS:
             raise ValueError(f"action: must be one of {list(ACTIONS)}, got {action!r}")
         if not (
@@ -133,6 +144,7 @@ class RobotTask(control.Task):
         self.observation_mode = observation
         self.action_mode = action
         self.delta_step = float(delta_step)
+        self.reward_centre = float(reward_centre)
         self.disturbance = float(disturbance)
         self.rng = np.random.default_rng(seed)
         self.actions = ActionMap(spec, tendon_names)
@@ -359,19 +371,28 @@ class RobotTask(control.Task):
 FINE_MARGIN = 2.0  # the fine term's margin in success radii (0.1 at 3 radii)
 
 
-def reach_reward(distance, radius: float, margin: float):
-    """0.5 coarse + 0.5 fine, vectorised over distance (``dm_control.utils.rewards.tolerance``):
+def reach_reward(distance, radius: float, margin: float, centre: float = 0.0):
+    """(1 - w)/2 coarse + (1 - w)/2 fine + w centre, w = ``centre`` (the env option
+    ``reward_centre``, default 0), vectorised over distance
+    (``dm_control.utils.rewards.tolerance``):
 
     coarse = tolerance(d, bounds=(0, radius), margin, gaussian): 0.1 at radius + margin, a pull
     from across the workspace; fine = tolerance(d, bounds=(0, radius), margin=2 radius,
-    reciprocal): 0.1 at 3 radii, steepest just outside the radius.  1 inside the success
-    radius, 0.59 at 2 radii, 0.55 at 3: the last millimetres pay (the coarse term alone gives
-    0.998 at 2 radii)."""
+    reciprocal): 0.1 at 3 radii, steepest just outside the radius; centre = tolerance(d,
+    bounds=(0, 0), margin=radius, reciprocal, 0.5 at the radius): a slope inside the radius,
+    down to d = 0.  With w = 0: 1 inside the success radius, 0.59 at 2 radii, 0.55 at 3 (the
+    coarse term alone gives 0.998 at 2 radii).  With w = 0.2: 1 at d = 0, 0.93 at half the
+    radius, 0.90 at the radius, 0.54 at 2 radii."""
     coarse = rewards.tolerance(distance, bounds=(0.0, radius), margin=margin, sigmoid="gaussian")
     fine = rewards.tolerance(
         distance, bounds=(0.0, radius), margin=FINE_MARGIN * radius, sigmoid="reciprocal"
     )
-    return 0.5 * coarse + 0.5 * fine
+    if not centre:
+        return 0.5 * coarse + 0.5 * fine
+    mid = rewards.tolerance(
+        distance, bounds=(0.0, 0.0), margin=radius, sigmoid="reciprocal", value_at_margin=0.5
+    )
+    return 0.5 * (1.0 - centre) * (coarse + fine) + centre * mid
 
 
 class TipReach(RobotTask):
@@ -398,7 +419,8 @@ class TipReach(RobotTask):
         info["is_success"] = dist <= self.success_radius
         if est_disks is not None:
             info["estimated_tip_error"] = float(np.linalg.norm(est_disks[-1] - self.target))
-        return {"reach": float(reach_reward(dist, self.success_radius, self.margin))}
+        r = reach_reward(dist, self.success_radius, self.margin, self.reward_centre)
+        return {"reach": float(r)}
 
     def combine(self, terms: dict) -> float:
         return terms["reach"]
@@ -447,7 +469,9 @@ class ShapeTrack(RobotTask):
         info["disk_errors"] = err
         info["tip_error"] = float(err[-1])
         info["is_success"] = bool(np.all(err <= self.success_radius))
-        shape = float(np.mean(reach_reward(err, self.success_radius, self.margin)))
+        shape = float(
+            np.mean(reach_reward(err, self.success_radius, self.margin, self.reward_centre))
+        )
         return {"shape": shape}
 
     def combine(self, terms: dict) -> float:

@@ -305,11 +305,15 @@ def test_shape_track_target_moves_smoothly():
     assert np.linalg.norm(T[-1] - T[0], axis=-1).max() > 0.005  # but it does move
 
 
+@pytest.mark.parametrize("centre", [0.0, 0.2])
 @pytest.mark.parametrize("env_id", IDS)
-def test_reward_resolves_the_success_radius(env_id):
+def test_reward_resolves_the_success_radius(env_id, centre):
     """The step reward at 2x the success radius is clearly below the reward at the radius
-    (the gaussian term alone gave 0.998 at 2x: nothing to gain by closing the last 2 mm)."""
-    env = gym.make(env_id, observation="privileged", disturbance=0.0).unwrapped
+    (the gaussian term alone gave 0.998 at 2x: nothing to gain by closing the last 2 mm);
+    with ``reward_centre`` it still rises inside the radius, flat there without."""
+    env = gym.make(
+        env_id, observation="privileged", disturbance=0.0, reward_centre=centre
+    ).unwrapped
     env.reset(seed=1)
     t, p = env.task, env.physics
     r0 = t.success_radius
@@ -333,10 +337,15 @@ def test_reward_resolves_the_success_radius(env_id):
         np.testing.assert_allclose(info["disk_errors"], d)
         return t.combine(terms)
 
-    at = {k: reward_at(k * r0) for k in (0.5, 1.0, 2.0, 3.0, 10.0)}
-    assert at[0.5] == pytest.approx(1.0) and at[1.0] == pytest.approx(1.0)
+    at = {k: reward_at(k * r0) for k in (0.0, 0.5, 1.0, 2.0, 3.0, 10.0)}
+    assert at[0.0] == pytest.approx(1.0)
     assert at[2.0] < at[1.0] - 0.3, at
     assert at[1.0] > at[2.0] > at[3.0] > at[10.0] > 0.0, at
+    if centre:
+        assert at[0.0] > at[0.5] > at[1.0] + 0.02, at
+        assert at[1.0] == pytest.approx(1.0 - centre / 2)  # the centre term is 0.5 there
+    else:
+        assert at[0.5] == pytest.approx(1.0) and at[1.0] == pytest.approx(1.0)
 
 
 def test_coefficient_variance_is_the_covariance_diagonal(monkeypatch):
