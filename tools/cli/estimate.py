@@ -80,7 +80,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--single-process",
         action="store_true",
-        help="live: solve and pose in this process (default: the solves in a receiver process)",
+        help="live: estimate in this process (default: in a receiver process of its own)",
     )
     p.add_argument(
         "--busy-poll",

@@ -62,11 +62,10 @@ class LiveResult:
     def sorted(self) -> LiveResult:
         """The same samples ordered by sequence number (reordered datagrams in place)."""
         o = np.argsort(self.seq, kind="stable")
-        e = Estimates(*(getattr(self.est, f)[o] for f in Estimates.__dataclass_fields__))
         return LiveResult(
             self.t[o],
             self.seq[o],
-            e,
+            self.est.rows(o),
             self.latency[o],
             self.counts,
             self.cpu_share,
@@ -109,7 +108,7 @@ class Batch:
     done: int
 
     def pack(self) -> bytes:
-        """One buffer: a (3,) int64 header (B, m, k), then (B, 5 + m + 10 k) float64 rows
+        """One buffer: a (3,) int64 header (B, m, k), then (B, 8 + m + 10 k) float64 rows
         [arrival, seq, status index, converged, done, t, residual, p-value, C, P, Q, std]
         (the integers are below 2^53: exact in float64).  A sixth of pickle's time."""
         e = self.est
@@ -126,7 +125,7 @@ class Batch:
         rows[:, 7] = e.pvalue
         j = 8
         for a in (e.C, e.P, e.Q, e.std):
-            w = a[0].size if B else a.shape[-1] * (a.shape[-2] if a.ndim == 3 else 1)
+            w = int(np.prod(a.shape[1:]))
             rows[:, j : j + w] = a.reshape(B, w)
             j += w
         return np.array([B, m, k], dtype=np.int64).tobytes() + rows.tobytes()
@@ -187,8 +186,8 @@ class _Finish:
             keep = max(self.limit - self.n_done, 0)  # the rest came after the limit
             if keep == 0:
                 return
-            e = Estimates(*(getattr(b.est, f)[:keep] for f in Estimates.__dataclass_fields__))
-            b = Batch(b.arrival[:keep], b.t[:keep], b.seq[:keep], e, b.done)
+            cut = slice(0, keep)
+            b = Batch(b.arrival[cut], b.t[cut], b.seq[cut], b.est.rows(cut), b.done)
         self.T.append(b.t)
         self.S.append(b.seq)
         self.E.append(b.est)
@@ -301,7 +300,7 @@ def _run_single(source, est, recorder, duration, samples, idle, stop, on_batch, 
                 if got:
                     fin.take(_estimate(est, got, c_last)[0])
             break
-        got = source.poll(0.02, busy) if busy else source.poll(0.02)
+        got = source.poll(0.02, busy)
         if not got:
             fin.idle()
             continue
@@ -320,7 +319,8 @@ def _run_single(source, est, recorder, duration, samples, idle, stop, on_batch, 
 # spawn re-runs a caller's unguarded main script, fork would copy rerun's threads), in a
 # session of its own so that a terminal's Ctrl-C reaches only this process, which stops it.
 # It gets the bound socket as an inherited descriptor, its set-up and the halt on one pipe
-# and sends its batches back on another (``multiprocessing.connection`` framing, pickled).
+# and sends its batches back on another (``multiprocessing.connection`` framing: a batch as
+# ``Batch.pack``, a control message pickled).
 RECEIVER = (
     "import sys; from tools.hardware.live import _receiver_main; _receiver_main(sys.argv[1:])"
 )
@@ -332,7 +332,7 @@ def _send(out: Connection, msg: tuple) -> None:
 
 
 def _receiver_main(argv: list[str]) -> None:
-    """The receiver process: datagrams -> solves -> the out pipe until the parent halts it
+    """The receiver process: datagrams -> estimates -> the out pipe until the parent halts it
     (a message, or its end of the control pipe closing); then ("end", counts, cpu s,
     wall s), or ("error", traceback)."""
     ctrl_fd, out_fd, sock_fd = (int(a) for a in argv)

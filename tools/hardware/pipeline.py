@@ -61,6 +61,10 @@ class Estimates:
             std=np.full((B, k, 3), nan),
         )
 
+    def rows(self, idx) -> Estimates:
+        """The rows ``idx`` (an index array or a slice) as Estimates of their own."""
+        return Estimates(*(getattr(self, f.name)[idx] for f in dataclasses.fields(self)))
+
     def put(self, idx: np.ndarray, other: Estimates) -> None:
         """Rows ``idx`` replaced by ``other``'s rows, in order."""
         for f in dataclasses.fields(self):

@@ -160,7 +160,7 @@ def test_the_collector_is_held_during_the_loop_and_restored_after(spec):
         def __init__(self):
             self.polls = 0
 
-        def poll(self, timeout):
+        def poll(self, timeout, busy=False):
             self.polls += 1
             assert not gc.isenabled()  # held while the loop runs
             if self.polls > 3:
