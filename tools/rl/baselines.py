@@ -20,6 +20,7 @@ Needs the extra: ``pip install -e '.[rl]'`` (stable-baselines3, torch).
 
 from __future__ import annotations
 
+import copy
 import json
 import math
 import os
@@ -62,6 +63,9 @@ class Run:
     train_episode_steps: int | None = None
     #: env options beyond the observation and action mode, as pairs (frozen)
     env_options: tuple = ()
+    #: (start, end): the learning rate falls linearly from start to end over the budget
+    #: (SB3's progress schedule); empty: the algorithm's constant default (3e-4)
+    learning_rate: tuple = ()
 
 
 TIPREACH, GOAL, SHAPE = (
@@ -133,6 +137,18 @@ RUNS: dict[str, Run] = {
         log_error=True,
         train_episode_steps=100,
         env_options=(("reward_centre", 0.2),),
+    ),
+    # and the learning rate falling to a thirtieth over the budget: a quieter last stretch
+    "sac-privileged-rel-short-log-centre-lr": Run(
+        "SAC",
+        TIPREACH,
+        "privileged",
+        100_000,
+        relative=True,
+        log_error=True,
+        train_episode_steps=100,
+        env_options=(("reward_centre", 0.2),),
+        learning_rate=(3e-4, 1e-5),
     ),
     "ppo-privileged": Run("PPO", TIPREACH, "privileged", 50_000),
     "sac-sensors": Run("SAC", TIPREACH, "sensors", 10_000),
@@ -247,6 +263,31 @@ def relative_target(env, log_scale: bool = False):
     return gym.wrappers.TransformObservation(env, extend, space)
 
 
+def linear_schedule(start: float, end: float):
+    """SB3 schedule: ``start`` at the beginning (progress_remaining 1) to ``end`` at the
+    budget's end (progress_remaining 0), linearly."""
+    if not (math.isfinite(start) and math.isfinite(end) and start > 0 and end >= 0):
+        raise ValueError(
+            f"learning_rate: (start, end) needs start > 0, end >= 0, got ({start}, {end})"
+        )
+
+    def schedule(progress_remaining: float) -> float:
+        return end + (start - end) * float(progress_remaining)
+
+    return schedule
+
+
+def better_checkpoint(point: dict, best: dict | None) -> bool:
+    """Whether a learning-curve point beats the best so far: higher success on the curve's
+    seeds, then a lower median final error (the validation score of the checkpoint that
+    :func:`train` keeps; the final seeds never take part in the choice)."""
+    if best is None:
+        return True
+    a = (point["success_rate"], -point["final_error_mm_median"])
+    b = (best["success_rate"], -best["final_error_mm_median"])
+    return a > b
+
+
 def evaluate_policy(run: Run, predict, seeds) -> dict:
     """Deterministic episodes on ``seeds``: per episode the return, the final true tip error
     and whether it ends within the success radius."""
@@ -310,6 +351,8 @@ def train(
     dict_obs = run.env_id == GOAL
     policy = "MultiInputPolicy" if dict_obs else "MlpPolicy"
     algo_kwargs = {**dict(run.algo_kwargs), **algo_kwargs}
+    if run.learning_rate:
+        algo_kwargs.setdefault("learning_rate", linear_schedule(*run.learning_rate))
     if run.algo == "PPO":
         model = PPO(policy, venv, seed=seed, verbose=0, device="cpu", **algo_kwargs)
     else:
@@ -329,6 +372,10 @@ def train(
 
     curve: list[dict] = []
     every = min(max(budget // CURVE_POINTS, CURVE_MIN_EVERY), budget)
+    # the best checkpoint on the curve's seeds (SB3's EvalCallback keeps a best model the
+    # same way): the policy's weights and the observation statistics of that moment, in
+    # memory (a few MB); scored on the final seeds after training, beside the last policy
+    kept: dict = {}
 
     class Curve(BaseCallback):
         def __init__(self):
@@ -346,6 +393,10 @@ def train(
                 s["steps"] = int(self.num_timesteps)
                 s["train_seconds"] = time.perf_counter() - self.t0 - self.eval_seconds
                 curve.append(s)
+                if better_checkpoint(s, kept.get("point")):
+                    kept["point"] = s
+                    kept["policy"] = copy.deepcopy(model.policy.state_dict())
+                    kept["obs_rms"] = copy.deepcopy(getattr(venv, "obs_rms", None))
                 log(
                     f"{name} s{seed} {s['steps']:>7d} steps  success {s['success_rate']:.0%}  "
                     f"median {s['final_error_mm_median']:.2f} mm  return {s['return_mean']:.1f}"
@@ -363,6 +414,22 @@ def train(
     model.save(folder / "model.zip")
     if run.vecnormalize:
         venv.save(str(folder / "vecnormalize.pkl"))
+    best = None
+    if kept:
+        # training is over: the model and the normaliser can take the checkpoint's state
+        model.policy.load_state_dict(kept["policy"])
+        if run.vecnormalize:
+            venv.obs_rms = kept["obs_rms"]
+        ev = evaluate_policy(run, predict, FINAL_SEEDS)
+        best = {
+            "steps": kept["point"]["steps"],
+            "validation": kept["point"],
+            "final": summary(ev),
+            "final_episodes": ev,
+        }
+        model.save(folder / "best_model.zip")
+        if run.vecnormalize:
+            venv.save(str(folder / "best_vecnormalize.pkl"))
     result = {
         "name": name,
         "seed": seed,
@@ -375,6 +442,7 @@ def train(
         "final": summary(final),
         "final_episodes": final,
         "curve": curve,
+        "best": best,
         "machine": machine(),
     }
     # whole or not at all: a run whose result.json exists is not trained again
@@ -386,6 +454,13 @@ def train(
         f"{wall:.0f} s, {result['env_steps_per_s']:.0f} steps/s, env share "
         f"{result['env_share']:.0%}"
     )
+    if best:
+        b = best["final"]
+        log(
+            f"{name} s{seed} best checkpoint ({best['steps']} steps): success "
+            f"{b['success_rate']:.0%} median {b['final_error_mm_median']:.2f} mm p90 "
+            f"{b['final_error_mm_p90']:.2f} mm"
+        )
     return result
 
 

@@ -100,6 +100,9 @@ def _algo_label(run: dict) -> str:
         f"{k} {v:g}" if isinstance(v, float) else f"{k} {v}"
         for k, v in run.get("algo_kwargs") or ()
     ]
+    if run.get("learning_rate"):
+        a, b = run["learning_rate"]
+        notes.append(f"learning rate {a:g} to {b:g}, linear")
     return run["algo"] + (f" ({'; '.join(notes)})" if notes else "")
 
 
