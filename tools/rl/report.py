@@ -19,7 +19,7 @@ import numpy as np
 
 from models.fileio import atomic_write
 
-from .baselines import BEGIN, END, FINAL_SEEDS, RUNS, TIPREACH, machine, summary
+from .baselines import BEGIN, CURVE_SEEDS, END, FINAL_SEEDS, RUNS, TIPREACH, machine, summary
 
 CONTROLLERS = ("privileged-rr", "estimate-rr")
 
@@ -110,6 +110,24 @@ def _env_label(env_id: str) -> str:
     return env_id.split("/")[-1]
 
 
+def _best_row(rs: list[dict]) -> str:
+    """The row under a run's: its seeds' best checkpoints on the curve's seeds, scored on
+    the final seeds (the same budget; the choice saw only the curve's seeds)."""
+    f = [r["best"]["final"] for r in rs]
+    succ = [x["success_rate"] for x in f]
+    s_text = f"{100 * np.mean(succ):.0f} %"
+    if len(rs) > 1:
+        s_text += f" ({', '.join(f'{100 * x:.0f}' for x in succ)})"
+    at = ", ".join(f"{r['best']['steps']:,}" for r in rs)
+    return (
+        f"| the same, best checkpoint on the {len(CURVE_SEEDS)} curve seeds (at {at} steps) "
+        f"| | | | {len(rs)} | {s_text} | "
+        f"{np.mean([x['final_error_mm_median'] for x in f]):.2f} / "
+        f"{np.mean([x['final_error_mm_p90'] for x in f]):.2f} | "
+        f"{np.mean([x['return_mean'] for x in f]):.1f} | - | - | - |"
+    )
+
+
 def table(results: dict[str, list[dict]], ctrl: dict | None) -> str:
     """The markdown table: one row per run (means over its seeds), then the controllers."""
     head = (
@@ -134,6 +152,8 @@ def table(results: dict[str, list[dict]], ctrl: dict | None) -> str:
             f"{np.mean([r['env_steps_per_s'] for r in rs]):,.0f} | "
             f"{100 * np.mean([r['env_share'] for r in rs]):.0f} % |"
         )
+        if all(r.get("best") for r in rs):
+            rows.append(_best_row(rs))
     for policy, c in (ctrl or {}).items():
         f = c["final"]
         obs = "estimate" if policy == "estimate-rr" else "privileged"

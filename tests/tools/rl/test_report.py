@@ -86,6 +86,49 @@ def test_report_writes_the_table_between_the_markers(stored, capsys):
     assert main(["baselines", "--report-only", "--out", str(out), "--json"]) == 0
     doc = json.loads(capsys.readouterr().out)
     assert [r["seed"] for r in doc["runs"]["sac-privileged"]] == [0, 1]
+    # no stored best checkpoint (the earlier runs): no best row
+    assert not any("best checkpoint" in r for r in rows)
+
+
+def test_a_runs_best_checkpoint_gets_its_own_row_under_the_run(stored):
+    out, docs = stored
+    for seed, succ, steps in ((0, 0.9, 60_000), (1, 0.8, 90_000)):
+        f = out / f"sac-privileged-s{seed}" / "result.json"
+        r = json.loads(f.read_text())
+        final = dict(r["final"], success_rate=succ, final_error_mm_median=1.0)
+        r["best"] = {"steps": steps, "validation": dict(final, steps=steps), "final": final}
+        f.write_text(json.dumps(r))
+    assert main(["baselines", "--report-only", "--out", str(out), "--docs", str(docs)]) == 0
+    rows = [ln for ln in docs.read_text().splitlines() if ln.startswith("| ")]
+    i = next(k for k, r in enumerate(rows) if r.startswith("| SAC | TipReach-v0 | privileged"))
+    best = rows[i + 1]
+    assert best.startswith("| the same, best checkpoint on the 10 curve seeds (at 60,000, 90,000")
+    assert "| 2 | 85 % (90, 80) | 1.00 / 2.60 |" in best
+    assert "50 % (40, 60)" in rows[i]  # the last policies' row is unchanged
+
+
+def test_the_best_checkpoint_is_chosen_by_success_then_median_error():
+    from tools.rl.baselines import better_checkpoint
+
+    def pt(s, m):
+        return {"success_rate": s, "final_error_mm_median": m}
+
+    assert better_checkpoint(pt(0.0, 90.0), None)
+    assert better_checkpoint(pt(0.8, 3.0), pt(0.7, 1.0))  # success first
+    assert not better_checkpoint(pt(0.6, 1.0), pt(0.7, 3.0))
+    assert better_checkpoint(pt(0.7, 1.5), pt(0.7, 1.6))  # then the median error
+    assert not better_checkpoint(pt(0.7, 1.6), pt(0.7, 1.6))  # a tie keeps the earlier one
+
+
+def test_the_learning_rate_schedule_falls_linearly_and_refuses_bad_ends():
+    from tools.rl.baselines import RUNS, linear_schedule
+
+    f = linear_schedule(*RUNS["sac-privileged-rel-short-log-centre-lr"].learning_rate)
+    assert f(1.0) == pytest.approx(3e-4) and f(0.0) == pytest.approx(1e-5)
+    assert f(0.5) == pytest.approx(0.5 * (3e-4 + 1e-5))
+    for bad in ((0.0, 1e-5), (3e-4, -1e-6), (float("nan"), 0.0), (3e-4, float("inf"))):
+        with pytest.raises(ValueError, match="learning_rate"):
+            linear_schedule(*bad)
 
 
 @pytest.mark.parametrize(

@@ -40,7 +40,7 @@ out = Path(tempfile.mkdtemp())
 r = baselines.train("sac-her-goal", 0, out, steps=400, log=lambda m: None, learning_starts=260)
 files = sorted(p.name for p in (out / "sac-her-goal-s0").iterdir())
 print(json.dumps({"checked": checked, "result": r["final"], "steps": r["budget"],
-                  "share": r["env_share"], "files": files}))
+                  "share": r["env_share"], "files": files, "best": r["best"]}))
 """
 
 
@@ -56,3 +56,6 @@ def test_sb3_check_env_and_a_short_sac_her_run():
     assert 0.0 <= doc["result"]["success_rate"] <= 1.0
     assert 0.0 < doc["share"] < 1.0
     assert {"result.json", "model.zip", "monitor.csv", "vecnormalize.pkl"} <= set(doc["files"])
+    # one curve point (at 400 steps): it is the best checkpoint, scored on the final seeds
+    assert doc["best"]["steps"] == 400 and doc["best"]["final"]["episodes"] == 3
+    assert {"best_model.zip", "best_vecnormalize.pkl"} <= set(doc["files"])
