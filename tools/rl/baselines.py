@@ -150,6 +150,18 @@ RUNS: dict[str, Run] = {
         env_options=(("reward_centre", 0.2),),
         learning_rate=(3e-4, 1e-5),
     ),
+    # the best privileged recipe on the estimate observation: the tip in the error is the
+    # estimator's, from the encoders (the testbed's question at the acceptance budget)
+    "sac-estimate-rel-short-log-centre": Run(
+        "SAC",
+        TIPREACH,
+        "estimate",
+        100_000,
+        relative=True,
+        log_error=True,
+        train_episode_steps=100,
+        env_options=(("reward_centre", 0.2),),
+    ),
     "ppo-privileged": Run("PPO", TIPREACH, "privileged", 50_000),
     "sac-sensors": Run("SAC", TIPREACH, "sensors", 10_000),
     "sac-estimate": Run("SAC", TIPREACH, "estimate", 10_000),
