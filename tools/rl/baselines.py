@@ -150,6 +150,21 @@ RUNS: dict[str, Run] = {
         env_options=(("reward_centre", 0.2),),
         learning_rate=(3e-4, 1e-5),
     ),
+    # and a lower entropy target: the training policy's noise is what the critic averages
+    # over.  SAC's -4 (minus the action dimension) is the squashed policy's entropy, and
+    # with 3 of 4 actions near +-0.9 the tanh's log(1 - a^2) takes about -5 of it, so the
+    # Gaussian before the tanh keeps a std near 0.3 per action; -8 makes it about 0.1
+    "sac-privileged-rel-short-log-centre-ent8": Run(
+        "SAC",
+        TIPREACH,
+        "privileged",
+        100_000,
+        relative=True,
+        log_error=True,
+        train_episode_steps=100,
+        env_options=(("reward_centre", 0.2),),
+        algo_kwargs=(("target_entropy", -8.0),),
+    ),
     # the best privileged recipe on the estimate observation: the tip in the error is the
     # estimator's, from the encoders (the testbed's question at the acceptance budget)
     "sac-estimate-rel-short-log-centre": Run(
