@@ -151,9 +151,9 @@ RUNS: dict[str, Run] = {
         learning_rate=(3e-4, 1e-5),
     ),
     # and a lower entropy target: the training policy's noise is what the critic averages
-    # over.  SAC's -4 (minus the action dimension) is the squashed policy's entropy, and
-    # with 3 of 4 actions near +-0.9 the tanh's log(1 - a^2) takes about -5 of it, so the
-    # Gaussian before the tanh keeps a std near 0.3 per action; -8 makes it about 0.1
+    # over.  At its targets the -centre policy (seed 0, SB3's target -4, minus the action
+    # dimension) keeps a std of 0.06 to 0.08 of the unit command box per action (0.1 to 0.26
+    # before the tanh), millimetres of tip jitter; -8 takes about a factor e off each std
     "sac-privileged-rel-short-log-centre-ent8": Run(
         "SAC",
         TIPREACH,
