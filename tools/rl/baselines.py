@@ -150,6 +150,18 @@ RUNS: dict[str, Run] = {
         env_options=(("reward_centre", 0.2),),
         learning_rate=(3e-4, 1e-5),
     ),
+    # and 50-step training episodes: 100 against 250 was the largest single gain (2.5x more
+    # targets in the same steps); half again, the end of the reach (25 to 50 steps) is kept
+    "sac-privileged-rel-short50-log-centre": Run(
+        "SAC",
+        TIPREACH,
+        "privileged",
+        100_000,
+        relative=True,
+        log_error=True,
+        train_episode_steps=50,
+        env_options=(("reward_centre", 0.2),),
+    ),
     # and a lower entropy target: the training policy's noise is what the critic averages
     # over.  At its targets the -centre policy (seed 0, SB3's target -4, minus the action
     # dimension) keeps a std of 0.06 to 0.08 of the unit command box per action (0.1 to 0.26
