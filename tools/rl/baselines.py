@@ -177,6 +177,17 @@ RUNS: dict[str, Run] = {
         env_options=(("reward_centre", 0.2),),
         algo_kwargs=(("target_entropy", -8.0),),
     ),
+    "sac-privileged-rel-short-log-centre-ent12": Run(
+        "SAC",
+        TIPREACH,
+        "privileged",
+        100_000,
+        relative=True,
+        log_error=True,
+        train_episode_steps=100,
+        env_options=(("reward_centre", 0.2),),
+        algo_kwargs=(("target_entropy", -12.0),),
+    ),
     # the best privileged recipe on the estimate observation: the tip in the error is the
     # estimator's, from the encoders (the testbed's question at the acceptance budget)
     "sac-estimate-rel-short-log-centre": Run(
