@@ -182,11 +182,12 @@ def plot_curves(results: dict[str, list[dict]], path: Path) -> Path:
             if not c:
                 continue
             x = [p["steps"] for p in c]
+            j = i % 20  # past 20 runs the colours come round again, with another marker
             kw = {
                 "label": name if k == 0 else None,
-                "marker": "o",
+                "marker": "osD^"[(i // 20) % 4],
                 "ms": 3,
-                "color": colors[(2 * i) % 20 if i < 10 else (2 * i + 1) % 20],
+                "color": colors[(2 * j) % 20 if j < 10 else (2 * j + 1) % 20],
                 "ls": style,
                 "lw": 1.2,
             }
