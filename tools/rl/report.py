@@ -166,50 +166,72 @@ def table(results: dict[str, list[dict]], ctrl: dict | None) -> str:
     return "\n".join(rows)
 
 
+def _recipe_study(run: dict, budget: int) -> bool:
+    """The acceptance's runs: SAC on TipReach's privileged observation at 100,000 steps."""
+    return (
+        run["algo"] == "SAC"
+        and run["env_id"] == TIPREACH
+        and run["observation"] == "privileged"
+        and budget >= 100_000
+    )
+
+
 def plot_curves(results: dict[str, list[dict]], path: Path) -> Path:
-    """Success rate and median final error on the curve's held-out seeds against env steps."""
+    """Success rate and median final error on the curve's held-out seeds against env steps:
+    the top row the SAC recipes on privileged observations at 100,000 steps, the bottom row
+    every other run (algorithms, observation modes, envs)."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-
-    fig, (a1, a2) = plt.subplots(1, 2, figsize=(13, 4.2), constrained_layout=True)
-    colors = plt.get_cmap("tab20").colors  # one colour per run, all of its seeds alike
-    for i, (name, rs) in enumerate(results.items()):
-        style = "--" if rs[0]["run"]["algo"] == "PPO" else "-"
-        for k, r in enumerate(rs):
-            c = r["curve"]
-            if not c:
-                continue
-            x = [p["steps"] for p in c]
-            j = i % 20  # past 20 runs the colours come round again, with another marker
-            kw = {
-                "label": name if k == 0 else None,
-                "marker": "osD^"[(i // 20) % 4],
-                "ms": 3,
-                "color": colors[(2 * j) % 20 if j < 10 else (2 * j + 1) % 20],
-                "ls": style,
-                "lw": 1.2,
-            }
-            a1.plot(x, [100 * p["success_rate"] for p in c], **kw)
-            a2.plot(x, [p["final_error_mm_median"] for p in c], **kw)
-    a1.axhline(90, color="0.5", ls=":", lw=1)
-    a1.set(xlabel="env steps", ylabel="success within 2 mm (%)", ylim=(-3, 103))
-    a2.axhline(2.0, color="0.5", ls=":", lw=1)
-    a2.set(xlabel="env steps", ylabel="median final tip error (mm)", yscale="log")
     from matplotlib.ticker import FuncFormatter, LogLocator
 
-    a2.yaxis.set_major_locator(LogLocator(subs=(1.0, 2.0, 5.0)))
-    a2.yaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
-    a2.yaxis.set_minor_formatter(FuncFormatter(lambda v, _: ""))
-    for a in (a1, a2):
-        a.grid(alpha=0.3)
-    # beside the panels, not on them: a legend of 14 runs covered the curves' rise
-    h, lab = a1.get_legend_handles_labels()
-    fig.legend(h, lab, fontsize=8, loc="outside right center")
+    fig, axes = plt.subplots(2, 2, figsize=(13, 8.4), constrained_layout=True)
+    colors = plt.get_cmap("tab20").colors  # one colour per run, all of its seeds alike
+    groups = (
+        {n: rs for n, rs in results.items() if _recipe_study(rs[0]["run"], rs[0]["budget"])},
+        {n: rs for n, rs in results.items() if not _recipe_study(rs[0]["run"], rs[0]["budget"])},
+    )
+    titles = (
+        "SAC on privileged observations, 100,000 steps: the recipes",
+        "the other runs: algorithms, observation modes, envs",
+    )
+    for (a1, a2), group, title in zip(axes, groups, titles, strict=True):
+        for i, (name, rs) in enumerate(group.items()):
+            style = "--" if rs[0]["run"]["algo"] == "PPO" else "-"
+            j = i % 20  # past 20 runs the colours come round again, with another marker
+            for k, r in enumerate(rs):
+                c = r["curve"]
+                if not c:
+                    continue
+                x = [p["steps"] for p in c]
+                kw = {
+                    "label": name if k == 0 else None,
+                    "marker": "osD^"[(i // 20) % 4],
+                    "ms": 3,
+                    "color": colors[(2 * j) % 20 if j < 10 else (2 * j + 1) % 20],
+                    "ls": style,
+                    "lw": 1.2,
+                }
+                a1.plot(x, [100 * p["success_rate"] for p in c], **kw)
+                a2.plot(x, [p["final_error_mm_median"] for p in c], **kw)
+        a1.axhline(90, color="0.5", ls=":", lw=1)
+        a1.set(xlabel="env steps", ylabel="success within 2 mm (%)", ylim=(-3, 103))
+        a1.set_title(title, fontsize=10, loc="left")
+        a2.axhline(2.0, color="0.5", ls=":", lw=1)
+        a2.set(xlabel="env steps", ylabel="median final tip error (mm)", yscale="log")
+        a2.yaxis.set_major_locator(LogLocator(subs=(1.0, 2.0, 5.0)))
+        a2.yaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
+        a2.yaxis.set_minor_formatter(FuncFormatter(lambda v, _: ""))
+        for a in (a1, a2):
+            a.grid(alpha=0.3)
+        # beside the panels, not on them: a legend on the panel covered the curves' rise
+        h, lab = a1.get_legend_handles_labels()
+        if h:
+            a2.legend(h, lab, fontsize=7.5, loc="center left", bbox_to_anchor=(1.02, 0.5))
     fig.suptitle(
-        "deterministic policy on 10 held-out seeds during training (every training seed "
-        "drawn; PPO dashed)",
+        f"deterministic policy on the {len(CURVE_SEEDS)} held-out curve seeds during training "
+        "(every training seed drawn; PPO dashed)",
         fontsize=10,
     )
     import io
