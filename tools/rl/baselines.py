@@ -165,7 +165,8 @@ RUNS: dict[str, Run] = {
     # and a lower entropy target: the training policy's noise is what the critic averages
     # over.  At its targets the -centre policy (seed 0, SB3's target -4, minus the action
     # dimension) keeps a std of 0.06 to 0.08 of the unit command box per action (0.1 to 0.26
-    # before the tanh), millimetres of tip jitter; -8 takes about a factor e off each std
+    # before the tanh); 0.07 of one command moves the tip about 5 mm.  Trained with -8, the
+    # std was 0.02 to 0.05
     "sac-privileged-rel-short-log-centre-ent8": Run(
         "SAC",
         TIPREACH,
