@@ -26,12 +26,14 @@ import math
 import os
 import platform
 import time
-from dataclasses import asdict, dataclass
+from dataclasses import asdict
 from pathlib import Path
 
 import numpy as np
 
 from models.fileio import atomic_write
+
+from .runs import GOAL, RUNS, SHAPE, TIPREACH, Run  # noqa: F401  (re-exported)
 
 #: held-out episode seeds: the learning curve's points and the final evaluation.  Training
 #: episodes run on the stream of one reset(seed=run seed), which never passes these.
@@ -40,177 +42,6 @@ FINAL_SEEDS = tuple(range(20_000, 20_030))
 CURVE_POINTS = 10
 CURVE_MIN_EVERY = 5_000  # env steps between learning-curve points, at least
 
-
-@dataclass(frozen=True)
-class Run:
-    """One baseline: algorithm, env id, observation mode, budget (env steps), scaling."""
-
-    algo: str  # "SAC", "PPO", "SAC+HER"
-    env_id: str
-    observation: str
-    steps: int
-    vecnormalize: bool = True
-    relative: bool = False  # append the target minus the observed tip, mm (RelativeTarget)
-    #: with ``relative``, also append the same error on a log scale (relative_target's
-    #: ``log_scale``): resolution where the last millimetres are
-    log_error: bool = False
-    action: str = "absolute"  # the env's action option: "absolute" or "delta" (a rate)
-    #: SB3 keyword overrides, as pairs (frozen): e.g. (("target_entropy", -12.0),)
-    algo_kwargs: tuple = ()
-    #: training episodes cut to this many steps (None: the env's own 250); evaluation always
-    #: runs the env's full episodes.  The target is reached in 25 to 50 steps, the rest of a
-    #: 250-step episode is holding it: shorter episodes show the learner more targets
-    train_episode_steps: int | None = None
-    #: env options beyond the observation and action mode, as pairs (frozen)
-    env_options: tuple = ()
-    #: (start, end): the learning rate falls linearly from start to end over the budget
-    #: (SB3's progress schedule); empty: the algorithm's constant default (3e-4)
-    learning_rate: tuple = ()
-
-
-TIPREACH, GOAL, SHAPE = (
-    "stringsense/TipReach-v0",
-    "stringsense/TipReachGoal-v0",
-    "stringsense/ShapeTrack-v0",
-)
-
-#: budgets: SAC runs at 12-40 env steps/s on one thread of this shared 2-core machine (its
-#: gradient step is the cost), so only the acceptance run (SAC, privileged) gets 100,000
-#: steps; the others get what one session's background queue allowed (the table says each
-#: run's budget; the learning curves compare them at equal steps)
-RUNS: dict[str, Run] = {
-    "sac-privileged": Run("SAC", TIPREACH, "privileged", 100_000),
-    "sac-privileged-rel": Run("SAC", TIPREACH, "privileged", 30_000, relative=True),
-    "sac-privileged-rel-short": Run(
-        "SAC", TIPREACH, "privileged", 100_000, relative=True, train_episode_steps=100
-    ),
-    # the command as an integrator, in finer steps (the full range in 40 control steps)
-    "sac-privileged-delta-rel-short": Run(
-        "SAC",
-        TIPREACH,
-        "privileged",
-        100_000,
-        relative=True,
-        action="delta",
-        train_episode_steps=100,
-        env_options=(("delta_step", 0.05),),
-    ),
-    # the error on a log scale too (relative_target's log_scale)
-    "sac-privileged-delta-rel-short-log": Run(
-        "SAC",
-        TIPREACH,
-        "privileged",
-        100_000,
-        relative=True,
-        log_error=True,
-        action="delta",
-        train_episode_steps=100,
-        env_options=(("delta_step", 0.05),),
-    ),
-    "sac-privileged-rel-short-log": Run(
-        "SAC",
-        TIPREACH,
-        "privileged",
-        100_000,
-        relative=True,
-        log_error=True,
-        train_episode_steps=100,
-    ),
-    # and the reward's centre term (the env's reward_centre): a slope inside the radius
-    "sac-privileged-delta-rel-short-log-centre": Run(
-        "SAC",
-        TIPREACH,
-        "privileged",
-        100_000,
-        relative=True,
-        log_error=True,
-        action="delta",
-        train_episode_steps=100,
-        env_options=(("delta_step", 0.05), ("reward_centre", 0.2)),
-    ),
-    "sac-privileged-rel-short-log-centre": Run(
-        "SAC",
-        TIPREACH,
-        "privileged",
-        100_000,
-        relative=True,
-        log_error=True,
-        train_episode_steps=100,
-        env_options=(("reward_centre", 0.2),),
-    ),
-    # and the learning rate falling to a thirtieth over the budget: a quieter last stretch
-    "sac-privileged-rel-short-log-centre-lr": Run(
-        "SAC",
-        TIPREACH,
-        "privileged",
-        100_000,
-        relative=True,
-        log_error=True,
-        train_episode_steps=100,
-        env_options=(("reward_centre", 0.2),),
-        learning_rate=(3e-4, 1e-5),
-    ),
-    # and 50-step training episodes: 100 against 250 was the largest single gain (2.5x more
-    # targets in the same steps); half again, the end of the reach (25 to 50 steps) is kept
-    "sac-privileged-rel-short50-log-centre": Run(
-        "SAC",
-        TIPREACH,
-        "privileged",
-        100_000,
-        relative=True,
-        log_error=True,
-        train_episode_steps=50,
-        env_options=(("reward_centre", 0.2),),
-    ),
-    # and a lower entropy target: the training policy's noise is what the critic averages
-    # over.  At its targets the -centre policy (seed 0, SB3's target -4, minus the action
-    # dimension) keeps a std of 0.06 to 0.08 of the unit command box per action (0.1 to 0.26
-    # before the tanh); 0.07 of one command moves the tip about 5 mm.  Trained with -8, the
-    # std was 0.02 to 0.05
-    "sac-privileged-rel-short-log-centre-ent8": Run(
-        "SAC",
-        TIPREACH,
-        "privileged",
-        100_000,
-        relative=True,
-        log_error=True,
-        train_episode_steps=100,
-        env_options=(("reward_centre", 0.2),),
-        algo_kwargs=(("target_entropy", -8.0),),
-    ),
-    "sac-privileged-rel-short-log-centre-ent12": Run(
-        "SAC",
-        TIPREACH,
-        "privileged",
-        100_000,
-        relative=True,
-        log_error=True,
-        train_episode_steps=100,
-        env_options=(("reward_centre", 0.2),),
-        algo_kwargs=(("target_entropy", -12.0),),
-    ),
-    # the best privileged recipe on the estimate observation: the tip in the error is the
-    # estimator's, from the encoders (the testbed's question at the acceptance budget)
-    "sac-estimate-rel-short-log-centre": Run(
-        "SAC",
-        TIPREACH,
-        "estimate",
-        100_000,
-        relative=True,
-        log_error=True,
-        train_episode_steps=100,
-        env_options=(("reward_centre", 0.2),),
-    ),
-    "ppo-privileged": Run("PPO", TIPREACH, "privileged", 50_000),
-    "sac-sensors": Run("SAC", TIPREACH, "sensors", 10_000),
-    "sac-estimate": Run("SAC", TIPREACH, "estimate", 10_000),
-    "sac-her-goal": Run("SAC+HER", GOAL, "privileged", 10_000),
-    "sac-shapetrack": Run("SAC", SHAPE, "privileged", 5_000),
-    "ppo-privileged-raw": Run("PPO", TIPREACH, "privileged", 50_000, vecnormalize=False),
-    "ppo-sensors": Run("PPO", TIPREACH, "sensors", 50_000),
-    "ppo-estimate": Run("PPO", TIPREACH, "estimate", 50_000),
-    "sac-privileged-raw": Run("SAC", TIPREACH, "privileged", 10_000, vecnormalize=False),
-}
 
 BEGIN, END = "<!-- baselines:begin -->", "<!-- baselines:end -->"
 
