@@ -110,14 +110,20 @@ def _env_label(env_id: str) -> str:
     return env_id.split("/")[-1]
 
 
+def _success_text(finals: list[dict]) -> str:
+    """The seeds' mean success, and each seed's when there are several: "50 % (40, 60)"."""
+    succ = [x["success_rate"] for x in finals]
+    text = f"{100 * np.mean(succ):.0f} %"
+    if len(succ) > 1:
+        text += f" ({', '.join(f'{100 * x:.0f}' for x in succ)})"
+    return text
+
+
 def _best_row(rs: list[dict]) -> str:
     """The row under a run's: its seeds' best checkpoints on the curve's seeds, scored on
     the final seeds (the same budget; the choice saw only the curve's seeds)."""
     f = [r["best"]["final"] for r in rs]
-    succ = [x["success_rate"] for x in f]
-    s_text = f"{100 * np.mean(succ):.0f} %"
-    if len(rs) > 1:
-        s_text += f" ({', '.join(f'{100 * x:.0f}' for x in succ)})"
+    s_text = _success_text(f)
     at = ", ".join(f"{r['best']['steps']:,}" for r in rs)
     return (
         f"| the same, best checkpoint on the {len(CURVE_SEEDS)} curve seeds (at {at} steps) "
@@ -138,10 +144,7 @@ def table(results: dict[str, list[dict]], ctrl: dict | None) -> str:
     for rs in results.values():
         run = rs[0]["run"]
         f = [r["final"] for r in rs]
-        succ = [x["success_rate"] for x in f]
-        s_text = f"{100 * np.mean(succ):.0f} %"
-        if len(rs) > 1:
-            s_text += f" ({', '.join(f'{100 * x:.0f}' for x in succ)})"
+        s_text = _success_text(f)
         rows.append(
             f"| {_algo_label(run)} | {_env_label(run['env_id'])} | {_obs_label(run)} | "
             f"{rs[0]['budget']:,} | {len(rs)} | {s_text} | "

@@ -8,7 +8,7 @@ recipe tried, while the training loop does not.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 
 @dataclass(frozen=True)
@@ -42,6 +42,20 @@ TIPREACH, GOAL, SHAPE = (
     "stringsense/TipReach-v0",
     "stringsense/TipReachGoal-v0",
     "stringsense/ShapeTrack-v0",
+)
+
+#: the best privileged recipe so far (the ``-centre`` runs): the error in mm and on a log
+#: scale, 100-step training episodes, the reward's centre term; its variants below are
+#: ``replace(CENTRE, ...)`` with the one field each changes
+CENTRE = Run(
+    "SAC",
+    TIPREACH,
+    "privileged",
+    100_000,
+    relative=True,
+    log_error=True,
+    train_episode_steps=100,
+    env_options=(("reward_centre", 0.2),),
 )
 
 #: budgets: SAC runs at 12-40 env steps/s on one thread of this shared 2-core machine (its
@@ -98,79 +112,26 @@ RUNS: dict[str, Run] = {
         train_episode_steps=100,
         env_options=(("delta_step", 0.05), ("reward_centre", 0.2)),
     ),
-    "sac-privileged-rel-short-log-centre": Run(
-        "SAC",
-        TIPREACH,
-        "privileged",
-        100_000,
-        relative=True,
-        log_error=True,
-        train_episode_steps=100,
-        env_options=(("reward_centre", 0.2),),
-    ),
+    "sac-privileged-rel-short-log-centre": CENTRE,
     # and the learning rate falling to a thirtieth over the budget: a quieter last stretch
-    "sac-privileged-rel-short-log-centre-lr": Run(
-        "SAC",
-        TIPREACH,
-        "privileged",
-        100_000,
-        relative=True,
-        log_error=True,
-        train_episode_steps=100,
-        env_options=(("reward_centre", 0.2),),
-        learning_rate=(3e-4, 1e-5),
-    ),
+    "sac-privileged-rel-short-log-centre-lr": replace(CENTRE, learning_rate=(3e-4, 1e-5)),
     # and 50-step training episodes: 100 against 250 was the largest single gain (2.5x more
     # targets in the same steps); half again, the end of the reach (25 to 50 steps) is kept
-    "sac-privileged-rel-short50-log-centre": Run(
-        "SAC",
-        TIPREACH,
-        "privileged",
-        100_000,
-        relative=True,
-        log_error=True,
-        train_episode_steps=50,
-        env_options=(("reward_centre", 0.2),),
-    ),
+    "sac-privileged-rel-short50-log-centre": replace(CENTRE, train_episode_steps=50),
     # and a lower entropy target: the training policy's noise is what the critic averages
     # over.  At its targets the -centre policy (seed 0, SB3's target -4, minus the action
     # dimension) keeps a std of 0.06 to 0.08 of the unit command box per action (0.1 to 0.26
     # before the tanh); 0.07 of one command moves the tip about 5 mm.  Trained with -8, the
     # std was 0.02 to 0.05
-    "sac-privileged-rel-short-log-centre-ent8": Run(
-        "SAC",
-        TIPREACH,
-        "privileged",
-        100_000,
-        relative=True,
-        log_error=True,
-        train_episode_steps=100,
-        env_options=(("reward_centre", 0.2),),
-        algo_kwargs=(("target_entropy", -8.0),),
+    "sac-privileged-rel-short-log-centre-ent8": replace(
+        CENTRE, algo_kwargs=(("target_entropy", -8.0),)
     ),
-    "sac-privileged-rel-short-log-centre-ent12": Run(
-        "SAC",
-        TIPREACH,
-        "privileged",
-        100_000,
-        relative=True,
-        log_error=True,
-        train_episode_steps=100,
-        env_options=(("reward_centre", 0.2),),
-        algo_kwargs=(("target_entropy", -12.0),),
+    "sac-privileged-rel-short-log-centre-ent12": replace(
+        CENTRE, algo_kwargs=(("target_entropy", -12.0),)
     ),
-    # the best privileged recipe on the estimate observation: the tip in the error is the
+    # the centre recipe on the estimate observation: the tip in the error is the
     # estimator's, from the encoders (the testbed's question at the acceptance budget)
-    "sac-estimate-rel-short-log-centre": Run(
-        "SAC",
-        TIPREACH,
-        "estimate",
-        100_000,
-        relative=True,
-        log_error=True,
-        train_episode_steps=100,
-        env_options=(("reward_centre", 0.2),),
-    ),
+    "sac-estimate-rel-short-log-centre": replace(CENTRE, observation="estimate"),
     "ppo-privileged": Run("PPO", TIPREACH, "privileged", 50_000),
     "sac-sensors": Run("SAC", TIPREACH, "sensors", 10_000),
     "sac-estimate": Run("SAC", TIPREACH, "estimate", 10_000),
