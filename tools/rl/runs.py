@@ -58,6 +58,10 @@ CENTRE = Run(
     env_options=(("reward_centre", 0.2),),
 )
 
+#: the centre recipe with SB3's entropy target lowered from -4 (minus the action dimension)
+#: to -8: the best single run of the 2026-12-18 sessions (80 %, median 1.18 mm)
+ENT8 = replace(CENTRE, algo_kwargs=(("target_entropy", -8.0),))
+
 #: budgets: SAC runs at 12-40 env steps/s on one thread of this shared 2-core machine (its
 #: gradient step is the cost), so only the acceptance run (SAC, privileged) gets 100,000
 #: steps; the others get what one session's background queue allowed (the table says each
@@ -123,11 +127,25 @@ RUNS: dict[str, Run] = {
     # dimension) keeps a std of 0.06 to 0.08 of the unit command box per action (0.1 to 0.26
     # before the tanh); 0.07 of one command moves the tip about 5 mm.  Trained with -8, the
     # std was 0.02 to 0.05
-    "sac-privileged-rel-short-log-centre-ent8": replace(
-        CENTRE, algo_kwargs=(("target_entropy", -8.0),)
-    ),
+    "sac-privileged-rel-short-log-centre-ent8": ENT8,
     "sac-privileged-rel-short-log-centre-ent12": replace(
         CENTRE, algo_kwargs=(("target_entropy", -12.0),)
+    ),
+    # the -ent8 recipe with a shorter horizon: gamma 0.98 looks about 50 steps ahead (the
+    # reach takes 25 to 50), against 0.99's 100.  The value of the last millimetres is then a
+    # larger share of Q, whose scale (1 / (1 - gamma)) halves
+    "sac-privileged-rel-short-log-centre-ent8-g98": replace(
+        ENT8, algo_kwargs=(("target_entropy", -8.0), ("gamma", 0.98))
+    ),
+    # the -ent8 recipe with the centre term at 0.5: reward 1 at the target, 0.75 at the
+    # radius (0.90 with 0.2), a steeper slope inside the radius
+    "sac-privileged-rel-short-log-centre5-ent8": replace(
+        ENT8, env_options=(("reward_centre", 0.5),)
+    ),
+    # the -ent8 recipe with two gradient steps per env step (SB3's gradient_steps): twice the
+    # learning per sample, at about twice the wall time
+    "sac-privileged-rel-short-log-centre-ent8-utd2": replace(
+        ENT8, algo_kwargs=(("target_entropy", -8.0), ("gradient_steps", 2))
     ),
     # the centre recipe on the estimate observation: the tip in the error is the
     # estimator's, from the encoders (the testbed's question at the acceptance budget)
