@@ -13,7 +13,7 @@ from models.fileio import check_folder, check_target
 from tools.cli.options import add_json
 from tools.output import emit
 from tools.rl.baselines import RUNS, require_extra, train
-from tools.rl.report import write_report
+from tools.rl.report import RESULTS, publish, result_files, write_report
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -23,7 +23,20 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         help=f"comma-separated run names, in order; default all: {', '.join(RUNS)}",
     )
     p.add_argument("--seeds", default="0", help="comma-separated training seeds")
-    p.add_argument("--out", type=Path, default=Path("out/baselines"), help="run folders")
+    p.add_argument(
+        "--out",
+        type=Path,
+        default=Path("out/baselines"),
+        help="run folders: models, observation statistics, monitor logs (not committed)",
+    )
+    p.add_argument(
+        "--results",
+        type=Path,
+        default=RESULTS,
+        help="the published results, one NAME-sSEED.json per run and controllers.json, read "
+        f"by the report; a run whose result is here is not trained again (default {RESULTS}, "
+        "committed; give another folder to train your own)",
+    )
     p.add_argument("--steps", type=int, default=None, help="override every run's budget")
     p.add_argument(
         "--report-only", action="store_true", help="train nothing; write the report of OUT"
@@ -61,29 +74,35 @@ def run(args: argparse.Namespace) -> int:
     if args.steps is not None and args.steps < 1:
         raise ValueError(f"--steps: must be an integer >= 1, got {args.steps}")
     out = check_folder(args.out, "--out")  # every path checked before any work
+    results = check_folder(args.results, "--results")
     if args.docs is not None:
         if not args.docs.is_file():
             raise ValueError(f"--docs: {args.docs} is not an existing markdown file")
         check_target(args.docs, "--docs")
         check_target(args.docs.parent / "baselines_curves.png", "--docs")
     if args.report_only:
-        if not any(out.glob("*/result.json")):
-            raise ValueError(f"--out: no trained runs (*/result.json) under {out}")
+        if not result_files(results):
+            raise ValueError(f"--results: no trained runs (NAME-sSEED.json) in {results}")
     else:
-        try:
-            out.mkdir(parents=True, exist_ok=True)
-        except OSError as exc:
-            raise ValueError(f"--out: cannot create {out}: {exc.strerror or exc}") from None
+        for field, folder in (("--out", out), ("--results", results)):
+            try:
+                folder.mkdir(parents=True, exist_ok=True)
+            except OSError as exc:
+                raise ValueError(
+                    f"{field}: cannot create {folder}: {exc.strerror or exc}"
+                ) from None
     log = (lambda m: print(m, file=sys.stderr, flush=True)) if args.json else print
     if not args.report_only:
-        require_extra()
         for name in names:
             for seed in seeds:
-                if (out / f"{name}-s{seed}" / "result.json").is_file():
-                    log(f"{name} s{seed}: done before, kept")
+                kept = results / f"{name}-s{seed}.json"
+                if kept.is_file():
+                    log(f"{name} s{seed}: done before ({kept}), kept")
                     continue
-                train(name, seed, out, args.steps, log=lambda m: log(m) or sys.stdout.flush())
+                require_extra()
+                r = train(name, seed, out, args.steps, log=lambda m: log(m) or sys.stdout.flush())
+                publish(r, results)
 
-    text, doc = write_report(out, args.docs)
+    text, doc = write_report(results, args.docs)
     emit(doc, text, args.json)
     return 0

@@ -1,10 +1,13 @@
 """The baselines' table and learning curves (``stringsense baselines``; ``python -m
-tools.rl.report --controllers OUT`` evaluates the resolved-rate controllers alone).
+tools.rl.report --controllers RESULTS`` evaluates the resolved-rate controllers alone).
 
-Reads ``OUT/*/result.json`` (one per trained run and seed) and ``OUT/controllers.json`` (the
-project's resolved-rate controllers on the same held-out seeds, evaluated here when missing),
-and writes a markdown table plus ``baselines_curves.png`` into the docs file given, between
-its ``<!-- baselines:begin -->`` and ``<!-- baselines:end -->`` markers.  Needs no torch.
+Reads the published results, ``RESULTS/NAME-sSEED.json`` (one per trained run and seed,
+:func:`publish` writes them) and ``RESULTS/controllers.json`` (the project's resolved-rate
+controllers on the same held-out seeds, evaluated here when missing), and writes a markdown
+table plus ``baselines_curves.png`` into the docs file given, between its ``<!--
+baselines:begin -->`` and ``<!-- baselines:end -->`` markers.  :data:`RESULTS` is
+``docs/baselines`` of the repository: the results live beside the table they make, so a
+clone regenerates the table (a test checks that it does).  Needs no torch.
 """
 
 from __future__ import annotations
@@ -23,10 +26,26 @@ from .baselines import BEGIN, CURVE_SEEDS, END, FINAL_SEEDS, RUNS, TIPREACH, mac
 
 CONTROLLERS = ("privileged-rr", "estimate-rr")
 
+#: the published results: committed, a few tens of kB per run (the models and observation
+#: statistics stay in the run folders of ``--out``, which are not)
+RESULTS = Path(__file__).resolve().parents[2] / "docs" / "baselines"
+
+
+def result_files(folder: Path) -> list[Path]:
+    """The runs' results in ``folder``: ``NAME-sSEED.json``, sorted."""
+    return sorted(f for f in Path(folder).glob("*-s*.json") if f.stem.rsplit("-s", 1)[1].isdigit())
+
+
+def publish(result: dict, folder: Path) -> Path:
+    """Write a run's result (:func:`tools.rl.baselines.train`'s) as
+    ``folder/NAME-sSEED.json``, whole or not at all."""
+    path = Path(folder) / f"{result['name']}-s{result['seed']}.json"
+    return atomic_write(path, json.dumps(result, indent=1) + "\n")
+
 
 def evaluate_controllers(out: Path) -> dict:
     """The resolved-rate controllers (``stringsense control``'s) on :data:`FINAL_SEEDS` of
-    TipReach-v0 with its default options; written to ``OUT/controllers.json``."""
+    TipReach-v0 with its default options; written to ``out/controllers.json``."""
     import gymnasium as gym
 
     from tools.control import ResolvedRate, make_env, run_episode
@@ -64,16 +83,14 @@ def evaluate_controllers(out: Path) -> dict:
         }
         print(f"{policy}: {doc[policy]['final']}", flush=True)
         env.close()
-    out.mkdir(parents=True, exist_ok=True)
-    with open(out / "controllers.json", "w") as fh:
-        json.dump(doc, fh, indent=1)
+    atomic_write(out / "controllers.json", json.dumps(doc, indent=1) + "\n")
     return doc
 
 
-def load_results(out: Path) -> dict[str, list[dict]]:
-    """Run name -> its seeds' results, in :data:`RUNS` order."""
+def load_results(folder: Path) -> dict[str, list[dict]]:
+    """Run name -> its seeds' results (``folder/NAME-sSEED.json``), in :data:`RUNS` order."""
     by: dict[str, list[dict]] = {}
-    for f in sorted(out.glob("*/result.json")):
+    for f in result_files(folder):
         r = json.loads(f.read_text())
         by.setdefault(r["name"], []).append(r)
     return {n: sorted(by[n], key=lambda r: r["seed"]) for n in RUNS if n in by}
@@ -182,23 +199,33 @@ def _recipe_study(run: dict, budget: int) -> bool:
 def plot_curves(results: dict[str, list[dict]], path: Path) -> Path:
     """Success rate and median final error on the curve's held-out seeds against env steps:
     the top row the SAC recipes on privileged observations at 100,000 steps, the bottom row
-    every other run (algorithms, observation modes, envs)."""
+    every other run (algorithms, observation modes, envs); a row with no runs is left out."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     from matplotlib.ticker import FuncFormatter, LogLocator
 
-    fig, axes = plt.subplots(2, 2, figsize=(13, 8.4), constrained_layout=True)
     colors = plt.get_cmap("tab20").colors  # one colour per run, all of its seeds alike
-    groups = (
-        {n: rs for n, rs in results.items() if _recipe_study(rs[0]["run"], rs[0]["budget"])},
-        {n: rs for n, rs in results.items() if not _recipe_study(rs[0]["run"], rs[0]["budget"])},
+    study = {n: _recipe_study(rs[0]["run"], rs[0]["budget"]) for n, rs in results.items()}
+    rows = [
+        (group, title)
+        for group, title in (
+            (
+                {n: rs for n, rs in results.items() if study[n]},
+                "SAC on privileged observations, 100,000 steps: the recipes",
+            ),
+            (
+                {n: rs for n, rs in results.items() if not study[n]},
+                "the other runs: algorithms, observation modes, envs",
+            ),
+        )
+        if group  # a row only for a group with runs
+    ]
+    fig, axes = plt.subplots(
+        len(rows), 2, figsize=(13, 4.2 * len(rows)), constrained_layout=True, squeeze=False
     )
-    titles = (
-        "SAC on privileged observations, 100,000 steps: the recipes",
-        "the other runs: algorithms, observation modes, envs",
-    )
+    groups, titles = [g for g, _ in rows], [t for _, t in rows]
     for (a1, a2), group, title in zip(axes, groups, titles, strict=True):
         for i, (name, rs) in enumerate(group.items()):
             style = "--" if rs[0]["run"]["algo"] == "PPO" else "-"
@@ -315,7 +342,7 @@ def write_report(out: Path, docs: Path | None) -> tuple[str, dict]:
 
 if __name__ == "__main__":  # pragma: no cover
     p = argparse.ArgumentParser(prog="python -m tools.rl.report")
-    p.add_argument("out", type=Path, nargs="?", default=Path("out/baselines"))
+    p.add_argument("out", type=Path, nargs="?", default=RESULTS)
     p.add_argument("--controllers", action="store_true", help="evaluate the controllers")
     p.add_argument("--docs", type=Path, default=None)
     a = p.parse_args()

@@ -38,16 +38,14 @@ def _result(name, seed, success, median):
 
 @pytest.fixture
 def stored(tmp_path):
-    out = tmp_path / "runs"
+    out = tmp_path / "results"
+    out.mkdir()
     for name, seed, succ, med in (
         ("sac-privileged", 0, 0.4, 1.5),
         ("sac-privileged", 1, 0.6, 1.1),
         ("ppo-privileged-raw", 0, 0.0, 30.0),
     ):
-        (out / f"{name}-s{seed}").mkdir(parents=True)
-        (out / f"{name}-s{seed}" / "result.json").write_text(
-            json.dumps(_result(name, seed, succ, med))
-        )
+        (out / f"{name}-s{seed}.json").write_text(json.dumps(_result(name, seed, succ, med)))
     ctrl = {
         "final": {
             "success_rate": 1.0,
@@ -67,7 +65,7 @@ def stored(tmp_path):
 
 def test_report_writes_the_table_between_the_markers(stored, capsys):
     out, docs = stored
-    assert main(["baselines", "--report-only", "--out", str(out), "--docs", str(docs)]) == 0
+    assert main(["baselines", "--report-only", "--results", str(out), "--docs", str(docs)]) == 0
     md = docs.read_text()
     assert md.startswith("# Envs\n\nbefore\n\n") and md.endswith(f"{END}\n\nafter\n")
     assert "old table" not in md
@@ -80,25 +78,48 @@ def test_report_writes_the_table_between_the_markers(stored, capsys):
     png = docs.parent / "baselines_curves.png"
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert "](baselines_curves.png)" in md
-    assert main(["baselines", "--report-only", "--out", str(out), "--docs", str(docs)]) == 0
+    assert main(["baselines", "--report-only", "--results", str(out), "--docs", str(docs)]) == 0
     assert docs.read_text() == md  # the same results, the same section
     capsys.readouterr()
-    assert main(["baselines", "--report-only", "--out", str(out), "--json"]) == 0
+    assert main(["baselines", "--report-only", "--results", str(out), "--json"]) == 0
     doc = json.loads(capsys.readouterr().out)
     assert [r["seed"] for r in doc["runs"]["sac-privileged"]] == [0, 1]
     # no stored best checkpoint (the earlier runs): no best row
     assert not any("best checkpoint" in r for r in rows)
 
 
+def test_runs_whose_results_are_published_are_kept_not_trained_again(stored, tmp_path, capsys):
+    out, docs = stored
+    # both seeds are in the results folder: nothing trains (so no torch is needed here)
+    args = ["baselines", "--runs", "sac-privileged", "--seeds", "0,1", "--results", str(out)]
+    assert main([*args, "--out", str(tmp_path / "models"), "--docs", str(docs)]) == 0
+    err = capsys.readouterr().out
+    assert err.count("done before") == 2 and "kept" in err
+    assert not (tmp_path / "models" / "sac-privileged-s0").exists()
+
+
+def test_publish_writes_name_and_seed_and_the_report_reads_it_back(tmp_path):
+    from tools.rl.report import load_results, publish, result_files
+
+    r = _result("sac-privileged-rel-short-log-centre-ent8", 3, 0.9, 1.0)
+    path = publish(r, tmp_path)
+    assert path.name == "sac-privileged-rel-short-log-centre-ent8-s3.json"
+    (tmp_path / "controllers.json").write_text("{}")  # not a run's result
+    (tmp_path / "notes-sx.json").write_text("{}")
+    assert result_files(tmp_path) == [path]
+    back = json.loads(json.dumps(r))  # the JSON round trip: tuples come back as lists
+    assert load_results(tmp_path) == {"sac-privileged-rel-short-log-centre-ent8": [back]}
+
+
 def test_a_runs_best_checkpoint_gets_its_own_row_under_the_run(stored):
     out, docs = stored
     for seed, succ, steps in ((0, 0.9, 60_000), (1, 0.8, 90_000)):
-        f = out / f"sac-privileged-s{seed}" / "result.json"
+        f = out / f"sac-privileged-s{seed}.json"
         r = json.loads(f.read_text())
         final = dict(r["final"], success_rate=succ, final_error_mm_median=1.0)
         r["best"] = {"steps": steps, "validation": dict(final, steps=steps), "final": final}
         f.write_text(json.dumps(r))
-    assert main(["baselines", "--report-only", "--out", str(out), "--docs", str(docs)]) == 0
+    assert main(["baselines", "--report-only", "--results", str(out), "--docs", str(docs)]) == 0
     rows = [ln for ln in docs.read_text().splitlines() if ln.startswith("| ")]
     i = next(k for k, r in enumerate(rows) if r.startswith("| SAC | TipReach-v0 | privileged"))
     best = rows[i + 1]
@@ -139,7 +160,9 @@ def test_the_learning_rate_schedule_falls_linearly_and_refuses_bad_ends():
         (["--seeds", "a,b"], "--seeds"),
         (["--steps", "0"], "--steps"),
         (["--out", "/proc/nosuch/x"], "--out"),
-        (["--report-only", "--out", "/nonexistent/runs"], "--out"),
+        (["--out", "/proc/nosuch/x", "--report-only"], "--out"),
+        (["--results", "/proc/nosuch/x"], "--results"),
+        (["--report-only", "--results", "/nonexistent/runs"], "--results"),
         (["--docs", "/nonexistent/envs.md"], "--docs"),
     ],
 )
