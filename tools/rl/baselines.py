@@ -20,6 +20,7 @@ Needs the extra: ``pip install -e '.[rl]'`` (stable-baselines3, torch).
 
 from __future__ import annotations
 
+import contextlib
 import copy
 import json
 import math
@@ -159,6 +160,42 @@ def linear_schedule(start: float, end: float):
     return schedule
 
 
+class ActorAverage:
+    """Polyak average of a torch module's parameters (``Run.actor_average``): ``update``
+    after each gradient step, ``applied()`` to evaluate with the average, ``load`` to keep
+    it.  Written here because SB3's SAC averages only its critic (the target network)."""
+
+    def __init__(self, module, tau: float):
+        import torch
+
+        if not 0 < tau < 1:
+            raise ValueError(f"actor_average: must be in (0, 1), got {tau!r}")
+        self.torch, self.tau = torch, float(tau)
+        self.params = list(module.parameters())
+        self.average = [p.detach().clone() for p in self.params]
+
+    def update(self) -> None:
+        with self.torch.no_grad():
+            self.torch._foreach_mul_(self.average, self.tau)
+            self.torch._foreach_add_(self.average, self.params, alpha=1.0 - self.tau)
+
+    def load(self) -> None:
+        with self.torch.no_grad():
+            for p, a in zip(self.params, self.average, strict=True):
+                p.copy_(a)
+
+    @contextlib.contextmanager
+    def applied(self):
+        saved = [p.detach().clone() for p in self.params]
+        self.load()
+        try:
+            yield
+        finally:
+            with self.torch.no_grad():
+                for p, s in zip(self.params, saved, strict=True):
+                    p.copy_(s)
+
+
 def better_checkpoint(point: dict, best: dict | None) -> bool:
     """Whether a learning-curve point beats the best so far: higher success on the curve's
     seeds, then a lower median final error (the validation score of the checkpoint that
@@ -247,6 +284,11 @@ def train(
         kw = {"learning_starts": 1000, **kw, **algo_kwargs}
         model = SAC(policy, venv, seed=seed, verbose=0, device="cpu", **kw)
 
+    average = ActorAverage(model.actor, run.actor_average) if run.actor_average else None
+
+    def averaged():  # evaluations see the averaged actor when the run keeps one
+        return average.applied() if average else contextlib.nullcontext()
+
     def predict(o):
         if run.vecnormalize:
             o = venv.normalize_obs(o)
@@ -267,18 +309,21 @@ def train(
             self.t0 = time.perf_counter()
 
         def _on_step(self) -> bool:
+            if average is not None:
+                average.update()
             if self.num_timesteps >= self.next:
                 self.next += every
                 t = time.perf_counter()
-                s = summary(evaluate_policy(run, predict, CURVE_SEEDS))
+                with averaged():
+                    s = summary(evaluate_policy(run, predict, CURVE_SEEDS))
+                    if better_checkpoint(s, kept.get("point")):
+                        kept["point"] = s
+                        kept["policy"] = copy.deepcopy(model.policy.state_dict())
+                        kept["obs_rms"] = copy.deepcopy(getattr(venv, "obs_rms", None))
                 self.eval_seconds += time.perf_counter() - t
                 s["steps"] = int(self.num_timesteps)
                 s["train_seconds"] = time.perf_counter() - self.t0 - self.eval_seconds
                 curve.append(s)
-                if better_checkpoint(s, kept.get("point")):
-                    kept["point"] = s
-                    kept["policy"] = copy.deepcopy(model.policy.state_dict())
-                    kept["obs_rms"] = copy.deepcopy(getattr(venv, "obs_rms", None))
                 log(
                     f"{name} s{seed} {s['steps']:>7d} steps  success {s['success_rate']:.0%}  "
                     f"median {s['final_error_mm_median']:.2f} mm  return {s['return_mean']:.1f}"
@@ -292,6 +337,8 @@ def train(
     model.learn(total_timesteps=budget, callback=cb)
     wall = time.perf_counter() - t0 - cb.eval_seconds
     env_seconds = sum(e.seconds for e in timed)
+    if average is not None:
+        average.load()  # training is over: the final policy, and model.zip, are the average
     final = evaluate_policy(run, predict, FINAL_SEEDS)
     model.save(folder / "model.zip")
     if run.vecnormalize:

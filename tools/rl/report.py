@@ -120,6 +120,8 @@ def _algo_label(run: dict) -> str:
     if run.get("learning_rate"):
         a, b = run["learning_rate"]
         notes.append(f"learning rate {a:g} to {b:g}, linear")
+    if run.get("actor_average"):
+        notes.append(f"actor weights averaged, tau {run['actor_average']:g}")
     return run["algo"] + (f" ({'; '.join(notes)})" if notes else "")
 
 

@@ -36,6 +36,17 @@ class Run:
     #: (start, end): the learning rate falls linearly from start to end over the budget
     #: (SB3's progress schedule); empty: the algorithm's constant default (3e-4)
     learning_rate: tuple = ()
+    #: SAC: Polyak-average the actor's weights, avg <- tau avg + (1 - tau) theta after every
+    #: env step (one gradient step), and evaluate, checkpoint and save the average; 0: off.
+    #: The critic still trains against the current actor, as in SAC
+    actor_average: float = 0.0
+
+    def __post_init__(self) -> None:
+        tau = self.actor_average
+        if not (isinstance(tau, int | float) and 0 <= tau < 1):
+            raise ValueError(f"actor_average: must be a number in [0, 1) (tau), got {tau!r}")
+        if tau and self.algo == "PPO":
+            raise ValueError("actor_average: only for SAC runs (an off-policy actor)")
 
 
 TIPREACH, GOAL, SHAPE = (
@@ -136,6 +147,18 @@ RUNS: dict[str, Run] = {
     # larger share of Q, whose scale (1 / (1 - gamma)) halves
     "sac-privileged-rel-short-log-centre-ent8-g98": replace(
         ENT8, algo_kwargs=(("target_entropy", -8.0), ("gamma", 0.98))
+    ),
+    # shorter still: gamma 0.95, about 20 steps ahead (the reward is monotone in the tip's
+    # distance, so a greedy descent on it reaches the target; the lag of the dynamic
+    # segment's response is a few steps)
+    "sac-privileged-rel-short-log-centre-ent8-g95": replace(
+        ENT8, algo_kwargs=(("target_entropy", -8.0), ("gamma", 0.95))
+    ),
+    # the -g98 recipe with the actor's weights averaged (tau 0.9995, a window of about 2,000
+    # gradient steps): the curve points of one run swing by 20 to 30 % between evaluations
+    # 10,000 steps apart, the deterministic policy is a snapshot of a moving target
+    "sac-privileged-rel-short-log-centre-ent8-g98-avg": replace(
+        ENT8, algo_kwargs=(("target_entropy", -8.0), ("gamma", 0.98)), actor_average=0.9995
     ),
     # the -ent8 recipe with the centre term at 0.5: reward 1 at the target, 0.75 at the
     # radius (0.90 with 0.2), a steeper slope inside the radius

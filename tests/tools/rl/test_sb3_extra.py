@@ -59,3 +59,41 @@ def test_sb3_check_env_and_a_short_sac_her_run():
     # one curve point (at 400 steps): it is the best checkpoint, scored on the final seeds
     assert doc["best"]["steps"] == 400 and doc["best"]["final"]["episodes"] == 3
     assert {"best_model.zip", "best_vecnormalize.pkl"} <= set(doc["files"])
+
+
+AVERAGE = r"""
+import json
+import torch
+from tools.rl.baselines import ActorAverage
+
+torch.manual_seed(0)
+net = torch.nn.Linear(3, 2)
+w0 = [p.detach().clone() for p in net.parameters()]
+avg = ActorAverage(net, 0.5)
+steps = []
+for k in range(3):  # three "gradient steps", each followed by an update
+    with torch.no_grad():
+        for p in net.parameters():
+            p.add_(1.0)
+    steps.append([p.detach().clone() for p in net.parameters()])
+    avg.update()
+# closed form: a3 = 0.5^3 w0 + 0.5^3 w1 + 0.5^2 w2 + 0.5 w3
+want = [0.125 * a + 0.125 * b + 0.25 * c + 0.5 * d for a, b, c, d in zip(w0, *steps)]
+ok_avg = all(torch.allclose(a, w) for a, w in zip(avg.average, want))
+with avg.applied():
+    inside = all(torch.allclose(p, w) for p, w in zip(net.parameters(), want))
+restored = all(torch.equal(p, s) for p, s in zip(net.parameters(), steps[-1]))
+avg.load()
+loaded = all(torch.allclose(p, w) for p, w in zip(net.parameters(), want))
+print(json.dumps({"avg": ok_avg, "inside": inside, "restored": restored, "loaded": loaded}))
+"""
+
+
+def test_the_actor_average_is_the_polyak_average_and_applied_restores_the_weights():
+    env = {k: v for k, v in os.environ.items() if k not in ("MUJOCO_GL", "DISPLAY")}
+    out = subprocess.run(
+        [sys.executable, "-c", AVERAGE], env=env, capture_output=True, text=True, timeout=300
+    )
+    assert out.returncode == 0, out.stderr[-3000:]
+    doc = json.loads(out.stdout.strip().splitlines()[-1])
+    assert doc == {"avg": True, "inside": True, "restored": True, "loaded": True}
