@@ -45,6 +45,7 @@ class EnvOptions:
     action: str = "absolute"
     delta_step: float = 0.1
     reward_centre: float = 0.0
+    reward_command_rate: float = 0.0
 
     def check(self, spec: RobotSpec) -> int:
         """Validate; return the MuJoCo steps per control step."""
@@ -129,6 +130,7 @@ def build(task: str, seed: int | None = None, **options) -> tuple[RobotPhysics, 
         action=opt.action,
         delta_step=opt.delta_step,
         reward_centre=opt.reward_centre,
+        reward_command_rate=opt.reward_command_rate,
     )
     return physics, t, n_sub
 

@@ -108,17 +108,19 @@ class RobotTask(control.Task):
         action: str = "absolute",
         delta_step: float = 0.1,
         reward_centre: float = 0.0,
+        reward_command_rate: float = 0.0,
     ):
-        if not (
-            isinstance(reward_centre, int | float)
-            and not isinstance(reward_centre, bool)
-            and math.isfinite(reward_centre)
-            and 0 <= reward_centre < 1
+        for field, w, what in (
+            ("reward_centre", reward_centre, "the centre term's weight"),
+            ("reward_command_rate", reward_command_rate, "the command-rate factor's weight"),
         ):
-            raise ValueError(
-                f"reward_centre: must be a number in [0, 1) (the centre term's weight), "
-                f"got {reward_centre!r}"
-            )
+            if not (
+                isinstance(w, int | float)
+                and not isinstance(w, bool)
+                and math.isfinite(w)
+                and 0 <= w < 1
+            ):
+                raise ValueError(f"{field}: must be a number in [0, 1) ({what}), got {w!r}")
         if action not in ACTIONS:
             raise ValueError(f"action: must be one of {list(ACTIONS)}, got {action!r}")
         if not (
@@ -145,6 +147,8 @@ class RobotTask(control.Task):
         self.action_mode = action
         self.delta_step = float(delta_step)
         self.reward_centre = float(reward_centre)
+        self.reward_command_rate = float(reward_command_rate)
+        self.command_rate = 0.0
         self.disturbance = float(disturbance)
         self.rng = np.random.default_rng(seed)
         self.actions = ActionMap(spec, tendon_names)
@@ -233,6 +237,7 @@ class RobotTask(control.Task):
         physics.after_reset()
         self._c = None
         self.last_action = self.actions.action(self.start_commands(physics))
+        self.command_rate = 0.0
         self.clipped_steps = 0
         self.clipped_this_step = False
         self.update(physics)
@@ -245,6 +250,8 @@ class RobotTask(control.Task):
         if self.action_mode == "delta":
             # the command integrates the action; it saturates at the box (not a clip count)
             clipped = np.clip(self.last_action + self.delta_step * clipped, -1.0, 1.0)
+        # the applied command's change this step, rms over actuators (normalised units)
+        self.command_rate = float(np.sqrt(np.mean((clipped - self.last_action) ** 2)))
         self.last_action = clipped
         self.actions.apply(physics, clipped)
 
@@ -353,13 +360,18 @@ class RobotTask(control.Task):
             obs["disk_quaternions"] = physics.disk_quaternions().reshape(-1)
         obs["command"] = self.last_action.astype(float).copy()
         terms = self.task_update(physics, disks, est_disks, obs, info)
+        reward = self.combine(terms)
+        info["command_rate"] = self.command_rate
+        if self.reward_command_rate:
+            terms["command_rate"] = float(command_smoothness(self.command_rate))
+            reward *= rate_factor(terms["command_rate"], self.reward_command_rate)
         info["reward_terms"] = terms
         info["tip"] = disks[-1].copy()
         info["clipped_steps"] = self.clipped_steps
         info["action_clipped"] = self.clipped_this_step
         info["failure"] = physics.failure
         info["time"] = float(physics.robot.data.time)
-        self.cache = {"obs": obs, "reward": self.combine(terms), "info": info}
+        self.cache = {"obs": obs, "reward": reward, "info": info}
 
     def task_update(self, physics, disks, est_disks, obs, info) -> dict:
         raise NotImplementedError
@@ -393,6 +405,33 @@ def reach_reward(distance, radius: float, margin: float, centre: float = 0.0):
         distance, bounds=(0.0, 0.0), margin=radius, sigmoid="reciprocal", value_at_margin=0.5
     )
     return 0.5 * (1.0 - centre) * (coarse + fine) + centre * mid
+
+
+#: the command-rate term's margin: an rms change of the normalised command of 0.5 per
+#: control step (a quarter of the box) or more scores 0
+COMMAND_RATE_MARGIN = 0.5
+
+
+def command_smoothness(rate):
+    """tolerance(rate, bounds=(0, 0), margin=0.5, quadratic): 1 for a held command, 0.75 at
+    an rms change of 0.25 per step, 0 from 0.5 on (rate: rms over actuators of the applied
+    normalised command's change this step).  Vectorised."""
+    return rewards.tolerance(
+        rate,
+        bounds=(0.0, 0.0),
+        margin=COMMAND_RATE_MARGIN,
+        sigmoid="quadratic",
+        value_at_margin=0.0,
+    )
+
+
+def rate_factor(smoothness, weight: float):
+    """The reward's factor (1 - w) + w smoothness, w = ``reward_command_rate`` (the env
+    option, default 0: factor 1).  Multiplied, as dm_control's small-control terms are, so
+    the reward stays in [0, 1] and a command change costs most where the reach pays most:
+    near the target, where a policy that switches its command every step (a period-2
+    chatter that the segment's dynamics smooth into a standing offset) loses up to w."""
+    return (1.0 - weight) + weight * smoothness
 
 
 class TipReach(RobotTask):

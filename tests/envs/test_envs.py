@@ -401,3 +401,48 @@ def test_delta_actions_integrate_the_command():
     for _ in range(150):
         _, _, _, _, ri = ref.step(o[cmd])
     assert np.linalg.norm(info["tip"] - ri["tip"]) < 1e-4
+
+
+def test_command_smoothness_is_the_quadratic_tolerance_of_the_command_rate():
+    from envs.tasks import command_smoothness, rate_factor
+
+    np.testing.assert_allclose(
+        command_smoothness(np.array([0.0, 0.25, 0.5, 1.0, 2.0])), [1.0, 0.75, 0.0, 0.0, 0.0]
+    )
+    assert rate_factor(1.0, 0.2) == 1.0 and rate_factor(0.0, 0.2) == pytest.approx(0.8)
+
+
+@pytest.mark.parametrize("env_id", [i for i in IDS if "ShapeTrack" not in i])
+def test_reward_command_rate_scales_the_reward_by_the_commands_change(env_id):
+    """Same seed, same actions, with and without the option: the physics is the same, a
+    held command keeps the reward, a command that switches every step (rms change 0.8,
+    beyond the 0.5 margin) scales it by 1 - w; the goal env's compute_reward agrees with
+    its step for the true goal and keeps the step's factor for a relabelled one (HER)."""
+    w = 0.2
+    plain = gym.make(env_id, observation="privileged")
+    rated = gym.make(env_id, observation="privileged", reward_command_rate=w)
+    plain.reset(seed=3)
+    rated.reset(seed=3)
+    a_hi, a_lo = np.full(4, 0.4, np.float32), np.full(4, -0.4, np.float32)
+    for k, a in enumerate([a_hi, a_hi, a_lo, a_hi, a_hi]):
+        _, r0, *_, i0 = plain.step(a)
+        o1, r1, *_, i1 = rated.step(a)
+        assert i1["tip_error"] == i0["tip_error"]  # the option changes no physics
+        want = 1.0 if k in (1, 4) else 0.8 if k in (2, 3) else None
+        if want is not None:
+            assert i1["command_rate"] == pytest.approx(0.0 if want == 1.0 else 0.8)
+            assert r1 == pytest.approx(r0 * (1.0 if want == 1.0 else 1.0 - w), rel=1e-12)
+        if env_id.endswith("Goal-v0"):
+            u = rated.unwrapped
+            assert u.compute_reward(o1["achieved_goal"], o1["desired_goal"], i1) == (
+                pytest.approx(r1, rel=1e-12)
+            )
+            # a relabelled goal: the achieved one (reach 1), times the step's factor
+            g = o1["achieved_goal"]
+            factor = u.compute_reward(g, g, i1)
+            smooth = i1["reward_terms"]["command_rate"]
+            assert factor == pytest.approx((1.0 - w) + w * smooth, rel=1e-12)
+            if want is not None:
+                assert factor == pytest.approx(1.0 if want == 1.0 else 1.0 - w)
+            batch = u.compute_reward(np.stack([g, g]), np.stack([g, g]), np.array([i1, i1]))
+            np.testing.assert_allclose(batch, [factor, factor])

@@ -160,6 +160,14 @@ RUNS: dict[str, Run] = {
     "sac-privileged-rel-short-log-centre-ent8-g98-avg": replace(
         ENT8, algo_kwargs=(("target_entropy", -8.0), ("gamma", 0.98)), actor_average=0.9995
     ),
+    # the -g98 recipe with the reward's command-rate factor (the env's reward_command_rate,
+    # w = 0.2): its misses were a period-2 chatter, two tendons switching between two
+    # commands every step (rms change 0.6) with the tip 1.9 and 2.2 mm off in turn
+    "sac-privileged-rel-short-log-centre-ent8-g98-rate": replace(
+        ENT8,
+        algo_kwargs=(("target_entropy", -8.0), ("gamma", 0.98)),
+        env_options=(("reward_centre", 0.2), ("reward_command_rate", 0.2)),
+    ),
     # the -ent8 recipe with the centre term at 0.5: reward 1 at the target, 0.75 at the
     # radius (0.90 with 0.2), a steeper slope inside the radius
     "sac-privileged-rel-short-log-centre5-ent8": replace(
