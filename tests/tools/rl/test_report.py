@@ -227,3 +227,34 @@ def test_training_episodes_are_cut_where_the_run_says_and_evaluation_is_not():
             steps, done = steps + 1, term or trunc
         assert steps == length, (training, steps)
         env.close()
+
+
+def test_the_committed_table_is_the_report_of_the_committed_results(tmp_path):
+    """docs/envs.md's baselines block is what the report makes of docs/baselines/ (the
+    results a clone has): a table edited by hand, or a result changed without its table,
+    fails here."""
+    from tools.rl.report import RESULTS, result_files, write_report
+
+    repo_docs = RESULTS.parent / "envs.md"
+    assert len(result_files(RESULTS)) >= 1 and (RESULTS / "controllers.json").is_file()
+    docs = tmp_path / "envs.md"
+    docs.write_text(repo_docs.read_text())
+    write_report(RESULTS, docs)
+
+    def block(md: str) -> str:
+        return md[md.index(BEGIN) : md.index(END)]
+
+    assert block(docs.read_text()) == block(repo_docs.read_text())
+    assert (tmp_path / "baselines_curves.png").read_bytes()[:4] == b"\x89PNG"
+
+
+def test_a_run_refuses_an_actor_average_outside_0_1_and_on_ppo():
+    from dataclasses import replace
+
+    base = RUNS["sac-privileged"]
+    for bad in (1.0, -0.1, float("nan"), "0.9"):
+        with pytest.raises(ValueError, match="actor_average"):
+            replace(base, actor_average=bad)
+    with pytest.raises(ValueError, match="actor_average: only for SAC"):
+        replace(RUNS["ppo-privileged"], actor_average=0.99)
+    assert replace(base, actor_average=0.999).actor_average == 0.999
