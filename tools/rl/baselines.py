@@ -373,6 +373,7 @@ def train(
         "curve": curve,
         "best": best,
         "machine": machine(),
+        "finished_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
     }
     # whole or not at all: a run whose result.json exists is not trained again
     atomic_write(folder / "result.json", json.dumps(result, indent=1))

@@ -278,13 +278,18 @@ def section(results, ctrl, figure: str | None) -> str:
     loads = [r["machine"]["load_avg"][0] for rs in results.values() for r in rs]
     walls = sum(r["train_wall_s"] for rs in results.values() for r in rs)
     m = next((r["machine"] for rs in results.values() for r in rs), machine())
+    days = sorted(
+        {r["finished_utc"][:10] for rs in results.values() for r in rs if "finished_utc" in r}
+    )
+    when = f"trained {days[0]} to {days[-1]}; " if len(days) > 1 else ""
+    when = when or (f"trained {days[0]}; " if days else "")
     lines = [
         BEGIN,
         "",
         table(results, ctrl),
         "",
-        f"Machine: {m['cores']} cores ({m['cpu']}), shared; torch on one thread; load average "
-        f"at the runs' ends {min(loads, default=0):.1f} to {max(loads, default=0):.1f}; total "
+        f"Machine: {m['cores']} cores ({m['cpu']}), shared; {when}torch on one thread; "
+        f"load average at the runs' ends {min(loads, default=0):.1f} to {max(loads, default=0):.1f}; total "
         f"training wall time {walls / 60:.0f} min. Success, errors and return are over "
         f"{len(FINAL_SEEDS)} held-out episodes (seeds {FINAL_SEEDS[0]} to {FINAL_SEEDS[-1]}) "
         "of the deterministic policy, at the episode's end; a row with several seeds gives "
