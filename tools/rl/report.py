@@ -290,7 +290,8 @@ def section(results, ctrl, figure: str | None) -> str:
         "",
         f"Machine: {m['cores']} cores ({m['cpu']}), shared; {when}torch on one thread; "
         f"load average at the runs' ends {min(loads, default=0):.1f} to "
-        f"{max(loads, default=0):.1f}; total training wall time {walls / 60:.0f} min. Success, errors and return are over "
+        f"{max(loads, default=0):.1f}; total training wall time {walls / 60:.0f} min. "
+        "Success, errors and return are over "
         f"{len(FINAL_SEEDS)} held-out episodes (seeds {FINAL_SEEDS[0]} to {FINAL_SEEDS[-1]}) "
         "of the deterministic policy, at the episode's end; a row with several seeds gives "
         "their mean (and each seed's success). Env share: wall time inside the env's "
