@@ -207,24 +207,40 @@ def better_checkpoint(point: dict, best: dict | None) -> bool:
     return a > b
 
 
+#: an episode "ends chattering" when the applied command's rms change per step (the env's
+#: ``info["command_rate"]``, normalised units), averaged over its last 50 steps, is above
+#: this: a held command gives 0, the period-2 chatter of the 2026-12-22 runs 0.1 to 0.9
+CHATTER_RATE = 0.05
+END_STEPS = 50
+
+
 def evaluate_policy(run: Run, predict, seeds) -> dict:
-    """Deterministic episodes on ``seeds``: per episode the return, the final true tip error
-    and whether it ends within the success radius."""
+    """Deterministic episodes on ``seeds``: per episode the return, the final true tip error,
+    whether it ends within the success radius, and the mean command rate over its last
+    :data:`END_STEPS` steps."""
     env = make_env(run)
-    rets, final, success = [], [], []
+    rets, final, success, end_rate = [], [], [], []
     for s in seeds:
         o, info = env.reset(seed=int(s))
-        total = 0.0
+        total, rates = 0.0, []
         while True:
             o, r, term, trunc, info = env.step(predict(o))
             total += float(r)
+            rates.append(float(info["command_rate"]))
             if term or trunc:
                 break
         rets.append(total)
         final.append(float(info["tip_error"]))
         success.append(bool(info["is_success"]))
+        end_rate.append(float(np.mean(rates[-END_STEPS:])))
     env.close()
-    return {"returns": rets, "final_tip_error": final, "success": success, "seeds": list(seeds)}
+    return {
+        "returns": rets,
+        "final_tip_error": final,
+        "success": success,
+        "end_command_rate": end_rate,
+        "seeds": list(seeds),
+    }
 
 
 def summary(ev: dict) -> dict:
@@ -235,6 +251,11 @@ def summary(ev: dict) -> dict:
         "final_error_mm_p90": 1e3 * float(np.percentile(f, 90)),
         "return_mean": float(np.mean(ev["returns"])),
         "episodes": len(f),
+        **(
+            {"chatter_rate": float(np.mean(np.asarray(ev["end_command_rate"]) > CHATTER_RATE))}
+            if "end_command_rate" in ev
+            else {}
+        ),
     }
 
 

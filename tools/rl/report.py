@@ -22,7 +22,18 @@ import numpy as np
 
 from models.fileio import atomic_write
 
-from .baselines import BEGIN, CURVE_SEEDS, END, FINAL_SEEDS, RUNS, TIPREACH, machine, summary
+from .baselines import (
+    BEGIN,
+    CHATTER_RATE,
+    CURVE_SEEDS,
+    END,
+    END_STEPS,
+    FINAL_SEEDS,
+    RUNS,
+    TIPREACH,
+    machine,
+    summary,
+)
 
 CONTROLLERS = ("privileged-rr", "estimate-rr")
 
@@ -138,6 +149,12 @@ def _success_text(finals: list[dict]) -> str:
     return text
 
 
+def _chatter_text(finals: list[dict]) -> str:
+    """The seeds' mean share of episodes that end chattering, "-" where not recorded."""
+    c = [x["chatter_rate"] for x in finals if "chatter_rate" in x]
+    return f"{100 * np.mean(c):.0f} %" if c and len(c) == len(finals) else "-"
+
+
 def _best_row(rs: list[dict]) -> str:
     """The row under a run's: its seeds' best checkpoints on the curve's seeds, scored on
     the final seeds (the same budget; the choice saw only the curve's seeds)."""
@@ -148,7 +165,7 @@ def _best_row(rs: list[dict]) -> str:
         f"| the same, best checkpoint on the {len(CURVE_SEEDS)} curve seeds (at {at} steps) "
         f"| | | | {len(rs)} | {s_text} | "
         f"{np.mean([x['final_error_mm_median'] for x in f]):.2f} / "
-        f"{np.mean([x['final_error_mm_p90'] for x in f]):.2f} | "
+        f"{np.mean([x['final_error_mm_p90'] for x in f]):.2f} | {_chatter_text(f)} | "
         f"{np.mean([x['return_mean'] for x in f]):.1f} | - | - | - |"
     )
 
@@ -157,9 +174,10 @@ def table(results: dict[str, list[dict]], ctrl: dict | None) -> str:
     """The markdown table: one row per run (means over its seeds), then the controllers."""
     head = (
         "| policy | env | observation | budget (env steps) | seeds | success (2 mm) | "
-        "final error median / p90 (mm) | return | train wall (s) | env steps/s | env share |"
+        "final error median / p90 (mm) | ends chattering | return | train wall (s) | "
+        "env steps/s | env share |"
     )
-    rows = [head, "|" + "---|" * 11]
+    rows = [head, "|" + "---|" * 12]
     for rs in results.values():
         run = rs[0]["run"]
         f = [r["final"] for r in rs]
@@ -168,7 +186,7 @@ def table(results: dict[str, list[dict]], ctrl: dict | None) -> str:
             f"| {_algo_label(run)} | {_env_label(run['env_id'])} | {_obs_label(run)} | "
             f"{rs[0]['budget']:,} | {len(rs)} | {s_text} | "
             f"{np.mean([x['final_error_mm_median'] for x in f]):.2f} / "
-            f"{np.mean([x['final_error_mm_p90'] for x in f]):.2f} | "
+            f"{np.mean([x['final_error_mm_p90'] for x in f]):.2f} | {_chatter_text(f)} | "
             f"{np.mean([x['return_mean'] for x in f]):.1f} | "
             f"{np.mean([r['train_wall_s'] for r in rs]):,.0f} | "
             f"{np.mean([r['env_steps_per_s'] for r in rs]):,.0f} | "
@@ -182,7 +200,7 @@ def table(results: dict[str, list[dict]], ctrl: dict | None) -> str:
         rows.append(
             f"| {policy} (`stringsense control`) | TipReach-v0 | {obs} | no training | - | "
             f"{100 * f['success_rate']:.0f} % | {f['final_error_mm_median']:.2f} / "
-            f"{f['final_error_mm_p90']:.2f} | {f['return_mean']:.1f} | - | "
+            f"{f['final_error_mm_p90']:.2f} | - | {f['return_mean']:.1f} | - | "
             f"{c['env_steps_per_s']:,.0f} | - |"
         )
     return "\n".join(rows)
@@ -294,8 +312,10 @@ def section(results, ctrl, figure: str | None) -> str:
         "Success, errors and return are over "
         f"{len(FINAL_SEEDS)} held-out episodes (seeds {FINAL_SEEDS[0]} to {FINAL_SEEDS[-1]}) "
         "of the deterministic policy, at the episode's end; a row with several seeds gives "
-        "their mean (and each seed's success). Env share: wall time inside the env's "
-        "reset and step over the training wall time (evaluations excluded).",
+        "their mean (and each seed's success). Ends chattering: the share of those "
+        f"episodes whose applied command changes by more than {CHATTER_RATE} (rms, "
+        f"normalised) per step over their last {END_STEPS} steps. Env share: wall time "
+        "inside the env's reset and step over the training wall time (evaluations excluded).",
     ]
     if figure:
         lines += ["", f"![learning curves of the baselines]({figure})"]

@@ -72,7 +72,7 @@ def test_report_writes_the_table_between_the_markers(stored, capsys):
     rows = [ln for ln in md.splitlines() if ln.startswith("| ")]
     assert rows[0].startswith("| policy | env | observation | budget")
     sac = next(r for r in rows if r.startswith("| SAC | TipReach-v0 | privileged, VecNormalize"))
-    assert "| 100,000 | 2 | 50 % (40, 60) | 1.30 / 2.60 |" in sac  # mean of two seeds
+    assert "| 100,000 | 2 | 50 % (40, 60) | 1.30 / 2.60 | - |" in sac  # mean of two seeds
     assert any("privileged, raw SI" in r and "| 0 % |" in r for r in rows)
     assert any(r.startswith("| privileged-rr (`stringsense control`)") for r in rows)
     png = docs.parent / "baselines_curves.png"
@@ -258,3 +258,43 @@ def test_a_run_refuses_an_actor_average_outside_0_1_and_on_ppo():
     with pytest.raises(ValueError, match="actor_average: only for SAC"):
         replace(RUNS["ppo-privileged"], actor_average=0.99)
     assert replace(base, actor_average=0.999).actor_average == 0.999
+
+
+def test_an_episode_that_switches_its_command_every_step_is_counted_as_chattering():
+    """evaluate_policy without torch: a policy that alternates between two commands ends
+    with a command rate of 0.8 (rms, normalised) and counts; one that holds counts not."""
+    import numpy as np
+
+    from tools.rl.baselines import CHATTER_RATE, evaluate_policy, summary
+
+    run = RUNS["sac-privileged-rel-short-log-centre-ent8-g98-rate"]
+    flip = {"k": 0}
+
+    def alternate(o):
+        flip["k"] += 1
+        return np.full(4, 0.4 if flip["k"] % 2 else -0.4, np.float32)
+
+    ev = evaluate_policy(run, alternate, [20000])
+    assert ev["end_command_rate"] == [pytest.approx(0.8)]
+    assert summary(ev)["chatter_rate"] == 1.0
+    held = evaluate_policy(run, lambda o: np.full(4, 0.1, np.float32), [20000])
+    assert held["end_command_rate"][0] < CHATTER_RATE
+    assert summary(held)["chatter_rate"] == 0.0
+    # the same episode: the reward of the chattering one is lower by the command-rate factor
+    assert ev["returns"][0] < held["returns"][0]
+
+
+def test_the_table_gives_the_share_of_episodes_that_end_chattering(stored):
+    out, docs = stored
+    for seed, c in ((0, 0.4), (1, 0.2)):
+        f = out / f"sac-privileged-s{seed}.json"
+        r = json.loads(f.read_text())
+        r["final"]["chatter_rate"] = c
+        f.write_text(json.dumps(r))
+    assert main(["baselines", "--report-only", "--results", str(out), "--docs", str(docs)]) == 0
+    rows = [ln for ln in docs.read_text().splitlines() if ln.startswith("| ")]
+    assert "| ends chattering |" in rows[0]
+    sac = next(r for r in rows if r.startswith("| SAC | TipReach-v0 | privileged, VecNormalize"))
+    assert "| 1.30 / 2.60 | 30 % |" in sac
+    raw = next(r for r in rows if "raw SI" in r)
+    assert "| 30.00 / 60.00 | - |" in raw  # not recorded
