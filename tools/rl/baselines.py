@@ -40,6 +40,10 @@ from .runs import GOAL, RUNS, SHAPE, TIPREACH, Run  # noqa: F401  (re-exported)
 #: episodes run on the stream of one reset(seed=run seed), which never passes these.
 CURVE_SEEDS = tuple(range(10_000, 10_010))
 FINAL_SEEDS = tuple(range(20_000, 20_030))
+#: a second held-out set, scored once after training and never used for any choice: 30
+#: episodes put a policy's success rate within about +-7 % (one binomial std at 80 %), so a
+#: run's row is checked on 60 more (the first run to 93 % on FINAL_SEEDS had 75 % here)
+CHECK_SEEDS = tuple(range(30_000, 30_060))
 CURVE_POINTS = 10
 CURVE_MIN_EVERY = 5_000  # env steps between learning-curve points, at least
 
@@ -361,6 +365,7 @@ def train(
     if average is not None:
         average.load()  # training is over: the final policy, and model.zip, are the average
     final = evaluate_policy(run, predict, FINAL_SEEDS)
+    check = evaluate_policy(run, predict, CHECK_SEEDS)
     model.save(folder / "model.zip")
     if run.vecnormalize:
         venv.save(str(folder / "vecnormalize.pkl"))
@@ -391,6 +396,8 @@ def train(
         "env_share": env_seconds / wall,
         "final": summary(final),
         "final_episodes": final,
+        "check": summary(check),
+        "check_episodes": check,
         "curve": curve,
         "best": best,
         "machine": machine(),

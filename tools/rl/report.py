@@ -25,6 +25,7 @@ from models.fileio import atomic_write
 from .baselines import (
     BEGIN,
     CHATTER_RATE,
+    CHECK_SEEDS,
     CURVE_SEEDS,
     END,
     END_STEPS,
@@ -155,6 +156,12 @@ def _chatter_text(finals: list[dict]) -> str:
     return f"{100 * np.mean(c):.0f} %" if c and len(c) == len(finals) else "-"
 
 
+def _check_text(rs: list[dict]) -> str:
+    """The seeds' mean success on :data:`CHECK_SEEDS`, "-" where a seed was not checked."""
+    c = [r["check"]["success_rate"] for r in rs if r.get("check")]
+    return f"{100 * np.mean(c):.0f} %" if c and len(c) == len(rs) else "-"
+
+
 def _best_row(rs: list[dict]) -> str:
     """The row under a run's: its seeds' best checkpoints on the curve's seeds, scored on
     the final seeds (the same budget; the choice saw only the curve's seeds)."""
@@ -163,7 +170,7 @@ def _best_row(rs: list[dict]) -> str:
     at = ", ".join(f"{r['best']['steps']:,}" for r in rs)
     return (
         f"| the same, best checkpoint on the {len(CURVE_SEEDS)} curve seeds (at {at} steps) "
-        f"| | | | {len(rs)} | {s_text} | "
+        f"| | | | {len(rs)} | {s_text} | - | "
         f"{np.mean([x['final_error_mm_median'] for x in f]):.2f} / "
         f"{np.mean([x['final_error_mm_p90'] for x in f]):.2f} | {_chatter_text(f)} | "
         f"{np.mean([x['return_mean'] for x in f]):.1f} | - | - | - |"
@@ -174,17 +181,17 @@ def table(results: dict[str, list[dict]], ctrl: dict | None) -> str:
     """The markdown table: one row per run (means over its seeds), then the controllers."""
     head = (
         "| policy | env | observation | budget (env steps) | seeds | success (2 mm) | "
-        "final error median / p90 (mm) | ends chattering | return | train wall (s) | "
-        "env steps/s | env share |"
+        f"on {len(CHECK_SEEDS)} more seeds | final error median / p90 (mm) | ends chattering | "
+        "return | train wall (s) | env steps/s | env share |"
     )
-    rows = [head, "|" + "---|" * 12]
+    rows = [head, "|" + "---|" * 13]
     for rs in results.values():
         run = rs[0]["run"]
         f = [r["final"] for r in rs]
         s_text = _success_text(f)
         rows.append(
             f"| {_algo_label(run)} | {_env_label(run['env_id'])} | {_obs_label(run)} | "
-            f"{rs[0]['budget']:,} | {len(rs)} | {s_text} | "
+            f"{rs[0]['budget']:,} | {len(rs)} | {s_text} | {_check_text(rs)} | "
             f"{np.mean([x['final_error_mm_median'] for x in f]):.2f} / "
             f"{np.mean([x['final_error_mm_p90'] for x in f]):.2f} | {_chatter_text(f)} | "
             f"{np.mean([x['return_mean'] for x in f]):.1f} | "
@@ -199,7 +206,7 @@ def table(results: dict[str, list[dict]], ctrl: dict | None) -> str:
         obs = "estimate" if policy == "estimate-rr" else "privileged"
         rows.append(
             f"| {policy} (`stringsense control`) | TipReach-v0 | {obs} | no training | - | "
-            f"{100 * f['success_rate']:.0f} % | {f['final_error_mm_median']:.2f} / "
+            f"{100 * f['success_rate']:.0f} % | - | {f['final_error_mm_median']:.2f} / "
             f"{f['final_error_mm_p90']:.2f} | - | {f['return_mean']:.1f} | - | "
             f"{c['env_steps_per_s']:,.0f} | - |"
         )
@@ -312,7 +319,9 @@ def section(results, ctrl, figure: str | None) -> str:
         "Success, errors and return are over "
         f"{len(FINAL_SEEDS)} held-out episodes (seeds {FINAL_SEEDS[0]} to {FINAL_SEEDS[-1]}) "
         "of the deterministic policy, at the episode's end; a row with several seeds gives "
-        "their mean (and each seed's success). Ends chattering: the share of those "
+        f"their mean (and each seed's success). On {len(CHECK_SEEDS)} more seeds: the same "
+        f"policy's success on seeds {CHECK_SEEDS[0]} to {CHECK_SEEDS[-1]}, scored once after "
+        "training and used for no choice. Ends chattering: the share of those "
         f"episodes whose applied command changes by more than {CHATTER_RATE} (rms, "
         f"normalised) per step over their last {END_STEPS} steps. Env share: wall time "
         "inside the env's reset and step over the training wall time (evaluations excluded).",

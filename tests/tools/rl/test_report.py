@@ -72,7 +72,8 @@ def test_report_writes_the_table_between_the_markers(stored, capsys):
     rows = [ln for ln in md.splitlines() if ln.startswith("| ")]
     assert rows[0].startswith("| policy | env | observation | budget")
     sac = next(r for r in rows if r.startswith("| SAC | TipReach-v0 | privileged, VecNormalize"))
-    assert "| 100,000 | 2 | 50 % (40, 60) | 1.30 / 2.60 | - |" in sac  # mean of two seeds
+    # mean of two seeds; not checked on the further seeds (no "check" block): "-"
+    assert "| 100,000 | 2 | 50 % (40, 60) | - | 1.30 / 2.60 | - |" in sac
     assert any("privileged, raw SI" in r and "| 0 % |" in r for r in rows)
     assert any(r.startswith("| privileged-rr (`stringsense control`)") for r in rows)
     png = docs.parent / "baselines_curves.png"
@@ -124,7 +125,7 @@ def test_a_runs_best_checkpoint_gets_its_own_row_under_the_run(stored):
     i = next(k for k, r in enumerate(rows) if r.startswith("| SAC | TipReach-v0 | privileged"))
     best = rows[i + 1]
     assert best.startswith("| the same, best checkpoint on the 10 curve seeds (at 60,000, 90,000")
-    assert "| 2 | 85 % (90, 80) | 1.00 / 2.60 |" in best
+    assert "| 2 | 85 % (90, 80) | - | 1.00 / 2.60 |" in best
     assert "50 % (40, 60)" in rows[i]  # the last policies' row is unchanged
 
 
@@ -298,3 +299,17 @@ def test_the_table_gives_the_share_of_episodes_that_end_chattering(stored):
     assert "| 1.30 / 2.60 | 30 % |" in sac
     raw = next(r for r in rows if "raw SI" in r)
     assert "| 30.00 / 60.00 | - |" in raw  # not recorded
+
+
+def test_the_table_gives_the_success_on_the_further_check_seeds(stored):
+    out, docs = stored
+    for seed, c in ((0, 0.75), (1, 0.85)):
+        f = out / f"sac-privileged-s{seed}.json"
+        r = json.loads(f.read_text())
+        r["check"] = dict(r["final"], success_rate=c, episodes=60)
+        f.write_text(json.dumps(r))
+    assert main(["baselines", "--report-only", "--results", str(out), "--docs", str(docs)]) == 0
+    rows = [ln for ln in docs.read_text().splitlines() if ln.startswith("| ")]
+    assert "| on 60 more seeds |" in rows[0]
+    sac = next(r for r in rows if r.startswith("| SAC | TipReach-v0 | privileged, VecNormalize"))
+    assert "| 50 % (40, 60) | 80 % | 1.30 / 2.60 |" in sac
