@@ -35,12 +35,14 @@ for env_id in sorted(envs.ENV_IDS):
 from tools.rl import baselines
 baselines.CURVE_SEEDS = baselines.CURVE_SEEDS[:2]
 baselines.FINAL_SEEDS = baselines.FINAL_SEEDS[:3]
+baselines.CHECK_SEEDS = baselines.CHECK_SEEDS[:2]
 out = Path(tempfile.mkdtemp())
 # 400 steps, gradient steps (and HER relabelling) after the first 250-step episode
 r = baselines.train("sac-her-goal", 0, out, steps=400, log=lambda m: None, learning_starts=260)
 files = sorted(p.name for p in (out / "sac-her-goal-s0").iterdir())
 print(json.dumps({"checked": checked, "result": r["final"], "steps": r["budget"],
-                  "share": r["env_share"], "files": files, "best": r["best"]}))
+                  "share": r["env_share"], "files": files, "best": r["best"],
+                  "check": r["check"], "rates": r["final_episodes"]["end_command_rate"]}))
 """
 
 
@@ -59,6 +61,9 @@ def test_sb3_check_env_and_a_short_sac_her_run():
     # one curve point (at 400 steps): it is the best checkpoint, scored on the final seeds
     assert doc["best"]["steps"] == 400 and doc["best"]["final"]["episodes"] == 3
     assert {"best_model.zip", "best_vecnormalize.pkl"} <= set(doc["files"])
+    # the second held-out set, and each final episode's command rate (>= 0, normalised)
+    assert doc["check"]["episodes"] == 2 and 0.0 <= doc["check"]["chatter_rate"] <= 1.0
+    assert len(doc["rates"]) == 3 and min(doc["rates"]) >= 0.0
 
 
 AVERAGE = r"""
