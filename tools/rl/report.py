@@ -56,8 +56,9 @@ def publish(result: dict, folder: Path) -> Path:
 
 
 def evaluate_controllers(out: Path) -> dict:
-    """The resolved-rate controllers (``stringsense control``'s) on :data:`FINAL_SEEDS` of
-    TipReach-v0 with its default options; written to ``out/controllers.json``."""
+    """The resolved-rate controllers (``stringsense control``'s) on :data:`FINAL_SEEDS` and
+    :data:`CHECK_SEEDS` of TipReach-v0 with its default options; written to
+    ``out/controllers.json``."""
     import gymnasium as gym
 
     from tools.control import ResolvedRate, make_env, run_episode
@@ -72,28 +73,35 @@ def evaluate_controllers(out: Path) -> dict:
             self.total += float(r)
             return o, r, term, trunc, info
 
-    doc = {}
-    for policy in CONTROLLERS:
-        env = Returns(make_env(TIPREACH, policy))
-        ctrl = ResolvedRate(env.unwrapped.task)
+    def episodes(env, policy, ctrl, seeds) -> dict:
         radius = env.unwrapped.task.success_radius
-        ev = {"returns": [], "final_tip_error": [], "success": [], "seeds": list(FINAL_SEEDS)}
-        t0 = time.perf_counter()
-        for s in FINAL_SEEDS:
+        ev = {"returns": [], "final_tip_error": [], "success": [], "seeds": list(seeds)}
+        for s in seeds:
             final, _mean, _clip, _fail = run_episode(env, policy, s, ctrl)
             ev["returns"].append(env.total)
             ev["final_tip_error"].append(final)
             ev["success"].append(bool(final <= radius))
+        return ev
+
+    doc = {}
+    for policy in CONTROLLERS:
+        env = Returns(make_env(TIPREACH, policy))
+        ctrl = ResolvedRate(env.unwrapped.task)
+        t0 = time.perf_counter()
+        ev = episodes(env, policy, ctrl, FINAL_SEEDS)
         wall = time.perf_counter() - t0
+        check = episodes(env, policy, ctrl, CHECK_SEEDS)
         steps = len(FINAL_SEEDS) * env.spec.max_episode_steps if env.spec else 0
         doc[policy] = {
             "final": summary(ev),
             "episodes": ev,
+            "check": summary(check),
+            "check_episodes": check,
             "wall_s": wall,
             "env_steps_per_s": steps / wall if steps else None,
             "machine": machine(),
         }
-        print(f"{policy}: {doc[policy]['final']}", flush=True)
+        print(f"{policy}: {doc[policy]['final']} check {doc[policy]['check']}", flush=True)
         env.close()
     atomic_write(out / "controllers.json", json.dumps(doc, indent=1) + "\n")
     return doc
@@ -206,7 +214,8 @@ def table(results: dict[str, list[dict]], ctrl: dict | None) -> str:
         obs = "estimate" if policy == "estimate-rr" else "privileged"
         rows.append(
             f"| {policy} (`stringsense control`) | TipReach-v0 | {obs} | no training | - | "
-            f"{100 * f['success_rate']:.0f} % | - | {f['final_error_mm_median']:.2f} / "
+            f"{100 * f['success_rate']:.0f} % | {_check_text([c])} | "
+            f"{f['final_error_mm_median']:.2f} / "
             f"{f['final_error_mm_p90']:.2f} | - | {f['return_mean']:.1f} | - | "
             f"{c['env_steps_per_s']:,.0f} | - |"
         )

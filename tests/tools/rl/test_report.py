@@ -313,3 +313,11 @@ def test_the_table_gives_the_success_on_the_further_check_seeds(stored):
     assert "| on 60 more seeds |" in rows[0]
     sac = next(r for r in rows if r.startswith("| SAC | TipReach-v0 | privileged, VecNormalize"))
     assert "| 50 % (40, 60) | 80 % | 1.30 / 2.60 |" in sac
+    rr = next(r for r in rows if r.startswith("| privileged-rr"))
+    assert "| 100 % | - | 0.03 / 0.10 |" in rr  # the stored controllers were not checked
+    ctrl = json.loads((out / "controllers.json").read_text())
+    ctrl["privileged-rr"]["check"] = dict(ctrl["privileged-rr"]["final"], success_rate=0.9)
+    (out / "controllers.json").write_text(json.dumps(ctrl))
+    assert main(["baselines", "--report-only", "--results", str(out), "--docs", str(docs)]) == 0
+    rr = next(r for r in docs.read_text().splitlines() if r.startswith("| privileged-rr"))
+    assert "| 100 % | 90 % | 0.03 / 0.10 |" in rr
