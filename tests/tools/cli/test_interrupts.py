@@ -45,7 +45,7 @@ CASES = [
         "scenario, recording",
         ["scenario", "soft-helical-loads", "--out", "out/s", "--save"],
         ".s.d-*",
-        1.0,
+        0.2,  # the hidden folder appears as the results are written: 1.0 s was too late once
         signal.SIGINT,
     ),
     (
