@@ -46,13 +46,18 @@ print(json.dumps({"checked": checked, "result": r["final"], "steps": r["budget"]
 """
 
 
-def test_sb3_check_env_and_a_short_sac_her_run():
+def _run_clean(code: str, timeout: float) -> dict:
+    """Run ``code`` in a fresh interpreter without MUJOCO_GL or DISPLAY; its last line's JSON."""
     env = {k: v for k, v in os.environ.items() if k not in ("MUJOCO_GL", "DISPLAY")}
     out = subprocess.run(
-        [sys.executable, "-c", CODE], env=env, capture_output=True, text=True, timeout=900
+        [sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=timeout
     )
     assert out.returncode == 0, out.stderr[-3000:]
-    doc = json.loads(out.stdout.strip().splitlines()[-1])
+    return json.loads(out.stdout.strip().splitlines()[-1])
+
+
+def test_sb3_check_env_and_a_short_sac_her_run():
+    doc = _run_clean(CODE, timeout=900)
     assert len(doc["checked"]) == 9  # three ids, three observation modes
     assert doc["steps"] == 400 and doc["result"]["episodes"] == 3
     assert 0.0 <= doc["result"]["success_rate"] <= 1.0
@@ -95,10 +100,5 @@ print(json.dumps({"avg": ok_avg, "inside": inside, "restored": restored, "loaded
 
 
 def test_the_actor_average_is_the_polyak_average_and_applied_restores_the_weights():
-    env = {k: v for k, v in os.environ.items() if k not in ("MUJOCO_GL", "DISPLAY")}
-    out = subprocess.run(
-        [sys.executable, "-c", AVERAGE], env=env, capture_output=True, text=True, timeout=300
-    )
-    assert out.returncode == 0, out.stderr[-3000:]
-    doc = json.loads(out.stdout.strip().splitlines()[-1])
+    doc = _run_clean(AVERAGE, timeout=300)
     assert doc == {"avg": True, "inside": True, "restored": True, "loaded": True}
