@@ -178,6 +178,13 @@ RUNS: dict[str, Run] = {
     "sac-privileged-rel-short-log-centre-ent8-utd2": replace(
         ENT8, algo_kwargs=(("target_entropy", -8.0), ("gradient_steps", 2))
     ),
+    # the -g98 recipe with two gradient steps per env step: the -g98 curves flatten from
+    # 30,000 steps on at a median of 1.3 to 1.8 mm, the precision of the learned command map;
+    # twice the updates per sample, at about twice the wall time
+    "sac-privileged-rel-short-log-centre-ent8-g98-utd2": replace(
+        ENT8,
+        algo_kwargs=(("target_entropy", -8.0), ("gamma", 0.98), ("gradient_steps", 2)),
+    ),
     # the centre recipe on the estimate observation: the tip in the error is the
     # estimator's, from the encoders (the testbed's question at the acceptance budget)
     "sac-estimate-rel-short-log-centre": replace(CENTRE, observation="estimate"),
