@@ -46,6 +46,7 @@ class EnvOptions:
     delta_step: float = 0.1
     reward_centre: float = 0.0
     reward_command_rate: float = 0.0
+    reward_mid_command: float = 0.0
 
     def check(self, spec: RobotSpec) -> int:
         """Validate; return the MuJoCo steps per control step."""
@@ -131,6 +132,7 @@ def build(task: str, seed: int | None = None, **options) -> tuple[RobotPhysics, 
         delta_step=opt.delta_step,
         reward_centre=opt.reward_centre,
         reward_command_rate=opt.reward_command_rate,
+        reward_mid_command=opt.reward_mid_command,
     )
     return physics, t, n_sub
 

@@ -15,7 +15,7 @@ import numpy as np
 from gymnasium import spaces
 
 from .core import build, flatten
-from .tasks import RobotTask, rate_factor, reach_reward
+from .tasks import RobotTask, reach_reward
 
 
 class StringSenseEnv(gym.Env):
@@ -217,7 +217,7 @@ class TipReachEnv(StringSenseEnv):
     ``gymnasium.make("stringsense/TipReach-v0", preset="soft_helical", observation="sensors",
     control_hz=50, noise=None, disturbance=2.0, dynamics="dynamic", model="reduced",
     info_estimate=None, action="absolute", delta_step=0.1, reward_centre=0.0,
-    reward_command_rate=0.0, render_mode=None, width=320, height=320)``
+    reward_command_rate=0.0, reward_mid_command=0.0, render_mode=None, width=320, height=320)``
 
     | Parameter | Default | Meaning |
     |-----------|---------|---------|
@@ -233,10 +233,13 @@ class TipReachEnv(StringSenseEnv):
     | delta_step | 0.1 | "delta": the largest command change per step (normalised units) |
     | reward_centre | 0.0 | weight in [0, 1) of a term that rises inside the success radius |
     | reward_command_rate | 0.0 | weight w in [0, 1): reward x ((1 - w) + w smoothness) |
+    | reward_mid_command | 0.0 | weight w in [0, 1): reward x ((1 - w) + w mean(1 - a_i^2)) |
 
     ``smoothness = tolerance(rate, bounds=(0, 0), margin=0.5, quadratic)`` of the applied
     command's rms change this step (normalised units; 1 held, 0.75 at 0.25, 0 from 0.5):
     ``info["command_rate"]`` is the rate, ``reward_terms["command_rate"]`` the smoothness.
+    ``mean(1 - a_i^2)`` over the applied normalised commands a (1 mid-range, 0 at the box) is
+    ``reward_terms["mid_command"]``; ``info["reward_factor"]`` is the product of the factors.
     """
 
     task_name = "TipReach"
@@ -445,14 +448,13 @@ class TipReachGoalEnv(StringSenseEnv):
             ) from None
         d = np.linalg.norm(diff, axis=-1)
         r = reach_reward(d, RobotTask.success_radius, self.task.margin, self.task.reward_centre)
-        w = self.task.reward_command_rate
-        if w and info is not None:
-            # the command-rate factor belongs to the transition, not the goal: a relabelled
+        if info is not None and (self.task.reward_command_rate or self.task.reward_mid_command):
+            # the multiplicative factors belong to the transition, not the goal: a relabelled
             # goal (HER) keeps the step's factor, read from its info (one dict or one per
             # goal); without info the reach term alone is returned
             infos = [info] if isinstance(info, dict) else list(np.asarray(info).reshape(-1))
-            s = np.array([float(i["reward_terms"].get("command_rate", 1.0)) for i in infos])
-            r = r * rate_factor(s.reshape(np.shape(r)) if len(infos) > 1 else s[0], w)
+            f = np.array([float(i.get("reward_factor", 1.0)) for i in infos])
+            r = r * (f.reshape(np.shape(r)) if len(infos) > 1 else f[0])
         return r
 
     def step(self, action):

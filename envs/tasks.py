@@ -109,10 +109,12 @@ class RobotTask(control.Task):
         delta_step: float = 0.1,
         reward_centre: float = 0.0,
         reward_command_rate: float = 0.0,
+        reward_mid_command: float = 0.0,
     ):
         for field, w, what in (
             ("reward_centre", reward_centre, "the centre term's weight"),
             ("reward_command_rate", reward_command_rate, "the command-rate factor's weight"),
+            ("reward_mid_command", reward_mid_command, "the mid-command factor's weight"),
         ):
             if not (
                 isinstance(w, int | float)
@@ -148,6 +150,7 @@ class RobotTask(control.Task):
         self.delta_step = float(delta_step)
         self.reward_centre = float(reward_centre)
         self.reward_command_rate = float(reward_command_rate)
+        self.reward_mid_command = float(reward_mid_command)
         self.command_rate = 0.0
         self.disturbance = float(disturbance)
         self.rng = np.random.default_rng(seed)
@@ -362,9 +365,17 @@ class RobotTask(control.Task):
         terms = self.task_update(physics, disks, est_disks, obs, info)
         reward = self.combine(terms)
         info["command_rate"] = self.command_rate
+        # the multiplicative factors of the transition (1 without the options): the goal
+        # env's compute_reward reads their product back for a relabelled goal
+        factor = 1.0
         if self.reward_command_rate:
             terms["command_rate"] = float(command_smoothness(self.command_rate))
-            reward *= rate_factor(terms["command_rate"], self.reward_command_rate)
+            factor *= reward_factor(terms["command_rate"], self.reward_command_rate)
+        if self.reward_mid_command:
+            terms["mid_command"] = float(mid_command(self.last_action))
+            factor *= reward_factor(terms["mid_command"], self.reward_mid_command)
+        reward *= factor
+        info["reward_factor"] = factor
         info["reward_terms"] = terms
         info["tip"] = disks[-1].copy()
         info["clipped_steps"] = self.clipped_steps
@@ -425,13 +436,34 @@ def command_smoothness(rate):
     )
 
 
-def rate_factor(smoothness, weight: float):
-    """The reward's factor (1 - w) + w smoothness, w = ``reward_command_rate`` (the env
-    option, default 0: factor 1).  Multiplied, as dm_control's small-control terms are, so
-    the reward stays in [0, 1] and a command change costs most where the reach pays most:
-    near the target, where a policy that switches its command every step (a period-2
-    chatter that the segment's dynamics smooth into a standing offset) loses up to w."""
-    return (1.0 - weight) + weight * smoothness
+def mid_command(a):
+    """mean_i tolerance(a_i, bounds=(0, 0), margin=1, quadratic, value_at_margin=0), i.e.
+    mean_i (1 - a_i^2), of the normalised commands a (..., k) -> (...): 1 with every command
+    mid-range (half the largest tension; a capstan at 0), 0 with every one at the box.
+    dm_control's small-control term (cartpole's ``tolerance(control, margin=1, ...)``),
+    vectorised."""
+    return np.mean(
+        rewards.tolerance(
+            np.asarray(a, dtype=float),
+            bounds=(0.0, 0.0),
+            margin=1.0,
+            sigmoid="quadratic",
+            value_at_margin=0.0,
+        ),
+        axis=-1,
+    )
+
+
+def reward_factor(score, weight: float):
+    """A multiplicative reward factor (1 - w) + w score (score in [0, 1]; w = the option's
+    weight, default 0: factor 1), vectorised.  Multiplied, as dm_control's small-control
+    terms are, so the reward stays in [0, 1] and the factor costs most where the reach pays
+    most, near the target.  ``reward_command_rate`` (score: command_smoothness) penalises a
+    policy that switches its command every step (a period-2 chatter that the segment's
+    dynamics smooth into a standing offset); ``reward_mid_command`` (score: mid_command) pulls
+    the commands toward mid-range among those that reach the target (the tendons' tensions
+    have a null space: an antagonistic pair pulled together barely moves the tip)."""
+    return (1.0 - weight) + weight * score
 
 
 class TipReach(RobotTask):

@@ -404,12 +404,22 @@ def test_delta_actions_integrate_the_command():
 
 
 def test_command_smoothness_is_the_quadratic_tolerance_of_the_command_rate():
-    from envs.tasks import command_smoothness, rate_factor
+    from envs.tasks import command_smoothness, reward_factor
 
     np.testing.assert_allclose(
         command_smoothness(np.array([0.0, 0.25, 0.5, 1.0, 2.0])), [1.0, 0.75, 0.0, 0.0, 0.0]
     )
-    assert rate_factor(1.0, 0.2) == 1.0 and rate_factor(0.0, 0.2) == pytest.approx(0.8)
+    assert reward_factor(1.0, 0.2) == 1.0 and reward_factor(0.0, 0.2) == pytest.approx(0.8)
+
+
+def test_mid_command_is_one_minus_the_mean_squared_command():
+    """mean_i (1 - a_i^2): 1 mid-range, 0 at the box, over the last axis; a quarter of the
+    commands at the box costs a quarter."""
+    from envs.tasks import mid_command
+
+    a = np.array([[0.0, 0.0, 0.0, 0.0], [1.0, -1.0, 1.0, -1.0], [0.5, -0.5, 0.0, 1.0]])
+    np.testing.assert_allclose(mid_command(a), [1.0, 0.0, (0.75 + 0.75 + 1.0 + 0.0) / 4])
+    assert mid_command(np.array([1.0, 0.0, 0.0, 0.0])) == pytest.approx(0.75)
 
 
 @pytest.mark.parametrize("env_id", [i for i in IDS if "ShapeTrack" not in i])
@@ -446,3 +456,44 @@ def test_reward_command_rate_scales_the_reward_by_the_commands_change(env_id):
                 assert factor == pytest.approx(1.0 if want == 1.0 else 1.0 - w)
             batch = u.compute_reward(np.stack([g, g]), np.stack([g, g]), np.array([i1, i1]))
             np.testing.assert_allclose(batch, [factor, factor])
+
+
+@pytest.mark.parametrize("env_id", [i for i in IDS if "ShapeTrack" not in i])
+def test_reward_mid_command_scales_the_reward_by_the_commands_range(env_id):
+    """Same seed, same actions, with and without the option: the physics is the same, the
+    reward is scaled by (1 - w) + w mean(1 - a_i^2) of the applied command (1 mid-range,
+    1 - w with every tendon at the box); with both factors the reward is their product, and
+    the goal env's compute_reward keeps the step's factor for a relabelled goal (HER)."""
+    w, v = 0.2, 0.1
+    plain = gym.make(env_id, observation="privileged")
+    mid = gym.make(env_id, observation="privileged", reward_mid_command=w)
+    both = gym.make(env_id, observation="privileged", reward_mid_command=w, reward_command_rate=v)
+    for e in (plain, mid, both):
+        e.reset(seed=3)
+    steps = [np.zeros(4), np.ones(4), np.array([1.0, -1.0, 0.5, 0.0]), np.ones(4)]
+    for k, a in enumerate(a.astype(np.float32) for a in steps):
+        _, r0, *_, i0 = plain.step(a)
+        o1, r1, *_, i1 = mid.step(a)
+        o2, r2, *_, i2 = both.step(a)
+        assert i1["tip_error"] == i0["tip_error"] == i2["tip_error"]  # no physics change
+        score = float(np.mean(1.0 - np.asarray(a, float) ** 2))
+        assert i1["reward_terms"]["mid_command"] == pytest.approx(score)
+        assert r1 == pytest.approx(r0 * ((1.0 - w) + w * score), rel=1e-12)
+        if k == 0:
+            assert r1 == pytest.approx(r0, rel=1e-12)  # mid-range: factor 1
+        if k == 1:
+            assert r1 == pytest.approx(r0 * (1.0 - w), rel=1e-12)  # every tendon at the box
+        smooth = i2["reward_terms"]["command_rate"]
+        f2 = ((1.0 - w) + w * score) * ((1.0 - v) + v * smooth)
+        assert i2["reward_factor"] == pytest.approx(f2, rel=1e-12)
+        assert r2 == pytest.approx(r0 * f2, rel=1e-12)
+        if env_id.endswith("Goal-v0"):
+            u = both.unwrapped
+            assert u.compute_reward(o2["achieved_goal"], o2["desired_goal"], i2) == (
+                pytest.approx(r2, rel=1e-12)
+            )
+            g = o2["achieved_goal"]
+            assert u.compute_reward(g, g, i2) == pytest.approx(f2, rel=1e-12)
+            # without info: the reach term alone
+            reach = mid.unwrapped.compute_reward(o1["achieved_goal"], o1["desired_goal"], None)
+            assert reach == pytest.approx(r0, rel=1e-12)

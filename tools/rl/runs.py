@@ -168,6 +168,16 @@ RUNS: dict[str, Run] = {
         algo_kwargs=(("target_entropy", -8.0), ("gamma", 0.98)),
         env_options=(("reward_centre", 0.2), ("reward_command_rate", 0.2)),
     ),
+    # the -g98 recipe with the reward's mid-command factor (the env's reward_mid_command,
+    # w = 0.2, dm_control's small-control weight): in 29 of 30 final episodes of -g98 seed 0
+    # a tendon ended within 0.05 of the box, where the resolved-rate controller ends
+    # mid-range; the factor makes the mid-range command among those that reach the target
+    # the best one (the null space of the tensions), a unique optimum for the critic
+    "sac-privileged-rel-short-log-centre-ent8-g98-mid": replace(
+        ENT8,
+        algo_kwargs=(("target_entropy", -8.0), ("gamma", 0.98)),
+        env_options=(("reward_centre", 0.2), ("reward_mid_command", 0.2)),
+    ),
     # the -ent8 recipe with the centre term at 0.5: reward 1 at the target, 0.75 at the
     # radius (0.90 with 0.2), a steeper slope inside the radius
     "sac-privileged-rel-short-log-centre5-ent8": replace(
