@@ -195,6 +195,13 @@ RUNS: dict[str, Run] = {
         ENT8,
         algo_kwargs=(("target_entropy", -8.0), ("gamma", 0.98), ("gradient_steps", 2)),
     ),
+    # the -g95 recipe (the first to hold 90 % on the final seeds) with two gradient steps per
+    # env step: -g98-utd2 was the steadiest curve of the 2026-12-22 runs (90 % at 20,000,
+    # 40,000 and 60,000 steps) before the session that ran it was cut off
+    "sac-privileged-rel-short-log-centre-ent8-g95-utd2": replace(
+        ENT8,
+        algo_kwargs=(("target_entropy", -8.0), ("gamma", 0.95), ("gradient_steps", 2)),
+    ),
     # the centre recipe on the estimate observation: the tip in the error is the
     # estimator's, from the encoders (the testbed's question at the acceptance budget)
     "sac-estimate-rel-short-log-centre": replace(CENTRE, observation="estimate"),
