@@ -205,6 +205,11 @@ RUNS: dict[str, Run] = {
     # the centre recipe on the estimate observation: the tip in the error is the
     # estimator's, from the encoders (the testbed's question at the acceptance budget)
     "sac-estimate-rel-short-log-centre": replace(CENTRE, observation="estimate"),
+    # the -g95 recipe on the estimate observation: where the recipe that holds about 90 % on
+    # privileged observations stands on what the encoders report
+    "sac-estimate-rel-short-log-centre-ent8-g95": replace(
+        ENT8, observation="estimate", algo_kwargs=(("target_entropy", -8.0), ("gamma", 0.95))
+    ),
     "ppo-privileged": Run("PPO", TIPREACH, "privileged", 50_000),
     "sac-sensors": Run("SAC", TIPREACH, "sensors", 10_000),
     "sac-estimate": Run("SAC", TIPREACH, "estimate", 10_000),
