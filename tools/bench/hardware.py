@@ -12,6 +12,7 @@ Register it with ``"hardware": "stringsense.tools.bench.hardware"`` in ``tools.b
 from __future__ import annotations
 
 import numpy as np
+from stringsense.sensing.calibration import POOR_FIT_CHI2
 from stringsense.tools.bench.hardware_acceptance import (
     kernel_compile_times,
     live_run,
@@ -58,6 +59,36 @@ def live_pair(rate: float, seconds: float, repeats: int) -> dict:
         k: float(np.median([b[k] for b in by if k in b])) for k in ("receiver", "estimator")
     }
     return out
+
+
+def roundtrip_goals(rt: dict) -> list[Goal]:
+    """The round trips' goals: calibrate's fit fits its data (its reduced chi-square at most
+    :data:`POOR_FIT_CHI2`, where calibrate refuses the fit; the bench then measures the fit
+    accepted anyway, and this goal is where the refusal shows), and calibrated / exact per
+    length model."""
+    goals = []
+    for name, r in rt.items():
+        goals.append(
+            Goal(
+                f"round trip {name}: calibrate's fit fits its data (reduced chi-square)",
+                r["chi2_reduced"],  # the accepted fit's, where calibrate refused it
+                POOR_FIT_CHI2,
+                "<=",
+                "",
+                "accuracy",
+            )
+        )
+        accepted = " (poor fit accepted)" if r.get("poor_fit") else ""
+        for routing, v in r["length_model"].items():
+            goals.append(
+                Goal(
+                    f"round trip {name} {routing}: calibrated / exact{accepted}",
+                    v["calibrated_over_exact"],
+                    1.5,
+                    "<=",
+                )
+            )
+    return goals
 
 
 def bench_hardware(repeats: int = 3, quick: bool = False) -> dict:
@@ -159,16 +190,7 @@ def bench_hardware(repeats: int = 3, quick: bool = False) -> dict:
             "accuracy",
         ),
     ]
-    for name, r in rt.items():
-        for routing, v in r["length_model"].items():
-            goals.append(
-                Goal(
-                    f"round trip {name} {routing}: calibrated / exact",
-                    v["calibrated_over_exact"],
-                    1.5,
-                    "<=",
-                )
-            )
+    goals += roundtrip_goals(rt)
     return {
         "suite": "hardware",
         "goals": goals,
@@ -236,7 +258,13 @@ def bench_hardware_text(doc: dict) -> str:
                     f"calibrated {mm['calibrated']['mean']:.3f} mm, exact "
                     f"{mm['exact']['mean']:.3f}, nominal {mm['nominal']['mean']:.3f}",
                     f"{v['calibrated_over_exact']:.2f}x exact"
-                    + (f" (left out {', '.join(r['left_out'])})" if r.get("left_out") else ""),
+                    + (f" (left out {', '.join(r['left_out'])})" if r.get("left_out") else "")
+                    + (
+                        f"; calibrate refused the fit as poor (reduced chi-square "
+                        f"{r['poor_fit']['chi2_reduced']:.3g}), accepted to measure it"
+                        if r.get("poor_fit")
+                        else ""
+                    ),
                 ]
             )
     return format_table(["what", "measured", "against"], rows)

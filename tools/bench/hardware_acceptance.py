@@ -66,7 +66,11 @@ def _cli(argv: list[str]) -> dict:
 def _calibrate_as_advised(name: str, work: Path, params: str | None) -> tuple[dict, list[str]]:
     """``calibrate`` from ``work/calbag`` as a user would run it: where it refuses parameters
     the data cannot determine, run it again without them, as its message advises (at most
-    twice).  Returns its --json document and the parameters left out."""
+    twice).  Where it refuses the fit as poor (exit 3: the model does not fit the data), the
+    refusal is a result: it is kept (``poor_fit``: calibrate's words and reduced chi-square)
+    and the fit is written with ``--accept-poor-fit``, so that the round trip still measures
+    what the accepted fit would give, said as such.  Returns calibrate's --json document and
+    the parameters left out."""
     from stringsense.tools.cli import main
 
     base = "default" if params is None else params
@@ -75,11 +79,18 @@ def _calibrate_as_advised(name: str, work: Path, params: str | None) -> tuple[di
         sel = ",".join([base, *(f"-{n}" for n in left)])
         argv = ["calibrate", name, str(work / "calbag"), "--out", str(work / "CAL.toml")]
         buf = io.StringIO()
-        with contextlib.redirect_stdout(buf):
+        with contextlib.redirect_stdout(buf), contextlib.redirect_stderr(io.StringIO()):
             code = main([*argv, f"--params={sel}", "--json"])
         doc = json.loads(buf.getvalue()) if buf.getvalue().strip() else {}
         if code == 0:
             return doc, left
+        if code == 3:  # a poor fit: nothing written; write it as accepted, the refusal kept
+            refused = {"error": doc.get("error", ""), "chi2_reduced": doc.get("chi2_reduced")}
+            acc = _cli([*argv, f"--params={sel}", "--accept-poor-fit"])
+            if not acc.get("accepted_poor_fit"):
+                raise RuntimeError(f"calibrate {name}: refused as poor, then accepted as fine")
+            acc["poor_fit"] = refused
+            return acc, left
         if code != 2 or not doc.get("undetermined"):
             raise RuntimeError(f"{' '.join(argv)} --params={sel}: exit {code} {doc}")
         left += [n for n in doc["undetermined"] if n not in left]
@@ -181,6 +192,9 @@ def roundtrip(
             "left_out": left_out,
             "max_abs_z": float(max(abs(v) for v in z.values())),
             "chi2_reduced": cal.calibration.chi2_reduced,
+            # calibrate refused the fit as poor (its words); the figures below are then the
+            # accepted poor fit's
+            "poor_fit": fit.get("poor_fit"),
             "length_model": {},
         }
         for routing in ("continuous", "discrete"):  # the length model

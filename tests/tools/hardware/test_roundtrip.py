@@ -54,3 +54,33 @@ def test_calibrate_as_advised_leaves_out_what_a_refusal_names(tmp_path, monkeypa
     monkeypatch.setattr(cli, "main", lambda argv: print("{}") or 1)
     with pytest.raises(RuntimeError, match="exit 1"):
         acceptance._calibrate_as_advised("bellows", tmp_path, None)
+
+
+def test_a_poor_fit_refusal_is_kept_and_the_fit_measured_as_accepted(tmp_path, monkeypatch):
+    """calibrate's exit 3 (the model does not fit the data) is a result, not an error: the
+    refusal's words and chi-square are kept beside the fit written with --accept-poor-fit;
+    an --accept-poor-fit run that does not say it accepted a poor fit raises."""
+    import json as _json
+
+    import stringsense.tools.cli as cli
+    from stringsense.tools.bench import hardware_acceptance as acceptance
+
+    calls = []
+
+    def fake_main(argv, accepted=True):
+        calls.append(argv)
+        if "--accept-poor-fit" in argv:
+            print(_json.dumps({"configurations": 9, "accepted_poor_fit": accepted}))
+            return 0
+        print(_json.dumps({"error": "calibrate: poor fit", "chi2_reduced": 398.0}))
+        return 3
+
+    monkeypatch.setattr(cli, "main", fake_main)
+    doc, left = acceptance._calibrate_as_advised("bellows", tmp_path, "default,-tendon*")
+    assert left == [] and doc["configurations"] == 9
+    assert doc["poor_fit"] == {"error": "calibrate: poor fit", "chi2_reduced": 398.0}
+    assert [("--accept-poor-fit" in a) for a in calls] == [False, True]
+    assert "--params=default,-tendon*" in calls[1]
+    monkeypatch.setattr(cli, "main", lambda argv: fake_main(argv, accepted=False))
+    with pytest.raises(RuntimeError, match="accepted as fine"):
+        acceptance._calibrate_as_advised("bellows", tmp_path, None)
