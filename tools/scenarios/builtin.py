@@ -270,9 +270,11 @@ def two_segment_wrenches(p_cr: float) -> list[tuple[str, tuple, tuple]]:
 
 
 #: rigid elements per 20 mm subsegment of the study's virtual robot (the preset has 7): with
-#: 7 the backbone's discretisation leaves a residual of up to ~1 sigma of the encoder noise on
-#: the tendon channels (all of one sign, halving with twice the elements), which skews the
-#: chi-square test (KS p 2e-5 on 53 configurations; 14: 0.62, 28: 0.78; docs/two_segment.md)
+#: 7 the chain's links, straight between mid-point joints, leave a residual of up to ~1 sigma
+#: of the encoder noise on the tendon channels (all of one sign: the disks sit inside the arc
+#: by the links' sagitta, second order in the element size), which skews the chi-square test
+#: (KS p 2e-5 on 53 configurations; 14: 0.62, 28: 0.78); what more elements do not remove is
+#: the tendons' straight runs between disks (docs/two_segment.md)
 TWO_SEGMENT_ELEMENTS = 14
 
 
