@@ -26,30 +26,35 @@ def to_json(doc: Any) -> str:
 
 
 def format_table(headers: Sequence[str], rows: Sequence[Sequence[Any]], title: str = "") -> str:
-    """A plain aligned text table.
+    """A plain aligned text table: the first column and every column of words left-aligned,
+    columns of numbers right-aligned (so that their digits line up).
 
     Hand-written (20 lines) rather than rich or tabulate: the tables must stay plain ASCII
     that pastes into the README and diffs cleanly in a log, and neither is a dependency."""
     cells = [[str(h) for h in headers]] + [[_fmt(v) for v in r] for r in rows]
     widths = [max(len(r[i]) for r in cells) for i in range(len(headers))]
-    lines = []
-    if title:
-        lines.append(title)
-    lines.append(
-        "  ".join(
-            c.ljust(w) if i == 0 else c.rjust(w)
-            for i, (c, w) in enumerate(zip(cells[0], widths, strict=True))
-        )
-    )
+    right = [i > 0 and all(_numeric(r[i]) for r in cells[1:] if r[i]) for i in range(len(headers))]
+
+    def line(r: Sequence[str]) -> str:
+        return "  ".join(
+            c.rjust(w) if ri else c.ljust(w) for c, w, ri in zip(r, widths, right, strict=True)
+        ).rstrip()
+
+    lines = [title] if title else []
+    lines.append(line(cells[0]))
     lines.append("  ".join("-" * w for w in widths))
-    for r in cells[1:]:
-        lines.append(
-            "  ".join(
-                c.ljust(w) if i == 0 else c.rjust(w)
-                for i, (c, w) in enumerate(zip(r, widths, strict=True))
-            )
-        )
+    lines += [line(r) for r in cells[1:]]
     return "\n".join(lines)
+
+
+def _numeric(cell: str) -> bool:
+    """A cell that reads as one number (1,234, -0.5, 3e-4, 12 %, 4.4x, nan)."""
+    t = cell.strip().replace(",", "").removesuffix("%").removesuffix("x").strip()
+    try:
+        float(t)
+    except ValueError:
+        return False
+    return True
 
 
 def _fmt(v: Any) -> str:
