@@ -298,9 +298,10 @@ def two_segment_loads(
     -2.5 P_cr along z on the straight robot and on each single-tendon bend of either segment
     at the lowest level; whether each settles, and with which settle status it did not, is
     in the results (``parts``, ``skipped``).  Primary estimator: the hole-to-hole length
-    model (the better one here, see docs/two_segment.md); baseline: tendons only,
-    piecewise constant curvature (one constant per segment and bending axis).  The virtual
-    robot is the preset with ``elements`` rigid elements per subsegment
+    model (the better one here, see docs/two_segment.md); beside it the same model with the
+    lines' span shortening from the commanded tensions (``h2h_span_shortening``); baseline:
+    tendons only, piecewise constant curvature (one constant per segment and bending axis).
+    The virtual robot is the preset with ``elements`` rigid elements per subsegment
     (:data:`TWO_SEGMENT_ELEMENTS`)."""
     spec = PRESETS["two_segment"](elements)
     p_cr = buckling_load(spec)
@@ -347,8 +348,17 @@ def two_segment_loads(
         data="exact hole-to-hole",
         role="budget",
     )
+    # the hole-to-hole model with the lines' beam-column shortening of every span, from the
+    # commanded tensions (sensing.beam_column): what the paper's kinematics leaves out, and
+    # what skews its chi-square test here (docs/two_segment.md)
+    spans = EstimatorSpec(
+        "h2h_span_shortening",
+        "hole-to-hole model + span shortening (commanded tensions)",
+        length_model="discrete",
+        span_shortening=True,
+    )
     i = next(k for k, e in enumerate(ests) if e.role == "budget")
-    ests = [*ests[:i], base, *ests[i:], exact_h2h]
+    ests = [*ests[:i], spans, base, *ests[i:], exact_h2h]
     return Scenario(
         name="two-segment-loads",
         description=two_segment_loads.__doc__.split("\n")[0],

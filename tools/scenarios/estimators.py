@@ -14,8 +14,10 @@ import dataclasses
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
+import numpy as np
 from stringsense.models.spec import LENGTH_MODELS, BasisSpec, RobotSpec
 from stringsense.sensing import SensingModel
+from stringsense.sensing.beam_column import SpanShortening
 
 CHANNELS = ("all", "actuation")
 DATA = ("reading", "exact continuous", "exact hole-to-hole")
@@ -32,7 +34,10 @@ class EstimatorSpec:
     basis: None for the spec's own basis; data: "reading" (what the encoders report) or the
     error budget's "exact continuous" / "exact hole-to-hole" lengths on the simulated shape;
     role: "primary" (the paper's model: timed, drawn with its disks and uncertainty),
-    "estimate", "baseline" or "budget".
+    "estimate", "baseline" or "budget"; span_shortening: add the lines' beam-column
+    shortening of every disk-to-disk span (``sensing.beam_column``) with the tensions the
+    robot's actuators apply (tension mode: its commands and the strings' preloads); the
+    hole-to-hole model on the readings only.
     """
 
     key: str
@@ -42,6 +47,7 @@ class EstimatorSpec:
     basis: BasisSpec | None = None
     data: str = "reading"
     role: str = "estimate"
+    span_shortening: bool = False
 
     def __post_init__(self) -> None:
         if not self.key or not all(ch.isalnum() or ch == "_" for ch in self.key):
@@ -56,6 +62,13 @@ class EstimatorSpec:
                 raise ValueError(f"{name}: one of {allowed}, got {getattr(self, name)!r}")
         if self.data != "reading" and self.channels != "all":
             raise ValueError("data: the error budget's exact lengths need channels = 'all'")
+        if not isinstance(self.span_shortening, bool):
+            raise ValueError(f"span_shortening: true or false, got {self.span_shortening!r}")
+        if self.span_shortening and (self.length_model != "discrete" or self.data != "reading"):
+            raise ValueError(
+                "span_shortening: the hole-to-hole model (length_model = 'discrete') on the "
+                f"readings (data = 'reading'), got {self.length_model!r} on {self.data!r}"
+            )
 
     def to_dict(self) -> dict:
         d = dataclasses.asdict(self)
@@ -73,6 +86,22 @@ class EstimatorSpec:
         return spec.sensing_model(
             use_strings=self.channels == "all", basis=basis, length_model=self.length_model
         )
+
+
+def span_shortening(spec: RobotSpec, model: SensingModel) -> SpanShortening:
+    """The span shortening of ``model`` on ``spec``: every span's EI its segment's (rod plus
+    extra stiffness); refused unless the robot is tension-driven (only then are the tensions
+    the estimator needs known: the commands)."""
+    if spec.actuation.mode != "tension":
+        raise ValueError(
+            "span_shortening: needs the line tensions, known in tension mode; "
+            f"{spec.name} is {spec.actuation.mode}-driven"
+        )
+    knots = np.concatenate([[0.0], np.asarray(spec.disks, dtype=float)])
+    mids = 0.5 * (knots[:-1] + knots[1:])
+    segs = spec.segment_list()
+    k = np.searchsorted(spec.segment_bounds()[1:-1], mids, side="right")
+    return SpanShortening.of(model, np.array([segs[i].bending_rigidity for i in k]))
 
 
 def slug(text: str) -> str:

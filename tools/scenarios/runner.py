@@ -32,6 +32,7 @@ from stringsense.models.statics import SettleError
 from stringsense.models.steps import StepRunner, apply_step  # noqa: F401  (apply_step: re-exported)
 from stringsense.models.units import format_quantity
 from stringsense.sensing import SensingModel
+from stringsense.sensing.beam_column import SpanShortening
 from stringsense.sensing.metrics import (
     METRIC_UNITS,
     POSE_METRICS,
@@ -42,7 +43,7 @@ from stringsense.sensing.metrics import (
 from tqdm import tqdm
 
 from .convergence import convergence_doc
-from .estimators import EstimatorSpec, check_estimators
+from .estimators import EstimatorSpec, check_estimators, span_shortening
 from .scenario import Scenario
 
 # per configuration and estimator (sensing.metrics, SI; shown in models.units' display units)
@@ -290,6 +291,7 @@ class _Live:
     model: SensingModel
     select: np.ndarray | None  # indices into the reading's channels (None: data != reading)
     c: np.ndarray | None = None
+    spans: SpanShortening | None = None  # the lines' span shortening (span_shortening)
 
     # the recorder reads these two
     @property
@@ -315,7 +317,8 @@ def _build(spec, ests: Sequence[EstimatorSpec], names: Sequence[str]) -> list[_L
             if missing:
                 raise ValueError(f"estimator {e.key}: channels {missing} are not read")
             select = np.array([list(names).index(c) for c in chans], dtype=int)
-        live.append(_Live(e, model, select))
+        spans = span_shortening(spec, model) if e.span_shortening else None
+        live.append(_Live(e, model, select, spans=spans))
     return live
 
 
@@ -420,7 +423,12 @@ def run_scenario(
             for j, x in enumerate(live):
                 yy = y[x.select] if x.select is not None else data[x.spec.data]
                 t0 = time.perf_counter()
-                r = x.model.solve(yy, c0=x.c)
+                if x.spans is None:
+                    r = x.model.solve(yy, c0=x.c)
+                else:  # the tensions the actuators apply (tension mode: the commands)
+                    ten = robot.tensions()
+                    tension = np.array([ten.get(ln.name, 0.0) for ln in x.model.lines])
+                    r = x.spans.solve(yy, tension, c0=x.c)
                 if x is primary:
                     solve_s.append(time.perf_counter() - t0)
                 x.c = r.c if r.converged else (x.c if x.spec.data == "reading" else None)

@@ -18,6 +18,9 @@ from .runner import RunResult
 from .scenario import Scenario
 
 #: target -> (bound, "<=" or ">="); position errors as fractions of L
+#: the primary's twin with the lines' span shortening (builtin.two_segment_loads)
+SPAN_SHORTENING = "h2h_span_shortening"
+
 TARGETS = {
     "tip_mean_of_L": (0.003, "<="),
     "tip_max_of_L": (0.015, "<="),
@@ -63,6 +66,17 @@ def accuracy_targets(res: RunResult, baseline: str = "pcc_tendons") -> dict:
     for name, v in values.items():
         out[name] = _judge(name, v)
     out["baseline_max_ratio"] = float(res.errors[main, b, 0].max() / res.errors[main, e, 0].max())
+    if SPAN_SHORTENING in res.keys:  # the same tests on the span-shortening twin
+        k = res.col(SPAN_SHORTENING)
+        q = res.pvalue[:, k]
+        twin = {
+            "tip_mean_of_L": float((res.errors[main, k, 0] / res.length).mean()),
+            "tip_max_of_L": float((res.errors[main, k, 0] / res.length).max()),
+            "ks_pvalue_unloaded": _ks(q[unl]),
+            "ks_pvalue_loaded": _ks(q[lod]),
+            "inconsistent": int((res.status[main, k] == SolveStatus.INCONSISTENT.name).sum()),
+        }
+        out[SPAN_SHORTENING] = {name: _judge(name, v) for name, v in twin.items()}
     return out
 
 

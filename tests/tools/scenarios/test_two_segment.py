@@ -70,6 +70,8 @@ def test_study_size_and_structure(study):
     assert base.channels == "actuation" and base.role == "baseline"
     b = base.build(spec).basis
     assert b.kind == "constant" and b.segments == (0.2,) and b.m == 4
+    twin = keys["h2h_span_shortening"]  # the primary with the lines' span shortening
+    assert twin.span_shortening and twin.length_model == "discrete" and twin.role == "estimate"
     assert study.intermediate_disk == 10
 
 
@@ -366,6 +368,15 @@ def test_targets_of_a_tiny_run(study):
     assert t["baseline_ratio"]["value"] == pytest.approx(ratio)
     assert t["baseline_ratio"]["pass"] == (ratio >= 5)
     assert 0 <= t["ks_pvalue_unloaded"]["value"] <= 1 and t["inconsistent"]["op"] == "<="
+    k = res.col("h2h_span_shortening")  # its twin's block: the same figures of its column
+    tw = t["h2h_span_shortening"]
+    assert tw["tip_mean_of_L"]["value"] == pytest.approx(res.errors[:, k, 0].mean() / 0.4)
+    assert set(tw) == {"tip_mean_of_L", "tip_max_of_L", "ks_pvalue_unloaded",
+                       "ks_pvalue_loaded", "inconsistent"}  # fmt: skip
+    # the fixed point solves the readings with their shortening added back: a different
+    # answer from the primary's on the bent configurations, all converged
+    assert res.converged[:, k].all()
+    assert not np.allclose(res.errors[2:, k, 0], res.errors[2:, e, 0], rtol=0, atol=1e-9)
     sh = soft_helical_loads()
     one = run_scenario(dataclasses.replace(sh, steps=sh.steps[:2]), progress=False)
     with pytest.raises(ValueError, match="several segments"):

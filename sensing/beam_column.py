@@ -1,0 +1,140 @@
+"""The lines' beam-column shortening of each disk-to-disk span, for the hole-to-hole model.
+
+A line runs straight from hole to hole, so between two disks every line that crosses the span
+presses it along the chord with its tension, in sum P_j, while the backbone bows away from
+the chord by its sagitta: the moment arm, and the curvature with it, rises mid-span (a beam
+column). With w the arc length from mid-span and u_bar the span's mean curvature,
+
+    u(w) = u_bar (1 + (P_j / EI_j) (l_j^2 / 12 - w^2) / 2)       (first order in P_j / EI_j),
+
+and disk to disk the span is shorter than the arc of its mean curvature by
+
+    Delta_j = |u_bar_j|^2 P_j l_j^5 / (720 EI_j),                             (the shortening)
+
+every line crossing it by as much (its runs lie along the chord to first order). The paper's
+kinematics (a smooth curvature on an inextensible backbone) has no such term; the virtual
+robot has it exactly (``tests/models/test_tendon_runs.py``). On two_segment's 0.4 m tendons
+at 6 N it is 4.9 um, half a sigma of the encoders (docs/two_segment.md).
+
+The tensions must be known: in tension mode the commanded ones and the strings' preloads.
+:class:`SpanShortening` adds Delta to the readings and solves again until the coefficients
+stop moving (a fixed point: Delta is micrometres, so two or three solves), so that the status,
+the chi-square test and the warm starts are the model's own. The test leaves out dDelta/dc
+in its Jacobian, smaller than J's entries by Delta / (u r L) ~ 1e-4.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+from .estimation import SolveResult, SolveStatus
+from .model import SensingModel
+
+__all__ = ["SpanShortening"]
+
+_NODES = 6  # Gauss-Legendre nodes per span for its mean curvature (exact to degree 11)
+
+
+@dataclasses.dataclass(frozen=True)
+class SpanShortening:
+    """The shortening of every span of ``model`` (a hole-to-hole model) for given line
+    tensions. ``knots`` (k + 1,) m: the base and the disks' arc lengths; ``rigidity`` (k,)
+    N m^2: EI of each span; ``crossing`` (n, k): channel n's weight on span j's shortening
+    (its lines' weights summed over the lines that cross the span); ``line_crossing`` (p, k):
+    which lines cross which span (the tensions' sum)."""
+
+    model: SensingModel
+    knots: np.ndarray
+    rigidity: np.ndarray
+    crossing: np.ndarray
+    line_crossing: np.ndarray
+    mean_phi: np.ndarray  # (k, 2, m): the span-mean of the bending rows of Phi
+
+    @classmethod
+    def of(cls, model: SensingModel, rigidity) -> SpanShortening:
+        """For a hole-to-hole ``model``; ``rigidity``: EI (N m^2), one per span or one for
+        all (> 0 and finite)."""
+        if model.length_model != "discrete":
+            raise ValueError(
+                f"model: the span shortening is the hole-to-hole model's (length_model "
+                f"'discrete'), got {model.length_model!r}"
+            )
+        knots = np.concatenate([[0.0], np.unique(np.asarray(model.holes, dtype=float))])
+        k = knots.size - 1
+        ei = np.broadcast_to(np.asarray(rigidity, dtype=float), (k,)).copy()
+        if not np.all(np.isfinite(ei) & (ei > 0)):
+            raise ValueError(f"rigidity: EI of every span must be finite and > 0 N m^2, got {ei}")
+        ends = np.array([ln.interval(model.length)[1] for ln in model.lines])  # anchors
+        starts = np.array([ln.interval(model.length)[0] for ln in model.lines])
+        tol = 1e-9 * model.length
+        line_crossing = (
+            (starts[:, None] <= knots[None, :-1] + tol) & (ends[:, None] >= knots[None, 1:] - tol)
+        ).astype(float)
+        g, w = np.polynomial.legendre.leggauss(_NODES)
+        ell = np.diff(knots)
+        s = knots[:-1, None] + (g[None, :] + 1) / 2 * ell[:, None]  # (k, nodes)
+        phi = model.basis.phi(s.ravel()).reshape(k, _NODES, 3, model.m)[:, :, :2]
+        mean_phi = np.einsum("q,kqim->kim", w / 2, phi)
+        # channels are fixed weights on the lengths (minus a constant): the same weights
+        # apply to the lengths' shortening
+        crossing = (model.channels_from_lengths(line_crossing.T) + model.channel_offset).T
+        return cls(model, knots, ei, crossing, line_crossing, mean_phi)
+
+    @property
+    def n_spans(self) -> int:
+        return self.knots.size - 1
+
+    def span_load(self, line_tension) -> np.ndarray:
+        """P_j (k,) N: the tensions (p,) N of the model's lines summed over each span."""
+        t = np.asarray(line_tension, dtype=float)
+        if t.shape != (len(self.model.lines),):
+            raise ValueError(
+                f"line_tension: one tension per line of the model ({len(self.model.lines)}, "
+                f"in its order), got shape {t.shape}"
+            )
+        if not np.all(np.isfinite(t) & (t >= 0)):
+            raise ValueError(f"line_tension: finite and >= 0 N, got {t}")
+        return t @ self.line_crossing
+
+    def shortening(self, c: np.ndarray, line_tension) -> np.ndarray:
+        """Delta_j (k,) m of every span (the shortening above) at coefficients c (m,)."""
+        ub = self.mean_phi @ np.asarray(c, dtype=float)  # (k, 2) 1/m
+        ell = np.diff(self.knots)
+        return (ub**2).sum(1) * self.span_load(line_tension) * ell**5 / (720 * self.rigidity)
+
+    def channel_shortening(self, c: np.ndarray, line_tension) -> np.ndarray:
+        """How much shorter (n,) m every channel reads than the model's smooth backbone."""
+        return self.crossing @ self.shortening(c, line_tension)
+
+    def solve(
+        self,
+        measured: np.ndarray,
+        line_tension,
+        c0: np.ndarray | None = None,
+        *,
+        max_solves: int = 8,
+        ctol: float = 1e-10,
+    ) -> SolveResult:
+        """The model's solve of ``measured`` (n,) m with every channel's shortening added
+        back, repeated from its own answer until c moves less than ``ctol`` (1/m); a fixed
+        point not reached in ``max_solves`` solves is ``MAX_ITER``, not converged."""
+        y = np.asarray(measured, dtype=float)
+        r = self.model.solve(y, c0=c0)
+        for _ in range(max_solves - 1):
+            if not r.converged:
+                return r
+            nxt = self.model.solve(y + self.channel_shortening(r.c, line_tension), c0=r.c)
+            moved = float(np.max(np.abs(nxt.c - r.c)))
+            r = nxt
+            if moved < ctol:
+                return r
+        if not r.converged:
+            return r
+        return dataclasses.replace(
+            r,
+            converged=False,
+            status=SolveStatus.MAX_ITER,
+            message=f"span shortening: no fixed point within {max_solves} solves",
+        )
