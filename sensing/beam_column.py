@@ -114,24 +114,36 @@ class SpanShortening:
         line_tension,
         c0: np.ndarray | None = None,
         *,
-        max_solves: int = 8,
-        ctol: float = 1e-10,
+        max_solves: int = 6,
+        tol: float | None = None,
     ) -> SolveResult:
         """The model's solve of ``measured`` (n,) m with every channel's shortening added
-        back, repeated from its own answer until c moves less than ``ctol`` (1/m); a fixed
-        point not reached in ``max_solves`` solves is ``MAX_ITER``, not converged."""
+        back, the shortening taken at the previous answer (first at ``c0``, the warm start),
+        until it changes the readings by less than ``tol`` (m; default a hundredth of the
+        smallest channel noise, or 1 nm without a noise model): then the answer is the
+        model's own solve of readings corrected at that answer. A fixed point not reached in
+        ``max_solves`` solves is ``MAX_ITER``, not converged."""
         y = np.asarray(measured, dtype=float)
-        r = self.model.solve(y, c0=c0)
-        for _ in range(max_solves - 1):
+        if tol is None:
+            noise = self.model.noise
+            tol = 1e-9 if noise is None else 0.01 * float(np.min(noise))
+        if not (np.isfinite(tol) and tol > 0):
+            raise ValueError(f"tol: must be finite and > 0 m, got {tol!r}")
+        if isinstance(max_solves, bool) or not isinstance(max_solves, int) or max_solves < 1:
+            raise ValueError(f"max_solves: an integer >= 1, got {max_solves!r}")
+        corr = (
+            np.zeros(self.model.n_channels)
+            if c0 is None
+            else self.channel_shortening(c0, line_tension)
+        )
+        for _ in range(max_solves):
+            r = self.model.solve(y + corr, c0=c0)
             if not r.converged:
                 return r
-            nxt = self.model.solve(y + self.channel_shortening(r.c, line_tension), c0=r.c)
-            moved = float(np.max(np.abs(nxt.c - r.c)))
-            r = nxt
-            if moved < ctol:
+            new = self.channel_shortening(r.c, line_tension)
+            if float(np.max(np.abs(new - corr))) < tol:
                 return r
-        if not r.converged:
-            return r
+            corr, c0 = new, r.c
         return dataclasses.replace(
             r,
             converged=False,

@@ -90,7 +90,11 @@ def test_a_fixed_point_not_reached_says_so_and_exact_shortened_readings_give_c()
     assert "no fixed point within 1 solves" in r.message
     r = sh.solve(y, t)
     assert r.converged
-    np.testing.assert_allclose(r.c, c, atol=1e-7)  # the exact answer of shortened readings
+    # the exact answer of shortened readings, to the fixed point's tolerance (a hundredth of
+    # the channels' noise in the readings)
+    np.testing.assert_allclose(r.c, c, atol=1e-5)
+    fit = model.measure(r.c) - sh.channel_shortening(r.c, t) - y
+    assert np.abs(fit).max() < 0.02 * np.min(model.noise)
     with pytest.raises(ValueError, match="measured: non-finite"):  # the model's own check
         sh.solve(np.full(model.n_channels, np.nan), t)
 
@@ -108,6 +112,11 @@ def test_bad_inputs_name_the_field():
         sh.shortening(np.zeros(disc.m), [1.0, 2.0])
     with pytest.raises(ValueError, match=r"line_tension: finite and >= 0 N"):
         sh.shortening(np.zeros(disc.m), np.full(len(disc.lines), -1.0))
+    y, t = disc.measure(np.zeros(disc.m)), np.zeros(len(disc.lines))
+    with pytest.raises(ValueError, match="tol: must be finite and > 0 m"):
+        sh.solve(y, t, tol=0.0)
+    with pytest.raises(ValueError, match="max_solves: an integer >= 1"):
+        sh.solve(y, t, max_solves=0)
     with pytest.raises(ValueError, match="span_shortening: the hole-to-hole model"):
         EstimatorSpec("x", "x", span_shortening=True)
     with pytest.raises(ValueError, match="span_shortening: true or false"):

@@ -133,6 +133,44 @@ def paired_solve_ms(runs: Sequence[tuple[Scenario, RunResult]], repeats: int = 3
     ]
 
 
+def commanded_line_tensions(sc: Scenario, model, i: int) -> np.ndarray:
+    """Tension (p,) N of every line of ``model`` in step ``i`` of ``sc``: the step's commands
+    for the tendons, the preloads for the strings (tension mode)."""
+    tendons = [ln.name for ln in sc.spec.lines if ln.role == "tendon"]
+    cmd = dict(zip(tendons, sc.steps[i].tensions, strict=True))
+    preload = {ln.name: ln.preload for ln in sc.spec.lines if ln.role == "string"}
+    return np.array([cmd.get(ln.name, preload.get(ln.name, 0.0)) for ln in model.lines])
+
+
+def span_shortening_solve_ms(sc: Scenario, res: RunResult, repeats: int = 3) -> dict:
+    """One solve's time (ms) of the primary and of its span-shortening twin on the same
+    readings, interleaved reading by reading (each warm-started from its own previous
+    estimate): {"primary", "span_shortening"} medians and their ratio. The twin's tensions
+    are the commands of each configuration's step and the strings' preloads (what the
+    robot's actuators apply in tension mode)."""
+    from .estimators import span_shortening
+
+    model, Y = _primary_inputs(sc, res)
+    twin = next(e for e in sc.estimators if e.key == SPAN_SHORTENING)
+    sh = span_shortening(sc.spec, twin.build(sc.spec))
+    T = [commanded_line_tensions(sc, model, i) for i in res.index]
+    times: dict[str, list[float]] = {"primary": [], "span_shortening": []}
+    for _ in range(repeats):
+        c0 = c1 = None
+        for y, t in zip(Y, T, strict=True):
+            t0 = time.perf_counter()
+            r = model.solve(y, c0=c0)
+            times["primary"].append(time.perf_counter() - t0)
+            c0 = r.c if r.converged else c0
+            t0 = time.perf_counter()
+            r = sh.solve(y, t, c0=c1)
+            times["span_shortening"].append(time.perf_counter() - t0)
+            c1 = r.c if r.converged else c1
+    out = {k: float(1e3 * np.median(v)) for k, v in times.items()}
+    out["ratio"] = out["span_shortening"] / out["primary"]
+    return out
+
+
 def timing_target(paired: list[dict]) -> dict:
     """The solve-time target on the first run of :func:`paired_solve_ms`, with the ratio to
     the second (the one-segment reference)."""
@@ -159,8 +197,11 @@ def measure(every: int = 1, repeats: int = 3, progress: bool = False) -> dict:
     ref = dataclasses.replace(sh, steps=sh.steps[::4])
     res_ref = run_scenario(ref, progress=progress)
     paired = paired_solve_ms([(sc, res), (ref, res_ref)], repeats=repeats)
+    twin = span_shortening_solve_ms(sc, res, repeats=repeats)
+    twin["target"] = _judge("solve_ms_median", twin["span_shortening"])
     return {
         "accuracy": accuracy_targets(res),
+        "span_shortening_timing": twin,
         "above_buckling": res.part_doc(next(iter(res.separate))) if res.separate else None,
         "paired": paired,
         "timing": timing_target(paired),

@@ -348,10 +348,14 @@ def test_command_writes_segment_errors_and_recording(tmp_path, capsys):
 
 
 def test_targets_of_a_tiny_run(study):
+    from stringsense.models.robot import VirtualRobot
+    from stringsense.models.steps import apply_step
     from stringsense.tools.scenarios import soft_helical_loads
     from stringsense.tools.scenarios.targets import (
         accuracy_targets,
+        commanded_line_tensions,
         paired_solve_ms,
+        span_shortening_solve_ms,
         timing_target,
     )
 
@@ -377,6 +381,19 @@ def test_targets_of_a_tiny_run(study):
     # answer from the primary's on the bent configurations, all converged
     assert res.converged[:, k].all()
     assert not np.allclose(res.errors[2:, k, 0], res.errors[2:, e, 0], rtol=0, atol=1e-9)
+    # the timing's tensions are what the robot's actuators apply
+    model = study.estimators[k].build(study.spec)
+    robot = VirtualRobot(study.spec)
+    apply_step(robot, steps[2])
+    robot.settle()
+    ten = robot.tensions()
+    np.testing.assert_array_equal(
+        commanded_line_tensions(sub, model, 2), [ten[ln.name] for ln in model.lines]
+    )
+    tw_ms = span_shortening_solve_ms(sub, res, repeats=1)
+    assert tw_ms["primary"] > 0 and tw_ms["ratio"] == pytest.approx(
+        tw_ms["span_shortening"] / tw_ms["primary"]
+    )
     sh = soft_helical_loads()
     one = run_scenario(dataclasses.replace(sh, steps=sh.steps[:2]), progress=False)
     with pytest.raises(ValueError, match="several segments"):
