@@ -72,6 +72,10 @@ def accuracy_targets(res: RunResult, baseline: str = "pcc_tendons") -> dict:
         twin = {
             "tip_mean_of_L": float((res.errors[main, k, 0] / res.length).mean()),
             "tip_max_of_L": float((res.errors[main, k, 0] / res.length).max()),
+            "segment1_end_mean_of_L": float(
+                (res.segment_errors[main, k, 0, 0] / res.length).mean()
+            ),
+            "baseline_ratio": float(res.errors[main, b, 0].mean() / res.errors[main, k, 0].mean()),
             "ks_pvalue_unloaded": _ks(q[unl]),
             "ks_pvalue_loaded": _ks(q[lod]),
             "inconsistent": int((res.status[main, k] == SolveStatus.INCONSISTENT.name).sum()),

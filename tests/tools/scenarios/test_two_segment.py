@@ -375,8 +375,10 @@ def test_targets_of_a_tiny_run(study):
     k = res.col("h2h_span_shortening")  # its twin's block: the same figures of its column
     tw = t["h2h_span_shortening"]
     assert tw["tip_mean_of_L"]["value"] == pytest.approx(res.errors[:, k, 0].mean() / 0.4)
-    assert set(tw) == {"tip_mean_of_L", "tip_max_of_L", "ks_pvalue_unloaded",
-                       "ks_pvalue_loaded", "inconsistent"}  # fmt: skip
+    assert set(tw) == {"tip_mean_of_L", "tip_max_of_L", "segment1_end_mean_of_L",
+                       "baseline_ratio", "ks_pvalue_unloaded", "ks_pvalue_loaded",
+                       "inconsistent"}  # fmt: skip
+    assert tw["segment1_end_mean_of_L"]["value"] == pytest.approx(res.errors[:, k, 1].mean() / 0.4)
     # the fixed point solves the readings with their shortening added back: a different
     # answer from the primary's on the bent configurations, all converged
     assert res.converged[:, k].all()
