@@ -353,7 +353,7 @@ def two_segment_loads(
     # what skews its chi-square test here (docs/two_segment.md)
     spans = EstimatorSpec(
         "h2h_span_shortening",
-        "hole-to-hole model + span shortening (commanded tensions)",
+        "hole-to-hole + span shortening",
         length_model="discrete",
         span_shortening=True,
     )
