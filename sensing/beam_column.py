@@ -17,9 +17,10 @@ robot has it exactly (``tests/models/test_tendon_runs.py``). On two_segment's 0.
 at 6 N it is 4.9 um, half a sigma of the encoders (docs/two_segment.md).
 
 The tensions must be known: in tension mode the commanded ones and the strings' preloads.
-:class:`SpanShortening` adds Delta to the readings and solves again until the coefficients
-stop moving (a fixed point: Delta is micrometres, so two or three solves), so that the status,
-the chi-square test and the warm starts are the model's own. The test leaves out dDelta/dc
+:class:`SpanShortening` adds Delta, taken at the current answer, to the readings and solves
+again until Delta moves the readings by under a hundredth of their noise (a fixed point:
+Delta is micrometres, so one or two extra solves from a warm start), so that the status, the
+chi-square test and the warm starts are the model's own. The test leaves out dDelta/dc
 in its Jacobian, smaller than J's entries by Delta / (u r L) ~ 1e-4.
 """
 
@@ -82,10 +83,6 @@ class SpanShortening:
         crossing = (model.channels_from_lengths(line_crossing.T) + model.channel_offset).T
         return cls(model, knots, ei, crossing, line_crossing, mean_phi)
 
-    @property
-    def n_spans(self) -> int:
-        return self.knots.size - 1
-
     def span_load(self, line_tension) -> np.ndarray:
         """P_j (k,) N: the tensions (p,) N of the model's lines summed over each span."""
         t = np.asarray(line_tension, dtype=float)
@@ -100,13 +97,17 @@ class SpanShortening:
 
     def shortening(self, c: np.ndarray, line_tension) -> np.ndarray:
         """Delta_j (k,) m of every span (the shortening above) at coefficients c (m,)."""
-        ub = self.mean_phi @ np.asarray(c, dtype=float)  # (k, 2) 1/m
-        ell = np.diff(self.knots)
-        return (ub**2).sum(1) * self.span_load(line_tension) * ell**5 / (720 * self.rigidity)
+        return self._shortening(c, self.span_load(line_tension))
 
     def channel_shortening(self, c: np.ndarray, line_tension) -> np.ndarray:
         """How much shorter (n,) m every channel reads than the model's smooth backbone."""
         return self.crossing @ self.shortening(c, line_tension)
+
+    def _shortening(self, c: np.ndarray, load: np.ndarray) -> np.ndarray:
+        """Delta_j (k,) m from the span loads P_j (k,) N (checked by :meth:`span_load`)."""
+        ub = self.mean_phi @ np.asarray(c, dtype=float)  # (k, 2) 1/m
+        ell = np.diff(self.knots)
+        return (ub**2).sum(1) * load * ell**5 / (720 * self.rigidity)
 
     def solve(
         self,
@@ -131,16 +132,17 @@ class SpanShortening:
             raise ValueError(f"tol: must be finite and > 0 m, got {tol!r}")
         if isinstance(max_solves, bool) or not isinstance(max_solves, int) or max_solves < 1:
             raise ValueError(f"max_solves: an integer >= 1, got {max_solves!r}")
+        load = self.span_load(line_tension)  # checked and summed once per solve
         corr = (
             np.zeros(self.model.n_channels)
             if c0 is None
-            else self.channel_shortening(c0, line_tension)
+            else self.crossing @ self._shortening(c0, load)
         )
         for _ in range(max_solves):
             r = self.model.solve(y + corr, c0=c0)
             if not r.converged:
                 return r
-            new = self.channel_shortening(r.c, line_tension)
+            new = self.crossing @ self._shortening(r.c, load)
             if float(np.max(np.abs(new - corr))) < tol:
                 return r
             corr, c0 = new, r.c

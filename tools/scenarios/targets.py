@@ -46,42 +46,34 @@ def accuracy_targets(res: RunResult, baseline: str = "pcc_tendons") -> dict:
     if not main.any():
         raise ValueError("res: no settled configuration outside the separate parts")
     e, b = res.col(res.primary), res.col(baseline)
-    tip = res.errors[main, e, 0] / res.length
-    seg1 = res.segment_errors[main, e, 0, 0] / res.length
     unl = _unloaded(res) & main
     lod = ~_unloaded(res) & main
+    out: dict = {
+        "n": {"all": int(main.sum()), "unloaded": int(unl.sum()), "loaded": int(lod.sum())}
+    }
+    out.update(_estimator_targets(res, e, b, main, unl, lod))
+    out["baseline_max_ratio"] = float(res.errors[main, b, 0].max() / res.errors[main, e, 0].max())
+    if SPAN_SHORTENING in res.keys:  # the same tests on the span-shortening twin
+        out[SPAN_SHORTENING] = _estimator_targets(res, res.col(SPAN_SHORTENING), b, main, unl, lod)
+    return out
+
+
+def _estimator_targets(res: RunResult, e: int, b: int, main, unl, lod) -> dict:
+    """Estimator column ``e``'s accuracy and consistency figures, judged (``b``: the
+    baseline's column; ``main``, ``unl``, ``lod``: the rows of the main part, unloaded and
+    loaded)."""
+    tip = res.errors[main, e, 0] / res.length
     p = res.pvalue[:, e]
     values = {
         "tip_mean_of_L": float(tip.mean()),
         "tip_max_of_L": float(tip.max()),
-        "segment1_end_mean_of_L": float(seg1.mean()),
+        "segment1_end_mean_of_L": float((res.segment_errors[main, e, 0, 0] / res.length).mean()),
         "baseline_ratio": float(res.errors[main, b, 0].mean() / res.errors[main, e, 0].mean()),
         "ks_pvalue_unloaded": _ks(p[unl]),
         "ks_pvalue_loaded": _ks(p[lod]),
         "inconsistent": int((res.status[main, e] == SolveStatus.INCONSISTENT.name).sum()),
     }
-    out: dict = {
-        "n": {"all": int(main.sum()), "unloaded": int(unl.sum()), "loaded": int(lod.sum())}
-    }
-    for name, v in values.items():
-        out[name] = _judge(name, v)
-    out["baseline_max_ratio"] = float(res.errors[main, b, 0].max() / res.errors[main, e, 0].max())
-    if SPAN_SHORTENING in res.keys:  # the same tests on the span-shortening twin
-        k = res.col(SPAN_SHORTENING)
-        q = res.pvalue[:, k]
-        twin = {
-            "tip_mean_of_L": float((res.errors[main, k, 0] / res.length).mean()),
-            "tip_max_of_L": float((res.errors[main, k, 0] / res.length).max()),
-            "segment1_end_mean_of_L": float(
-                (res.segment_errors[main, k, 0, 0] / res.length).mean()
-            ),
-            "baseline_ratio": float(res.errors[main, b, 0].mean() / res.errors[main, k, 0].mean()),
-            "ks_pvalue_unloaded": _ks(q[unl]),
-            "ks_pvalue_loaded": _ks(q[lod]),
-            "inconsistent": int((res.status[main, k] == SolveStatus.INCONSISTENT.name).sum()),
-        }
-        out[SPAN_SHORTENING] = {name: _judge(name, v) for name, v in twin.items()}
-    return out
+    return {name: _judge(name, v) for name, v in values.items()}
 
 
 def _ks(p: np.ndarray) -> float:
